@@ -1,0 +1,12 @@
+#pragma once
+// Each sub-command registers its options and a callback that does the work.
+#include <CLI/CLI.hpp>
+
+namespace spreadsim::cli {
+
+void add_run_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+// Applies --threads (0: OpenMP's default).
+void use_threads(int threads);
+
+}  // namespace spreadsim::cli

@@ -1,0 +1,261 @@
+#include "core/config.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace spreadsim {
+namespace {
+
+std::string source_of(const toml::node& node, const std::string& fallback) {
+  const auto& path = node.source().path;
+  return path ? *path : fallback;
+}
+
+const char* type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::vector<std::string> split_dotted(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream stream(key);
+  for (std::string part; std::getline(stream, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+void collect_unknown(const toml::node& node, const std::string& path,
+                     const std::set<std::string>& used, const std::string& source,
+                     std::vector<std::pair<const toml::node*, std::string>>& unknown) {
+  if (const auto* table = node.as_table()) {
+    for (const auto& [key, child] : *table) {
+      const std::string child_path = path.empty() ? std::string(key.str())
+                                                  : path + "." + std::string(key.str());
+      collect_unknown(child, child_path, used, source, unknown);
+    }
+    return;
+  }
+  if (const auto* array = node.as_array(); array && array->is_array_of_tables()) {
+    for (std::size_t i = 0; i < array->size(); ++i)
+      collect_unknown(*array->get(i), path + "[" + std::to_string(i) + "]", used, source, unknown);
+    return;
+  }
+  if (!used.count(path)) unknown.emplace_back(&node, path);
+}
+
+}  // namespace
+
+ConfigDocument ConfigDocument::from_file(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such file");
+  ConfigDocument doc;
+  doc.source_name_ = file.string();
+  doc.base_dir_ = std::filesystem::absolute(file).parent_path();
+  try {
+    doc.table_ = std::make_shared<toml::table>(toml::parse_file(file.string()));
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(doc.source_name_, e.source().begin.line, "",
+                      "invalid TOML: " + std::string(e.description()));
+  }
+  doc.used_keys_ = std::make_shared<std::set<std::string>>();
+  return doc;
+}
+
+ConfigDocument ConfigDocument::from_string(std::string_view text, std::string source_name) {
+  ConfigDocument doc;
+  doc.source_name_ = std::move(source_name);
+  doc.base_dir_ = std::filesystem::current_path();
+  try {
+    doc.table_ = std::make_shared<toml::table>(toml::parse(text, doc.source_name_));
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(doc.source_name_, e.source().begin.line, "",
+                      "invalid TOML: " + std::string(e.description()));
+  }
+  doc.used_keys_ = std::make_shared<std::set<std::string>>();
+  return doc;
+}
+
+void ConfigDocument::apply_override(const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  const std::string origin = "--set " + assignment;
+  if (equals == std::string::npos || equals == 0)
+    throw ConfigError(origin, 0, "", "expected key=value");
+  const std::string key = assignment.substr(0, equals);
+  const std::string value = assignment.substr(equals + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value, origin);
+  } catch (const toml::parse_error&) {
+    parsed = toml::parse("value = \"\"\"" + value + "\"\"\"", origin);  // a bare word
+  }
+  toml::node* target = table_.get();
+  const auto parts = split_dotted(key);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (auto* table = target->as_table()) {
+      auto* next = table->get(parts[i]);
+      if (!next) next = &table->insert_or_assign(parts[i], toml::table{}).first->second;
+      target = next;
+    } else if (auto* array = target->as_array()) {
+      const std::size_t index = std::strtoul(parts[i].c_str(), nullptr, 10);
+      if (index >= array->size()) throw ConfigError(origin, 0, key, "no element " + parts[i]);
+      target = array->get(index);
+    }
+    if (!target->is_table() && !target->is_array())
+      throw ConfigError(origin, 0, key, "'" + parts[i] + "' is not a table");
+  }
+  auto* table = target->as_table();
+  if (!table) throw ConfigError(origin, 0, key, "cannot set an array element");
+  table->insert_or_assign(parts.back(), *parsed.get("value"));
+}
+
+ConfigSection ConfigDocument::root() { return ConfigSection(*this, table_.get(), ""); }
+
+void ConfigDocument::reject_unknown_keys() const {
+  std::vector<std::pair<const toml::node*, std::string>> unknown;
+  collect_unknown(*table_, "", *used_keys_, source_name_, unknown);
+  if (unknown.empty()) return;
+  const auto& [node, path] = unknown.front();
+  throw ConfigError(source_of(*node, source_name_), node->source().begin.line, path,
+                    "unknown key (misspelt, or not used by this scenario type)");
+}
+
+std::string ConfigSection::full_key(const std::string& key) const {
+  return prefix_.empty() ? key : prefix_ + "." + key;
+}
+
+void ConfigSection::fail(const std::string& key, const std::string& why) const {
+  const toml::node* node = table_ ? table_->get(key) : nullptr;
+  const toml::node* anchor = node ? node : static_cast<const toml::node*>(table_);
+  const std::string file = anchor ? source_of(*anchor, doc_->source_name_) : doc_->source_name_;
+  const long line = anchor ? static_cast<long>(anchor->source().begin.line) : 0;
+  throw ConfigError(file, line, full_key(key), why);
+}
+
+const toml::node* ConfigSection::lookup(const std::string& key) const {
+  if (!table_) return nullptr;
+  const toml::node* node = table_->get(key);
+  if (node) doc_->used_keys_->insert(full_key(key));
+  return node;
+}
+
+bool ConfigSection::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+double ConfigSection::as_number(const std::string& key, const toml::node& node) const {
+  if (!node.is_number()) fail(key, std::string("expected a number, got ") + type_name(node));
+  return *node.value<double>();
+}
+
+double ConfigSection::number(const std::string& key, double fallback) const {
+  return optional_number(key).value_or(fallback);
+}
+
+std::optional<double> ConfigSection::optional_number(const std::string& key) const {
+  const toml::node* node = lookup(key);
+  if (!node) return std::nullopt;
+  return as_number(key, *node);
+}
+
+double ConfigSection::required_number(const std::string& key) const {
+  const toml::node* node = lookup(key);
+  if (!node) fail(key, "required number is missing");
+  return as_number(key, *node);
+}
+
+long ConfigSection::integer(const std::string& key, long fallback) const {
+  const toml::node* node = lookup(key);
+  if (!node) return fallback;
+  if (!node->is_integer()) fail(key, std::string("expected an integer, got ") + type_name(*node));
+  return static_cast<long>(*node->value<int64_t>());
+}
+
+bool ConfigSection::boolean(const std::string& key, bool fallback) const {
+  const toml::node* node = lookup(key);
+  if (!node) return fallback;
+  if (!node->is_boolean()) fail(key, std::string("expected true or false, got ") + type_name(*node));
+  return *node->value<bool>();
+}
+
+std::string ConfigSection::string(const std::string& key, const std::string& fallback) const {
+  const toml::node* node = lookup(key);
+  if (!node) return fallback;
+  if (!node->is_string()) fail(key, std::string("expected a string, got ") + type_name(*node));
+  return *node->value<std::string>();
+}
+
+std::string ConfigSection::choice(const std::string& key, const std::string& fallback,
+                                  const std::vector<std::string>& choices) const {
+  const std::string value = string(key, fallback);
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+  fail(key, "\"" + value + "\" is not one of " + list);
+}
+
+Vec3 ConfigSection::vec3(const std::string& key, const Vec3& fallback) const {
+  const toml::node* node = lookup(key);
+  if (!node) return fallback;
+  const auto* array = node->as_array();
+  if (!array || array->size() != 3 ||
+      !std::all_of(array->begin(), array->end(), [](const toml::node& n) { return n.is_number(); }))
+    fail(key, "expected an array of three numbers");
+  return {*array->get(0)->value<double>(), *array->get(1)->value<double>(),
+          *array->get(2)->value<double>()};
+}
+
+Vec3 ConfigSection::required_vec3(const std::string& key) const {
+  if (!has(key)) fail(key, "required array of three numbers is missing");
+  return vec3(key, {});
+}
+
+std::array<bool, 3> ConfigSection::bool3(const std::string& key,
+                                         const std::array<bool, 3>& fallback) const {
+  const toml::node* node = lookup(key);
+  if (!node) return fallback;
+  const auto* array = node->as_array();
+  if (!array || array->size() != 3 ||
+      !std::all_of(array->begin(), array->end(), [](const toml::node& n) { return n.is_boolean(); }))
+    fail(key, "expected an array of three booleans");
+  return {*array->get(0)->value<bool>(), *array->get(1)->value<bool>(),
+          *array->get(2)->value<bool>()};
+}
+
+std::filesystem::path ConfigSection::path(const std::string& key,
+                                          const std::string& fallback) const {
+  const std::filesystem::path value = string(key, fallback);
+  return value.is_absolute() ? value : doc_->base_dir() / value;
+}
+
+std::filesystem::path ConfigSection::existing_file(const std::string& key) const {
+  if (!has(key)) fail(key, "required file name is missing");
+  const auto file = path(key, "");
+  if (!std::filesystem::is_regular_file(file)) fail(key, "file not found: " + file.string());
+  return file;
+}
+
+ConfigSection ConfigSection::section(const std::string& key) const {
+  const toml::node* node = lookup(key);
+  if (node && !node->is_table()) fail(key, std::string("expected a table, got ") + type_name(*node));
+  return ConfigSection(*doc_, node ? const_cast<toml::table*>(node->as_table()) : nullptr,
+                       full_key(key));
+}
+
+std::vector<ConfigSection> ConfigSection::table_array(const std::string& key) const {
+  const toml::node* node = lookup(key);
+  std::vector<ConfigSection> sections;
+  if (!node) return sections;
+  auto* array = const_cast<toml::array*>(node->as_array());
+  if (!array || !array->is_array_of_tables()) fail(key, "expected an array of tables ([[" + key + "]])");
+  for (std::size_t i = 0; i < array->size(); ++i)
+    sections.push_back(ConfigSection(*doc_, array->get(i)->as_table(),
+                                     full_key(key) + "[" + std::to_string(i) + "]"));
+  return sections;
+}
+
+}  // namespace spreadsim

@@ -1,0 +1,86 @@
+#pragma once
+// Reading TOML configuration with errors that name file, line, key and why, defaults that are
+// recorded, and a final check that every key in the file was understood.
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/vec3.hpp"
+
+namespace spreadsim {
+
+class ConfigSection;
+
+// A parsed TOML document plus the bookkeeping of which keys were read.
+class ConfigDocument {
+ public:
+  static ConfigDocument from_file(const std::filesystem::path& file);
+  static ConfigDocument from_string(std::string_view text, std::string source_name);
+
+  // Applies `dotted.key=value`; the value is TOML (`1e-3`, `true`, `[0,0,1]`, `"x"`) and an
+  // unquoted word is taken as a string. Intermediate tables are created as needed.
+  void apply_override(const std::string& assignment);
+
+  ConfigSection root();
+  // Throws ConfigError for the first key that no reader asked for.
+  void reject_unknown_keys() const;
+  // Folder that relative paths in the file are relative to.
+  const std::filesystem::path& base_dir() const { return base_dir_; }
+  const std::string& source_name() const { return source_name_; }
+
+ private:
+  friend class ConfigSection;
+  ConfigDocument() = default;
+  std::shared_ptr<toml::table> table_;
+  std::shared_ptr<std::set<std::string>> used_keys_;
+  std::filesystem::path base_dir_;
+  std::string source_name_;
+};
+
+// One table of the document, addressed by its dotted path. Every accessor marks its key used.
+class ConfigSection {
+ public:
+  bool has(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  double required_number(const std::string& key) const;
+  std::optional<double> optional_number(const std::string& key) const;
+  long integer(const std::string& key, long fallback) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string string(const std::string& key, const std::string& fallback) const;
+  // One of `choices`; anything else is an error listing them.
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) const;
+  Vec3 vec3(const std::string& key, const Vec3& fallback) const;
+  Vec3 required_vec3(const std::string& key) const;
+  std::array<bool, 3> bool3(const std::string& key, const std::array<bool, 3>& fallback) const;
+  // A path relative to the document's folder; must name an existing file.
+  std::filesystem::path existing_file(const std::string& key) const;
+  std::filesystem::path path(const std::string& key, const std::string& fallback) const;
+
+  // A sub-table (empty if absent) and an array of tables (empty if absent).
+  ConfigSection section(const std::string& key) const;
+  std::vector<ConfigSection> table_array(const std::string& key) const;
+
+  // Throws ConfigError at this key's line.
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const;
+  std::string full_key(const std::string& key) const;
+
+ private:
+  friend class ConfigDocument;
+  ConfigSection(const ConfigDocument& doc, toml::table* table, std::string prefix)
+      : doc_(&doc), table_(table), prefix_(std::move(prefix)) {}
+  const toml::node* lookup(const std::string& key) const;
+  double as_number(const std::string& key, const toml::node& node) const;
+
+  const ConfigDocument* doc_;
+  toml::table* table_;  // null for an absent section
+  std::string prefix_;
+};
+
+}  // namespace spreadsim

@@ -1,0 +1,26 @@
+#pragma once
+// Progress lines with an ETA for long loops, printed at most every `interval_s` seconds.
+#include <chrono>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+namespace spreadsim {
+
+class Progress {
+ public:
+  // A null stream silences the reporter.
+  Progress(std::string label, std::int64_t total, std::ostream* stream, double interval_s = 2.0);
+  void update(std::int64_t done);
+  void finish();
+  double elapsed_s() const;
+
+ private:
+  std::string label_;
+  std::int64_t total_;
+  std::ostream* stream_;
+  double interval_s_;
+  std::chrono::steady_clock::time_point start_, last_print_;
+};
+
+}  // namespace spreadsim

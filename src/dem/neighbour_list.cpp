@@ -1,0 +1,214 @@
+#include "dem/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <omp.h>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace spreadsim::dem {
+namespace {
+
+constexpr std::uint8_t image_code(int sx, int sy, int sz) {
+  return static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1) + 9 * (sz + 1));
+}
+
+// The 13 neighbour cells "ahead" of a cell; with the cell itself they visit every pair once.
+constexpr std::array<std::array<int, 3>, 13> forward_stencil() {
+  std::array<std::array<int, 3>, 13> offsets{};
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0))
+          offsets[k++] = {dx, dy, dz};
+  return offsets;
+}
+
+// Stable counting sort of particle indices by cell: start[c] .. start[c + 1] index `members`.
+void bucket_by_cell(const std::vector<std::uint32_t>& cell, std::size_t cell_count,
+                    std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& members) {
+  start.assign(cell_count + 1, 0);
+  for (const auto c : cell) ++start[c + 1];
+  for (std::size_t c = 0; c < cell_count; ++c) start[c + 1] += start[c];
+  members.resize(cell.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::uint32_t i = 0; i < cell.size(); ++i) members[fill[cell[i]]++] = i;
+}
+
+}  // namespace
+
+void NeighbourList::setup_grid(const Domain& domain, double cell_size) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const double length = domain.length(axis);
+    if (!(length > 0.0)) throw Error("domain has no extent along axis " + std::to_string(axis));
+    const int n = std::max(1, static_cast<int>(std::floor(length / cell_size)));
+    if (domain.periodic[axis] && n < 3)
+      throw Error("periodic length " + std::to_string(length) + " m along axis " +
+                  std::to_string(axis) + " is shorter than three interaction ranges (" +
+                  std::to_string(3 * cell_size) + " m)");
+    cells_per_axis_[axis] = n;
+    inverse_cell_size_[axis] = n / length;
+  }
+  for (int sz = -1; sz <= 1; ++sz)
+    for (int sy = -1; sy <= 1; ++sy)
+      for (int sx = -1; sx <= 1; ++sx)
+        shifts_[image_code(sx, sy, sz)] = {sx * domain.length(0), sy * domain.length(1),
+                                           sz * domain.length(2)};
+}
+
+std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles,
+                                                  const Domain& domain) const {
+  std::vector<std::uint32_t> cell(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    std::uint32_t index = 0, stride = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+      // Particles outside an open face share the edge cell: still found, just less sparse.
+      const int c = static_cast<int>(
+          std::floor((particles.position[i][axis] - domain.min[axis]) * inverse_cell_size_[axis]));
+      index += stride * static_cast<std::uint32_t>(std::clamp(c, 0, cells_per_axis_[axis] - 1));
+      stride *= static_cast<std::uint32_t>(cells_per_axis_[axis]);
+    }
+    cell[i] = index;
+  }
+  return cell;
+}
+
+std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
+    std::span<const std::uint32_t> order) const {
+  std::vector<std::uint32_t> new_index;
+  if (!order.empty()) {
+    new_index.resize(order.size());
+    for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
+  }
+  auto renumber = [&](std::uint32_t old) { return new_index.empty() ? old : new_index[old]; };
+  std::vector<CarriedContact> carried;
+  for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
+    for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p)
+      if (touching[p]) carried.push_back({renumber(i), renumber(partner[p]), history[p]});
+  return carried;
+}
+
+std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
+                                                const NeighbourSettings& settings) {
+  const std::size_t n = particles.size();
+  for (auto& p : particles.position) p = domain.wrapped(p);
+  setup_grid(domain, cell_size_for(particles.largest_radius(), settings));
+  std::vector<std::uint32_t> cell = cell_of(particles, domain);
+  const std::size_t cell_count = static_cast<std::size_t>(cells_per_axis_[0]) *
+                                 cells_per_axis_[1] * cells_per_axis_[2];
+  std::vector<std::uint32_t> start, members;
+  bucket_by_cell(cell, cell_count, start, members);
+
+  // Re-sorting by cell keeps neighbours close in memory; `members` is already that order.
+  std::vector<std::uint32_t> order;
+  const bool resort = settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
+  if (resort) order = members;
+  const std::vector<CarriedContact> carried = touching_contacts(order);
+  if (resort) {
+    particles.permute(order);
+    apply_permutation(cell, order);
+    bucket_by_cell(cell, cell_count, start, members);
+  }
+
+  // Live histories indexed by both of their particles, for lookup while building rows.
+  std::vector<std::uint32_t> carried_start(n + 1, 0), carried_at(2 * carried.size());
+  for (const auto& c : carried) { ++carried_start[c.owner + 1]; ++carried_start[c.other + 1]; }
+  for (std::size_t i = 0; i < n; ++i) carried_start[i + 1] += carried_start[i];
+  {
+    std::vector<std::uint32_t> fill(carried_start.begin(), carried_start.end() - 1);
+    for (std::uint32_t k = 0; k < carried.size(); ++k) {
+      carried_at[fill[carried[k].owner]++] = k;
+      carried_at[fill[carried[k].other]++] = k;
+    }
+  }
+
+  row_start.assign(n + 1, 0);
+  partner.clear();
+  image.clear();
+  touching.clear();
+  history.clear();
+  static constexpr auto stencil = forward_stencil();
+  const auto& nc = cells_per_axis_;
+  auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
+    const Vec3 d = particles.position[j] + shifts_[code] - particles.position[i];
+    const double ri = particles.radius[i], rj = particles.radius[j];
+    const double reach = ri + rj + settings.cutoff_relative * ri * rj / (ri + rj) +
+                         settings.cutoff_absolute + settings.skin;
+    if (norm_squared(d) >= reach * reach) return;
+    ContactHistory h{};
+    std::uint8_t live = 0;
+    for (std::uint32_t k = carried_start[i]; k < carried_start[i + 1]; ++k) {
+      const CarriedContact& c = carried[carried_at[k]];
+      if (c.owner == i && c.other == j) { h = c.history; live = 1; break; }
+      if (c.owner == j && c.other == i) {  // the pair changed owner: springs change sign
+        h = {-c.history.tangential_spring, -c.history.rolling_spring};
+        live = 1;
+        break;
+      }
+    }
+    partner.push_back(j);
+    image.push_back(code);
+    touching.push_back(live);
+    history.push_back(h);
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t c = cell[i];
+    const int cx = static_cast<int>(c % nc[0]);
+    const int cy = static_cast<int>((c / nc[0]) % nc[1]);
+    const int cz = static_cast<int>(c / (static_cast<std::uint32_t>(nc[0]) * nc[1]));
+    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+      if (members[k] > i) add_if_near(i, members[k], image_code(0, 0, 0));
+    for (const auto& offset : stencil) {
+      std::array<int, 3> at{cx + offset[0], cy + offset[1], cz + offset[2]};
+      std::array<int, 3> wrap{0, 0, 0};
+      bool inside = true;
+      for (int axis = 0; axis < 3; ++axis) {
+        if (at[axis] >= 0 && at[axis] < nc[axis]) continue;
+        if (!domain.periodic[axis]) { inside = false; break; }
+        wrap[axis] = at[axis] < 0 ? -1 : 1;
+        at[axis] -= wrap[axis] * nc[axis];
+      }
+      if (!inside) continue;
+      const std::uint32_t other = static_cast<std::uint32_t>(at[0] + nc[0] * (at[1] + nc[1] * at[2]));
+      const std::uint8_t code = image_code(wrap[0], wrap[1], wrap[2]);
+      for (std::uint32_t k = start[other]; k < start[other + 1]; ++k) add_if_near(i, members[k], code);
+    }
+    row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
+  }
+  position_at_build_ = particles.position;
+  balance_threads();
+  ++builds_;
+  return order;
+}
+
+void NeighbourList::balance_threads() {
+  const int threads = omp_get_max_threads();
+  const std::size_t rows = row_start.size() - 1;
+  thread_rows_.assign(threads + 1, static_cast<std::uint32_t>(rows));
+  thread_rows_[0] = 0;
+  for (int t = 1; t < threads; ++t) {
+    // Weight rows by pairs plus one, so that rows without pairs still spread across threads.
+    const double target = static_cast<double>(pair_count() + rows) * t / threads;
+    std::uint32_t lo = thread_rows_[t - 1], hi = static_cast<std::uint32_t>(rows);
+    while (lo < hi) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      if (row_start[mid] + mid < target) lo = mid + 1; else hi = mid;
+    }
+    thread_rows_[t] = lo;
+  }
+}
+
+bool NeighbourList::needs_rebuild(const ParticleStore& particles, double skin) const {
+  if (position_at_build_.size() != particles.size()) return true;
+  const double limit_squared = 0.25 * skin * skin;
+  const long n = static_cast<long>(particles.size());
+  int moved = 0;
+#pragma omp parallel for reduction(| : moved) schedule(static)
+  for (long i = 0; i < n; ++i)
+    moved |= norm_squared(particles.position[i] - position_at_build_[i]) > limit_squared;
+  return moved != 0;
+}
+
+}  // namespace spreadsim::dem

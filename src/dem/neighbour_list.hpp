@@ -1,0 +1,68 @@
+#pragma once
+// Linked-cell grid plus Verlet half list with a skin. Each pair is stored once, under its owner
+// row; contact history lives beside the pair and moves with it when the list is rebuilt.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/domain.hpp"
+#include "dem/particles.hpp"
+
+namespace spreadsim::dem {
+
+struct NeighbourSettings {
+  double skin = 10e-6;           // [m]; rebuild when any particle moved more than skin / 2
+  double cutoff_relative = 0.0;  // pair reach: R_i + R_j + cutoff_relative R* + cutoff_absolute
+  double cutoff_absolute = 0.0;
+  int resort_every_builds = 20;  // re-sort particles by cell every this many builds (0: never)
+};
+
+// Edge of a grid cell: the largest pair reach plus the skin, so all partners sit in adjacent cells.
+inline double cell_size_for(double largest_radius, const NeighbourSettings& s) {
+  // R* of two largest particles is R_max / 2.
+  return 2.0 * largest_radius + s.cutoff_relative * 0.5 * largest_radius + s.cutoff_absolute + s.skin;
+}
+
+class NeighbourList {
+ public:
+  // Rows are compressed: pairs of row i are [row_start[i], row_start[i + 1]).
+  std::vector<std::uint32_t> row_start;
+  std::vector<std::uint32_t> partner;
+  std::vector<std::uint8_t> image;       // index into image_shift(): the periodic image of partner
+  std::vector<std::uint8_t> touching;    // 1 while the pair overlaps (its history is live)
+  std::vector<ContactHistory> history;
+
+  std::size_t pair_count() const { return partner.size(); }
+  const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
+
+  // Rebuilds the list for the particles' current positions. Wraps periodic positions, re-sorts
+  // particles by cell when due (returning the order applied, else empty), and carries the
+  // history of touching pairs over to the new list.
+  std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
+                                   const NeighbourSettings& settings);
+  // True when some particle moved more than half the skin since the last build.
+  bool needs_rebuild(const ParticleStore& particles, double skin) const;
+  std::int64_t builds() const { return builds_; }
+  // Rows per thread so that each thread gets about the same number of pairs.
+  const std::vector<std::uint32_t>& thread_row_bounds() const { return thread_rows_; }
+
+ private:
+  struct CarriedContact {
+    std::uint32_t owner, other;
+    ContactHistory history;
+  };
+  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order) const;
+  void setup_grid(const Domain& domain, double cell_size);
+  std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
+  void balance_threads();
+
+  std::array<int, 3> cells_per_axis_{1, 1, 1};
+  std::array<double, 3> inverse_cell_size_{1, 1, 1};
+  std::array<Vec3, 27> shifts_{};
+  std::vector<Vec3> position_at_build_;
+  std::vector<std::uint32_t> thread_rows_;
+  std::int64_t builds_ = 0;
+};
+
+}  // namespace spreadsim::dem

@@ -1,0 +1,242 @@
+#include "dem/simulation.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <omp.h>
+
+#include "core/error.hpp"
+
+namespace spreadsim::dem {
+namespace {
+
+std::string seconds(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g s", value);
+  return text;
+}
+
+}  // namespace
+
+NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
+  const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
+                                   choose_contact_law(material));
+  const ContactParameters p = derive_contact_parameters(material);
+  settings.cutoff_relative = adhesive ? p.cutoff_relative : 0.0;
+  settings.cutoff_absolute = adhesive ? p.cutoff_absolute : 0.0;
+  return settings;
+}
+
+Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
+                       std::vector<PlaneWall> walls)
+    : settings_(std::move(settings)), particles_(std::move(particles)), walls_(std::move(walls)),
+      law_(choose_contact_law(settings_.material)),
+      pair_parameters_(derive_contact_parameters(settings_.material)) {
+  if (particles_.size() == 0) throw Error("the simulation has no particles");
+  const double stable = stable_time_step();
+  time_step_ = settings_.time_step > 0.0 ? settings_.time_step : stable;
+  if (time_step_ > stable && !settings_.allow_unstable_time_step)
+    throw Error("time step " + seconds(time_step_) + " exceeds the stable step " + seconds(stable) +
+                " (0.75 * 0.22 * sqrt(m_min / k_n)); set allow_unstable_time_step = true to force it");
+  for (const auto& wall : walls_) {
+    wall_parameters_.push_back(with_wall(pair_parameters_, wall.friction, wall.surface_energy_factor));
+    wall_history_.emplace_back(particles_.size());
+    wall_touching_.emplace_back(particles_.size(), 0);
+  }
+  settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
+  rebuild_neighbours();
+  compute_forces();
+}
+
+double Simulation::stable_time_step() const {
+  return default_time_step(particles_.smallest_mass(), settings_.material.normal_stiffness_n_m);
+}
+
+void Simulation::rebuild_neighbours() {
+  const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours);
+  if (order.empty()) return;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    apply_permutation(wall_history_[w], order);
+    apply_permutation(wall_touching_[w], order);
+  }
+}
+
+void Simulation::run(std::int64_t steps) {
+  for (std::int64_t s = 0; s < steps; ++s) step();
+}
+
+void Simulation::step() {
+  kick(0.5 * time_step_);
+  drift();
+  time_ += time_step_;
+  if (neighbours_.needs_rebuild(particles_, settings_.neighbours.skin)) rebuild_neighbours();
+  compute_forces();
+  kick(0.5 * time_step_);
+  ++steps_;
+}
+
+void Simulation::kick(double half_step) {
+  auto& p = particles_;
+  const long n = static_cast<long>(p.size());
+  const Vec3 g = settings_.gravity;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + g);
+    p.angular_velocity[i] += (half_step * p.inverse_inertia[i]) * p.torque[i];
+  }
+}
+
+void Simulation::drift() {
+  auto& p = particles_;
+  const long n = static_cast<long>(p.size());
+  const double dt = time_step_;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) p.position[i] += dt * p.velocity[i];
+}
+
+template <typename Law>
+void Simulation::pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end) {
+  auto& p = particles_;
+  auto& nl = neighbours_;
+  Vec3* force = thread == 0 ? p.force.data() : thread_force_[thread].data();
+  Vec3* torque = thread == 0 ? p.torque.data() : thread_torque_[thread].data();
+  const ContactParameters& params = pair_parameters_;
+  const double dt = time_step_;
+  // R* <= (R_i + R_j) / 4, so this bound rejects most out-of-reach pairs before any sqrt.
+  const double reach_factor = Law::has_adhesion ? 1.0 + 0.25 * params.cutoff_relative : 1.0;
+  const double reach_extra = Law::has_adhesion ? params.cutoff_absolute : 0.0;
+  for (std::uint32_t i = row_begin; i < row_end; ++i) {
+    const Vec3 xi = p.position[i];
+    const double ri = p.radius[i];
+    Vec3 force_i{}, torque_i{};
+    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - xi;
+      const double rj = p.radius[j];
+      const double radius_sum = ri + rj;
+      const double bound = radius_sum * reach_factor + reach_extra;
+      const double distance_squared = norm_squared(d);
+      if (distance_squared >= bound * bound) { nl.touching[k] = 0; continue; }
+      const double distance = std::sqrt(distance_squared);
+      const double gap = distance - radius_sum;
+      const double effective_radius = ri * rj / radius_sum;
+      if (gap > Law::reach(effective_radius, params)) { nl.touching[k] = 0; continue; }
+      if (gap >= 0.0) {
+        nl.touching[k] = 0;
+      } else if (!nl.touching[k]) {
+        nl.history[k] = {};
+        nl.touching[k] = 1;
+      }
+      const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius,
+                                     p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
+                                     ri + 0.5 * gap, rj + 0.5 * gap};
+      const ContactMotion motion{p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                 p.angular_velocity[j]};
+      const ContactResult r = Law::evaluate(geometry, motion, nl.history[k], params, dt);
+      force_i += r.force_i;
+      torque_i += r.torque_i;
+      force[j] -= r.force_i;
+      torque[j] += r.torque_j;
+    }
+    force[i] += force_i;
+    torque[i] += torque_i;
+  }
+}
+
+template <typename Law>
+void Simulation::wall_forces(long begin, long end) {
+  auto& p = particles_;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const PlaneWall& wall = walls_[w];
+    const ContactParameters& params = wall_parameters_[w];
+    const Vec3 wall_point = wall.point_at(time_);
+    auto& history = wall_history_[w];
+    auto& touching = wall_touching_[w];
+    for (long i = begin; i < end; ++i) {
+      const double height = dot(p.position[i] - wall_point, wall.normal);
+      const double gap = height - p.radius[i];
+      if (height <= 0.0 || gap > Law::reach(p.radius[i], params)) { touching[i] = 0; continue; }
+      if (gap >= 0.0) {
+        touching[i] = 0;
+      } else if (!touching[i]) {
+        history[i] = {};
+        touching[i] = 1;
+      }
+      const ContactGeometry geometry{-wall.normal, gap, p.radius[i], p.mass[i],
+                                     p.radius[i] + 0.5 * gap, 0.0};
+      const ContactMotion motion{p.velocity[i], wall.velocity, p.angular_velocity[i], {}};
+      const ContactResult r = Law::evaluate(geometry, motion, history[i], params, time_step_);
+      p.force[i] += r.force_i;
+      p.torque[i] += r.torque_i;
+    }
+  }
+}
+
+void Simulation::reduce_thread_forces(long begin, long end) {
+  for (std::size_t t = 1; t < thread_force_.size(); ++t) {
+    const Vec3* f = thread_force_[t].data();
+    const Vec3* m = thread_torque_[t].data();
+    for (long i = begin; i < end; ++i) {
+      particles_.force[i] += f[i];
+      particles_.torque[i] += m[i];
+    }
+  }
+}
+
+void Simulation::compute_forces() {
+  const auto& bounds = neighbours_.thread_row_bounds();
+  const int ranges = static_cast<int>(bounds.size()) - 1;
+  const std::size_t n = particles_.size();
+  if (thread_force_.size() != static_cast<std::size_t>(ranges)) {
+    thread_force_.assign(ranges, {});
+    thread_torque_.assign(ranges, {});
+  }
+  std::visit(
+      [&](auto law) {
+        using Law = decltype(law);
+#pragma omp parallel num_threads(ranges)
+        {
+          const int thread = omp_get_thread_num();
+          const int team = omp_get_num_threads();
+          for (int range = thread; range < ranges; range += team) {
+            auto& f = range == 0 ? particles_.force : thread_force_[range];
+            auto& m = range == 0 ? particles_.torque : thread_torque_[range];
+            f.assign(n, Vec3{});
+            m.assign(n, Vec3{});
+            pair_forces<Law>(range, bounds[range], bounds[range + 1]);
+          }
+#pragma omp barrier
+          const long count = static_cast<long>(n);
+          const long begin = count * thread / team, end = count * (thread + 1) / team;
+          reduce_thread_forces(begin, end);
+          wall_forces<Law>(begin, end);
+        }
+      },
+      law_);
+}
+
+std::size_t Simulation::touching_pairs() const {
+  return static_cast<std::size_t>(
+      std::count(neighbours_.touching.begin(), neighbours_.touching.end(), std::uint8_t{1}));
+}
+
+double Simulation::elastic_energy() const {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const double k = pair_parameters_.normal_stiffness;
+  double energy = 0.0;
+  for (std::uint32_t i = 0; i + 1 < nl.row_start.size(); ++i)
+    for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
+      const std::uint32_t j = nl.partner[q];
+      const double overlap = p.radius[i] + p.radius[j] -
+                             norm(p.position[j] + nl.image_shift(nl.image[q]) - p.position[i]);
+      if (overlap > 0.0) energy += 0.5 * k * overlap * overlap;
+    }
+  for (const auto& wall : walls_)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double overlap = p.radius[i] - wall.height_of(p.position[i], time_);
+      if (overlap > 0.0 && overlap < p.radius[i]) energy += 0.5 * k * overlap * overlap;
+    }
+  return energy;
+}
+
+}  // namespace spreadsim::dem

@@ -1,0 +1,82 @@
+#pragma once
+// The engine facade: particles, walls, the chosen contact law and the velocity-Verlet loop.
+// It holds state and advances it; it writes no files.
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/domain.hpp"
+#include "dem/material.hpp"
+#include "dem/neighbour_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/plane_wall.hpp"
+
+namespace spreadsim::dem {
+
+struct SimulationSettings {
+  Domain domain;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  Material material;
+  double time_step = 0.0;  // <= 0: the default step from the smallest particle
+  bool allow_unstable_time_step = false;
+  NeighbourSettings neighbours;
+};
+
+struct StepCounters {
+  std::int64_t steps = 0;
+  std::int64_t neighbour_builds = 0;
+};
+
+// The neighbour settings with the pair reach of the material's contact law filled in.
+NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings);
+
+class Simulation {
+ public:
+  // Validates the time step (an error names the user's step and the stable one) and builds the
+  // neighbour list and the first forces.
+  Simulation(SimulationSettings settings, ParticleStore particles, std::vector<PlaneWall> walls);
+
+  void step();
+  void run(std::int64_t steps);
+
+  const ParticleStore& particles() const { return particles_; }
+  ParticleStore& particles() { return particles_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const SimulationSettings& settings() const { return settings_; }
+  double time() const { return time_; }
+  double time_step() const { return time_step_; }
+  double stable_time_step() const;
+  StepCounters counters() const { return {steps_, neighbours_.builds()}; }
+
+  // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
+  double elastic_energy() const;
+  std::size_t touching_pairs() const;
+
+ private:
+  void rebuild_neighbours();
+  void compute_forces();
+  template <typename Law> void pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end);
+  template <typename Law> void wall_forces(long begin, long end);
+  void reduce_thread_forces(long begin, long end);
+  void kick(double half_step);
+  void drift();
+
+  SimulationSettings settings_;
+  ParticleStore particles_;
+  std::vector<PlaneWall> walls_;
+  AnyContactLaw law_;
+  ContactParameters pair_parameters_;
+  std::vector<ContactParameters> wall_parameters_;
+  NeighbourList neighbours_;
+  // Per wall and particle: contact history and whether it is live.
+  std::vector<std::vector<ContactHistory>> wall_history_;
+  std::vector<std::vector<std::uint8_t>> wall_touching_;
+  // Force and torque buffers of threads 1..T-1 (thread 0 writes the particle arrays).
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  double time_ = 0.0;
+  double time_step_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace spreadsim::dem

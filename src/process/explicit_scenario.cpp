@@ -1,0 +1,214 @@
+#include "process/explicit_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
+  if (!ok) section.fail(key, why);
+}
+
+dem::Domain read_domain(const ConfigSection& s) {
+  dem::Domain d;
+  d.min = s.required_vec3("min_m");
+  d.max = s.required_vec3("max_m");
+  d.periodic = s.bool3("periodic", {false, false, false});
+  for (int axis = 0; axis < 3; ++axis)
+    require(d.max[axis] > d.min[axis], s, "max_m", "must exceed min_m on every axis");
+  return d;
+}
+
+dem::Material read_material(const ConfigSection& s) {
+  dem::Material m;
+  m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
+  require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
+  m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
+  require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio", "must be in (-1, 0.5]");
+  m.normal_stiffness_n_m = s.number("normal_stiffness_n_m", m.normal_stiffness_n_m);
+  require(m.normal_stiffness_n_m > 0, s, "normal_stiffness_n_m", "must be positive");
+  m.restitution = s.number("restitution", m.restitution);
+  require(m.restitution >= 0.0 && m.restitution <= 1.0, s, "restitution", "must be in [0, 1]");
+  m.friction = s.number("friction", m.friction);
+  require(m.friction >= 0.0, s, "friction", "must not be negative");
+  m.rolling_friction = s.number("rolling_friction", m.rolling_friction);
+  require(m.rolling_friction >= 0.0, s, "rolling_friction", "must not be negative");
+  m.rolling_model = dem::rolling_model_from_string(
+      s.choice("rolling_model", dem::to_string(m.rolling_model), {"coulomb", "viscous", "none"}));
+  m.rolling_reference_speed_m_s = s.number("rolling_reference_speed_m_s", m.rolling_reference_speed_m_s);
+  require(m.rolling_reference_speed_m_s > 0.0, s, "rolling_reference_speed_m_s", "must be positive");
+  m.surface_energy_j_m2 = s.number("surface_energy_j_m2", m.surface_energy_j_m2);
+  require(m.surface_energy_j_m2 >= 0.0, s, "surface_energy_j_m2", "must not be negative");
+  m.hamaker_j = s.number("hamaker_j", m.hamaker_j);
+  require(m.hamaker_j >= 0.0, s, "hamaker_j", "must not be negative");
+  m.adhesion_cutoff_relative = s.number("adhesion_cutoff_relative", m.adhesion_cutoff_relative);
+  require(m.adhesion_cutoff_relative >= 0.0, s, "adhesion_cutoff_relative", "must not be negative");
+  m.adhesion_cutoff_m = s.number("adhesion_cutoff_m", m.adhesion_cutoff_m);
+  require(m.adhesion_cutoff_m >= 0.0, s, "adhesion_cutoff_m", "must not be negative");
+  m.tension_cutoff = s.boolean("tension_cutoff", m.tension_cutoff);
+  return m;
+}
+
+dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material) {
+  s.choice("type", "plane", {"plane"});
+  dem::PlaneWall w;
+  w.point = s.required_vec3("point_m");
+  const Vec3 normal = s.required_vec3("normal");
+  require(norm(normal) > 0.0, s, "normal", "must not be the zero vector");
+  w.normal = (1.0 / norm(normal)) * normal;
+  w.velocity = s.vec3("velocity_m_s", {});
+  w.friction = s.number("friction", material.friction);
+  require(w.friction >= 0.0, s, "friction", "must not be negative");
+  w.surface_energy_factor = s.number("surface_energy_factor", 1.0);
+  require(w.surface_energy_factor >= 0.0, s, "surface_energy_factor", "must not be negative");
+  return w;
+}
+
+double smallest_mass(const std::vector<io::ParticleRecord>& particles, double density) {
+  double d_min = particles.front().diameter;
+  for (const auto& p : particles) d_min = std::min(d_min, p.diameter);
+  return density * std::numbers::pi / 6.0 * d_min * d_min * d_min;
+}
+
+void check_inside(const ExplicitScenario& sc, const ConfigSection& particles) {
+  for (const auto& p : sc.particles)
+    if (!sc.simulation.domain.contains(p.position))
+      particles.fail("file", "particle " + std::to_string(p.id) + " at (" +
+                                 std::to_string(p.position.x) + ", " + std::to_string(p.position.y) +
+                                 ", " + std::to_string(p.position.z) + ") m lies outside the domain");
+}
+
+void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& domain) {
+  double r_max = 0.0;
+  for (const auto& p : sc.particles) r_max = std::max(r_max, 0.5 * p.diameter);
+  const dem::NeighbourSettings n =
+      dem::with_reach_of(sc.simulation.material, sc.simulation.neighbours);
+  const double needed = 3.0 * dem::cell_size_for(r_max, n);
+  for (int axis = 0; axis < 3; ++axis)
+    if (sc.simulation.domain.periodic[axis] && sc.simulation.domain.length(axis) < needed)
+      domain.fail("periodic", "periodic length along " + std::string(1, "xyz"[axis]) + " (" +
+                                  std::to_string(sc.simulation.domain.length(axis)) +
+                                  " m) must be at least three interaction ranges (" +
+                                  std::to_string(needed) + " m)");
+}
+
+toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
+
+}  // namespace
+
+ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
+  ConfigSection root = document.root();
+  ExplicitScenario sc;
+  sc.name = std::filesystem::path(document.source_name()).stem().string();
+  const ConfigSection domain = root.section("domain");
+  sc.simulation.domain = read_domain(domain);
+
+  const ConfigSection sim = root.section("simulation");
+  sc.duration_s = sim.required_number("duration_s");
+  require(sc.duration_s > 0.0, sim, "duration_s", "must be positive");
+  sc.simulation.gravity = sim.vec3("gravity_m_s2", {0.0, 0.0, -9.81});
+  sc.simulation.allow_unstable_time_step = sim.boolean("allow_unstable_time_step", false);
+  sc.simulation.material = read_material(root.section("material"));
+
+  const ConfigSection particles = root.section("particles");
+  sc.particles_file = particles.existing_file("file");
+  try {
+    sc.particles = io::read_particle_table(sc.particles_file);
+  } catch (const Error& e) {
+    particles.fail("file", e.what());
+  }
+  check_inside(sc, particles);
+
+  double d_max = 0.0;
+  for (const auto& p : sc.particles) d_max = std::max(d_max, p.diameter);
+  sc.simulation.neighbours.skin = sim.number("neighbour_skin_m", 0.25 * d_max);
+  require(sc.simulation.neighbours.skin > 0.0, sim, "neighbour_skin_m", "must be positive");
+  sc.simulation.neighbours.resort_every_builds =
+      static_cast<int>(sim.integer("resort_every_builds", sc.simulation.neighbours.resort_every_builds));
+  require(sc.simulation.neighbours.resort_every_builds >= 0, sim, "resort_every_builds", "must not be negative");
+  check_periodic_lengths(sc, domain);
+
+  const double stable = dem::default_time_step(
+      smallest_mass(sc.particles, sc.simulation.material.density_kg_m3),
+      sc.simulation.material.normal_stiffness_n_m);
+  sc.simulation.time_step = sim.number("time_step_s", stable);
+  require(sc.simulation.time_step > 0.0, sim, "time_step_s", "must be positive");
+  if (sc.simulation.time_step > stable && !sc.simulation.allow_unstable_time_step)
+    sim.fail("time_step_s", std::to_string(sc.simulation.time_step) + " s exceeds the stable step " +
+                                std::to_string(stable) +
+                                " s (0.75 * 0.22 * sqrt(m_min / k_n)); set "
+                                "simulation.allow_unstable_time_step = true to force it");
+
+  for (const auto& wall : root.table_array("walls"))
+    sc.walls.push_back(read_wall(wall, sc.simulation.material));
+
+  const ConfigSection output = root.section("output");
+  sc.output.final_state_csv = output.string("final_state_csv", sc.output.final_state_csv);
+  require(!sc.output.final_state_csv.empty() &&
+              std::filesystem::path(sc.output.final_state_csv).filename() == sc.output.final_state_csv,
+          output, "final_state_csv", "must be a plain file name inside the run folder");
+  if (output.has("frames_every_s")) {
+    sc.output.frames_every_s = output.required_number("frames_every_s");
+    require(*sc.output.frames_every_s > 0.0, output, "frames_every_s", "must be positive");
+  }
+  document.reject_unknown_keys();
+  return sc;
+}
+
+dem::ParticleStore ExplicitScenario::particle_store() const {
+  dem::ParticleStore store;
+  for (const auto& p : particles)
+    store.add(p.id, p.position, 0.5 * p.diameter, simulation.material.density_kg_m3, p.velocity,
+              p.angular_velocity);
+  return store;
+}
+
+toml::table ExplicitScenario::resolved() const {
+  const auto& m = simulation.material;
+  const auto& d = simulation.domain;
+  toml::table material{{"density_kg_m3", m.density_kg_m3},
+                       {"poisson_ratio", m.poisson_ratio},
+                       {"normal_stiffness_n_m", m.normal_stiffness_n_m},
+                       {"restitution", m.restitution},
+                       {"friction", m.friction},
+                       {"rolling_friction", m.rolling_friction},
+                       {"rolling_model", dem::to_string(m.rolling_model)},
+                       {"rolling_reference_speed_m_s", m.rolling_reference_speed_m_s},
+                       {"surface_energy_j_m2", m.surface_energy_j_m2},
+                       {"hamaker_j", m.hamaker_j},
+                       {"adhesion_cutoff_relative", m.adhesion_cutoff_relative},
+                       {"adhesion_cutoff_m", m.adhesion_cutoff_m},
+                       {"tension_cutoff", m.tension_cutoff}};
+  toml::array walls_out;
+  for (const auto& w : walls)
+    walls_out.push_back(toml::table{{"type", "plane"},
+                                    {"point_m", to_array(w.point)},
+                                    {"normal", to_array(w.normal)},
+                                    {"velocity_m_s", to_array(w.velocity)},
+                                    {"friction", w.friction},
+                                    {"surface_energy_factor", w.surface_energy_factor}});
+  toml::table output_out{{"final_state_csv", output.final_state_csv}};
+  if (output.frames_every_s) output_out.insert("frames_every_s", *output.frames_every_s);
+  toml::table t{
+      {"domain", toml::table{{"min_m", to_array(d.min)},
+                             {"max_m", to_array(d.max)},
+                             {"periodic", toml::array{d.periodic[0], d.periodic[1], d.periodic[2]}}}},
+      {"simulation",
+       toml::table{{"duration_s", duration_s},
+                   {"time_step_s", simulation.time_step},
+                   {"allow_unstable_time_step", simulation.allow_unstable_time_step},
+                   {"gravity_m_s2", to_array(simulation.gravity)},
+                   {"neighbour_skin_m", simulation.neighbours.skin},
+                   {"resort_every_builds", simulation.neighbours.resort_every_builds}}},
+      {"material", material},
+      {"particles", toml::table{{"file", std::filesystem::absolute(particles_file).string()}}},
+      {"output", output_out}};
+  if (!walls_out.empty()) t.insert("walls", walls_out);
+  return t;
+}
+
+}  // namespace spreadsim::process

@@ -1,0 +1,97 @@
+#include "process/run_scenario.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "io/run_folder.hpp"
+#include "io/vtk_writer.hpp"
+#include "spreadsim/build_info.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+nlohmann::json to_json(const toml::table& table) {
+  std::stringstream text;
+  text << toml::json_formatter{table};
+  return nlohmann::json::parse(text.str());
+}
+
+std::int64_t steps_for(double duration, double time_step) {
+  return static_cast<std::int64_t>(std::ceil(duration / time_step - 1e-9));
+}
+
+}  // namespace
+
+nlohmann::json state_metrics(const dem::Simulation& sim) {
+  const auto& p = sim.particles();
+  std::size_t outside = 0;
+  for (const auto& x : p.position) outside += !sim.settings().domain.contains(sim.settings().domain.wrapped(x));
+  const Vec3 momentum = p.linear_momentum();
+  return {{"particles", p.size()},
+          {"steps", sim.counters().steps},
+          {"time_step_s", sim.time_step()},
+          {"simulated_time_s", sim.time()},
+          {"kinetic_energy_j", p.kinetic_energy()},
+          {"rotational_energy_j", p.rotational_energy()},
+          {"elastic_energy_j", sim.elastic_energy()},
+          {"linear_momentum_kg_m_s", {momentum.x, momentum.y, momentum.z}},
+          {"touching_pairs", sim.touching_pairs()},
+          {"neighbour_pairs", sim.neighbours().pair_count()},
+          {"neighbour_builds", sim.counters().neighbour_builds},
+          {"particles_outside_domain", outside}};
+}
+
+nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const RunOptions& options) {
+  io::RunFolder folder(options.out_dir);
+  dem::Simulation sim(scenario.simulation, scenario.particle_store(), scenario.walls);
+  const std::int64_t steps = steps_for(scenario.duration_s, sim.time_step());
+
+  std::optional<io::FrameSeries> frames;
+  std::int64_t frame_every = 0;
+  if (scenario.output.frames_every_s) {
+    frames.emplace(folder.path());
+    frame_every = std::max<std::int64_t>(1, std::llround(*scenario.output.frames_every_s / sim.time_step()));
+    frames->write(sim.particles(), sim.time());
+  }
+
+  Progress progress(scenario.name, steps, options.progress);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::int64_t s = 1; s <= steps; ++s) {
+    sim.step();
+    if (frames && s % frame_every == 0) frames->write(sim.particles(), sim.time());
+    progress.update(s);
+  }
+  const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish();
+  if (frames) frames->finish();
+
+  io::write_particle_csv(folder.file(scenario.output.final_state_csv), sim.particles());
+  const toml::table resolved = scenario.resolved();
+  {
+    std::ofstream out(folder.file("scenario.toml"));
+    out << "# Resolved scenario: every value spreadsim used, defaults filled in.\n" << resolved << "\n";
+    if (!out) throw Error(folder.file("scenario.toml").string() + ": write failed");
+  }
+  nlohmann::json metrics = state_metrics(sim);
+  metrics["wall_time_s"] = wall_time;
+  metrics["threads"] = omp_get_max_threads();
+  metrics["particle_steps_per_s"] = wall_time > 0 ? sim.particles().size() * steps / wall_time : 0.0;
+  metrics["frames"] = frames ? frames->count() : 0;
+  metrics["spreadsim_version"] = build_info::version;
+  metrics["scenario"] = to_json(resolved);
+  {
+    std::ofstream out(folder.file("metrics.json"));
+    out << metrics.dump(2) << "\n";
+    if (!out) throw Error(folder.file("metrics.json").string() + ": write failed");
+  }
+  folder.commit();
+  return metrics;
+}
+
+}  // namespace spreadsim::process
