@@ -1,1 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(spreadsim_tests ${test_sources})
+target_link_libraries(spreadsim_tests PRIVATE spreadsim_process GTest::gtest_main)
+target_compile_definitions(spreadsim_tests PRIVATE
+  SPREADSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SPREADSIM_BINARY="$<TARGET_FILE:spreadsim>")
+add_dependencies(spreadsim_tests spreadsim)
+
+# Every test runs at one and at two threads (DESIGN: same results for any thread count).
+foreach(threads 1 2)
+  gtest_discover_tests(spreadsim_tests
+    TEST_PREFIX "threads${threads}."
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads}"
+    DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,6 +1,7 @@
 #include "core/config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -36,6 +37,7 @@ void collect_unknown(const toml::node& node, const std::string& path,
                      const std::set<std::string>& used, const std::string& source,
                      std::vector<std::pair<const toml::node*, std::string>>& unknown) {
   if (const auto* table = node.as_table()) {
+    if (table->empty() && !path.empty() && !used.count(path)) unknown.emplace_back(&node, path);
     for (const auto& [key, child] : *table) {
       const std::string child_path = path.empty() ? std::string(key.str())
                                                   : path + "." + std::string(key.str());
@@ -103,7 +105,9 @@ void ConfigDocument::apply_override(const std::string& assignment) {
       if (!next) next = &table->insert_or_assign(parts[i], toml::table{}).first->second;
       target = next;
     } else if (auto* array = target->as_array()) {
-      const std::size_t index = std::strtoul(parts[i].c_str(), nullptr, 10);
+      const bool digits = !parts[i].empty() &&
+                          std::all_of(parts[i].begin(), parts[i].end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      const std::size_t index = digits ? std::stoul(parts[i]) : array->size();
       if (index >= array->size()) throw ConfigError(origin, 0, key, "no element " + parts[i]);
       target = array->get(index);
     }
@@ -112,7 +116,8 @@ void ConfigDocument::apply_override(const std::string& assignment) {
   }
   auto* table = target->as_table();
   if (!table) throw ConfigError(origin, 0, key, "cannot set an array element");
-  table->insert_or_assign(parts.back(), *parsed.get("value"));
+  // Moved, not copied: the node keeps its source ("--set ...") for error messages.
+  table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
 
 ConfigSection ConfigDocument::root() { return ConfigSection(*this, table_.get(), ""); }
@@ -251,7 +256,8 @@ std::vector<ConfigSection> ConfigSection::table_array(const std::string& key) co
   std::vector<ConfigSection> sections;
   if (!node) return sections;
   auto* array = const_cast<toml::array*>(node->as_array());
-  if (!array || !array->is_array_of_tables()) fail(key, "expected an array of tables ([[" + key + "]])");
+  if (!array || (!array->empty() && !array->is_array_of_tables()))
+    fail(key, "expected an array of tables ([[" + key + "]])");
   for (std::size_t i = 0; i < array->size(); ++i)
     sections.push_back(ConfigSection(*doc_, array->get(i)->as_table(),
                                      full_key(key) + "[" + std::to_string(i) + "]"));

@@ -142,8 +142,11 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     for (std::uint32_t k = carried_start[i]; k < carried_start[i + 1]; ++k) {
       const CarriedContact& c = carried[carried_at[k]];
       if (c.owner == i && c.other == j) { h = c.history; live = 1; break; }
-      if (c.owner == j && c.other == i) {  // the pair changed owner: springs change sign
-        h = {-c.history.tangential_spring, -c.history.rolling_spring};
+      if (c.owner == j && c.other == i) {
+        // The pair changed owner. The sliding spring is a displacement of i relative to j and
+        // changes sign; the rolling spring follows v_r = R* n x (w_i - w_j), which is the same
+        // seen from either side, and is kept.
+        h = {-c.history.tangential_spring, c.history.rolling_spring};
         live = 1;
         break;
       }

@@ -42,6 +42,8 @@ std::vector<int> header_columns(const std::vector<std::string>& names, const std
     if (it == kColumns.end())
       throw Error(where + ": unknown column '" + names[c] +
                   "' (expected id,x,y,z,diameter[,vx,vy,vz][,wx,wy,wz])");
+    if (index[it - kColumns.begin()] >= 0)
+      throw Error(where + ": column '" + names[c] + "' appears twice");
     index[it - kColumns.begin()] = static_cast<int>(c);
   }
   for (int k = 0; k < 5; ++k)

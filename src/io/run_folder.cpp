@@ -39,6 +39,10 @@ void RunFolder::commit() {
     if (ec) throw Error(destination_.string() + ": cannot replace: " + ec.message());
   }
   fs::rename(temporary_, destination_, ec);
+  if (ec && !previous.empty()) {
+    std::error_code restore;
+    fs::rename(previous, destination_, restore);  // put the older run back
+  }
   if (ec) throw Error(destination_.string() + ": cannot move the finished run into place: " + ec.message());
   committed_ = true;
   if (!previous.empty()) fs::remove_all(previous, ec);

@@ -1,6 +1,7 @@
 #include "process/explicit_scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 
@@ -8,6 +9,12 @@
 
 namespace spreadsim::process {
 namespace {
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
 
 void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
   if (!ok) section.fail(key, why);
@@ -59,7 +66,9 @@ dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material) 
   w.point = s.required_vec3("point_m");
   const Vec3 normal = s.required_vec3("normal");
   require(norm(normal) > 0.0, s, "normal", "must not be the zero vector");
-  w.normal = (1.0 / norm(normal)) * normal;
+  // Rescaled only when not already unit length, so that a resolved scenario reads back exactly.
+  const double length = norm(normal);
+  w.normal = std::abs(length - 1.0) > 4e-16 ? (1.0 / length) * normal : normal;
   w.velocity = s.vec3("velocity_m_s", {});
   w.friction = s.number("friction", material.friction);
   require(w.friction >= 0.0, s, "friction", "must not be negative");
@@ -78,8 +87,8 @@ void check_inside(const ExplicitScenario& sc, const ConfigSection& particles) {
   for (const auto& p : sc.particles)
     if (!sc.simulation.domain.contains(p.position))
       particles.fail("file", "particle " + std::to_string(p.id) + " at (" +
-                                 std::to_string(p.position.x) + ", " + std::to_string(p.position.y) +
-                                 ", " + std::to_string(p.position.z) + ") m lies outside the domain");
+                                 number(p.position.x) + ", " + number(p.position.y) +
+                                 ", " + number(p.position.z) + ") m lies outside the domain");
 }
 
 void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& domain) {
@@ -91,9 +100,9 @@ void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& dom
   for (int axis = 0; axis < 3; ++axis)
     if (sc.simulation.domain.periodic[axis] && sc.simulation.domain.length(axis) < needed)
       domain.fail("periodic", "periodic length along " + std::string(1, "xyz"[axis]) + " (" +
-                                  std::to_string(sc.simulation.domain.length(axis)) +
+                                  number(sc.simulation.domain.length(axis)) +
                                   " m) must be at least three interaction ranges (" +
-                                  std::to_string(needed) + " m)");
+                                  number(needed) + " m)");
 }
 
 toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
@@ -138,8 +147,8 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   sc.simulation.time_step = sim.number("time_step_s", stable);
   require(sc.simulation.time_step > 0.0, sim, "time_step_s", "must be positive");
   if (sc.simulation.time_step > stable && !sc.simulation.allow_unstable_time_step)
-    sim.fail("time_step_s", std::to_string(sc.simulation.time_step) + " s exceeds the stable step " +
-                                std::to_string(stable) +
+    sim.fail("time_step_s", number(sc.simulation.time_step) + " s exceeds the stable step " +
+                                number(stable) +
                                 " s (0.75 * 0.22 * sqrt(m_min / k_n)); set "
                                 "simulation.allow_unstable_time_step = true to force it");
 

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -33,6 +34,11 @@ nlohmann::json state_metrics(const dem::Simulation& sim) {
   std::size_t outside = 0;
   for (const auto& x : p.position) outside += !sim.settings().domain.contains(sim.settings().domain.wrapped(x));
   const Vec3 momentum = p.linear_momentum();
+  double centre_height_sum = 0.0, top_height_max = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    centre_height_sum += p.position[i].z;
+    top_height_max = std::max(top_height_max, p.position[i].z + p.radius[i]);
+  }
   return {{"particles", p.size()},
           {"steps", sim.counters().steps},
           {"time_step_s", sim.time_step()},
@@ -44,7 +50,9 @@ nlohmann::json state_metrics(const dem::Simulation& sim) {
           {"touching_pairs", sim.touching_pairs()},
           {"neighbour_pairs", sim.neighbours().pair_count()},
           {"neighbour_builds", sim.counters().neighbour_builds},
-          {"particles_outside_domain", outside}};
+          {"particles_outside_domain", outside},
+          {"centre_height_mean_m", centre_height_sum / static_cast<double>(p.size())},
+          {"top_height_max_m", top_height_max}};
 }
 
 nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const RunOptions& options) {

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages spreadsim builds with, only those that are missing (idempotent).
+set -euo pipefail
+packages=(build-essential cmake pkg-config libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+          libgtest-dev libgmock-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
