@@ -13,4 +13,5 @@ fi
 cmake -S . -B "$dir" "${flags[@]}" >/dev/null
 cmake --build "$dir" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
+# One test at a time: the two-thread tests would otherwise fight over the cores.
+ctest --test-dir "$dir" --output-on-failure
