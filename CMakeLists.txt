@@ -17,6 +17,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -35,6 +38,7 @@ set(SPREADSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/spreadsim/build_info.hpp @ONLY)
 
 add_subdirectory(src/core)
+add_subdirectory(src/analysis)
 add_subdirectory(src/dem)
 add_subdirectory(src/io)
 add_subdirectory(src/process)

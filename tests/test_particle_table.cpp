@@ -1,6 +1,7 @@
 // Particle tables: the CSV and the whitespace benchmark formats, errors naming file:line, and a
 // bit-exact write/read round trip in id order.
 #include <gtest/gtest.h>
+#include "scratch_folder.hpp"
 
 #include <unistd.h>
 
@@ -20,27 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh folder per test, removed afterwards.
-class ParticleTable : public ::testing::Test {
+class ParticleTable : public test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("spreadsim-test-table-" + std::string(info->name()) + "-" +
-                                        std::to_string(::getpid()) + "-" +
-                                        std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = dir_ / name;
-    std::ofstream out(file);
-    out << text;
-    return file;
-  }
   // The message of the Error that reading `text` throws.
   std::string error_of(const std::string& text, fs::path* file_out = nullptr) const {
     const fs::path file = write("bad.csv", text);
@@ -53,7 +35,6 @@ class ParticleTable : public ::testing::Test {
     ADD_FAILURE() << "expected an Error for:\n" << text;
     return {};
   }
-  fs::path dir_;
 };
 
 bool mentions(const std::string& text, const std::string& part) {

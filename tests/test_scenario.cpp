@@ -1,6 +1,7 @@
 // Explicit scenarios: reading and validation (defaults, paths, errors naming keys), the resolved
 // round trip, running into a run folder that appears only when complete, and the CLI.
 #include <gtest/gtest.h>
+#include "scratch_folder.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -58,29 +59,8 @@ double stable_step_for(double diameter, double density = 4430.0, double stiffnes
   return 0.75 * 0.22 * std::sqrt(mass / stiffness);
 }
 
-class Scenario : public ::testing::Test {
+class Scenario : public test::ScratchFolderTest {
  protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("spreadsim-test-scenario-" + std::string(info->name()) +
-                                        "-" + std::to_string(::getpid()) + "-" +
-                                        std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = dir_ / name;
-    fs::create_directories(file.parent_path());
-    std::ofstream out(file);
-    out << text;
-    return file;
-  }
   // A scenario file named `name` in the test folder, with particles.csv beside it.
   fs::path write_scenario(const std::string& body, const std::string& name = "scenario.toml",
                           const std::string& particles = kParticles) const {
@@ -115,7 +95,6 @@ class Scenario : public ::testing::Test {
     return count;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(Scenario, DefaultsComeFromTheMaterialTable) {

@@ -6,6 +6,7 @@ namespace spreadsim::cli {
 
 void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_analyze_command(CLI::App& app);
 // Applies --threads (0: OpenMP's default).
 void use_threads(int threads);
 

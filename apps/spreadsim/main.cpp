@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("spreadsim ") + spreadsim::build_info::version);
   app.require_subcommand(1);
   spreadsim::cli::add_run_command(app);
+  spreadsim::cli::add_analyze_command(app);
   spreadsim::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -5,18 +5,9 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace spreadsim::dem {
-namespace {
-
-std::string seconds(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g s", value);
-  return text;
-}
-
-}  // namespace
-
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
                                    choose_contact_law(material));
@@ -35,7 +26,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   const double stable = stable_time_step();
   time_step_ = settings_.time_step > 0.0 ? settings_.time_step : stable;
   if (time_step_ > stable && !settings_.allow_unstable_time_step)
-    throw Error("time step " + seconds(time_step_) + " exceeds the stable step " + seconds(stable) +
+    throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " + format_number(stable, "s") +
                 " (0.75 * 0.22 * sqrt(m_min / k_n)); set allow_unstable_time_step = true to force it");
   for (const auto& wall : walls_) {
     wall_parameters_.push_back(with_wall(pair_parameters_, wall.friction, wall.surface_energy_factor));

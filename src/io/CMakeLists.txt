@@ -1,2 +1,3 @@
-add_library(spreadsim_io particle_table.cpp run_folder.cpp vtk_writer.cpp)
-target_link_libraries(spreadsim_io PUBLIC spreadsim_dem nlohmann_json::nlohmann_json)
+file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(spreadsim_io ${io_sources})
+target_link_libraries(spreadsim_io PUBLIC spreadsim_dem spreadsim_analysis nlohmann_json::nlohmann_json PNG::PNG)

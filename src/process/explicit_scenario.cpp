@@ -6,15 +6,10 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace spreadsim::process {
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
 
 void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
   if (!ok) section.fail(key, why);
@@ -87,8 +82,8 @@ void check_inside(const ExplicitScenario& sc, const ConfigSection& particles) {
   for (const auto& p : sc.particles)
     if (!sc.simulation.domain.contains(p.position))
       particles.fail("file", "particle " + std::to_string(p.id) + " at (" +
-                                 number(p.position.x) + ", " + number(p.position.y) +
-                                 ", " + number(p.position.z) + ") m lies outside the domain");
+                                 format_number(p.position.x) + ", " + format_number(p.position.y) +
+                                 ", " + format_number(p.position.z) + ") m lies outside the domain");
 }
 
 void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& domain) {
@@ -100,9 +95,9 @@ void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& dom
   for (int axis = 0; axis < 3; ++axis)
     if (sc.simulation.domain.periodic[axis] && sc.simulation.domain.length(axis) < needed)
       domain.fail("periodic", "periodic length along " + std::string(1, "xyz"[axis]) + " (" +
-                                  number(sc.simulation.domain.length(axis)) +
+                                  format_number(sc.simulation.domain.length(axis)) +
                                   " m) must be at least three interaction ranges (" +
-                                  number(needed) + " m)");
+                                  format_number(needed) + " m)");
 }
 
 toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
@@ -147,8 +142,8 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   sc.simulation.time_step = sim.number("time_step_s", stable);
   require(sc.simulation.time_step > 0.0, sim, "time_step_s", "must be positive");
   if (sc.simulation.time_step > stable && !sc.simulation.allow_unstable_time_step)
-    sim.fail("time_step_s", number(sc.simulation.time_step) + " s exceeds the stable step " +
-                                number(stable) +
+    sim.fail("time_step_s", format_number(sc.simulation.time_step) + " s exceeds the stable step " +
+                                format_number(stable) +
                                 " s (0.75 * 0.22 * sqrt(m_min / k_n)); set "
                                 "simulation.allow_unstable_time_step = true to force it");
 

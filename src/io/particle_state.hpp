@@ -1,0 +1,14 @@
+#pragma once
+// Reading a particle state for analysis: a CSV/benchmark table (io/particle_table.hpp) or a VTK
+// PolyData frame (.vtp, as spreadsim writes them: points plus a "diameter" point array).
+#include <filesystem>
+#include <vector>
+
+#include "analysis/sphere.hpp"
+
+namespace spreadsim::io {
+
+// Chosen by extension: `.vtp` is a frame, anything else a table. Errors name the file.
+std::vector<analysis::Sphere> read_spheres(const std::filesystem::path& file);
+
+}  // namespace spreadsim::io

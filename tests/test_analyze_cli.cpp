@@ -1,0 +1,67 @@
+// `spreadsim analyze` end to end on a known packing: the numbers in layer.json and every file.
+#include <gtest/gtest.h>
+
+#include "scratch_folder.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class AnalyzeCli : public spreadsim::test::ScratchFolderTest {
+ protected:
+  // Simple cubic monolayer of 25 um spheres over 1 x 0.5 mm, touching the substrate at z = 0.
+  fs::path write_lattice() const {
+    const fs::path file = dir_ / "lattice.csv";
+    std::ofstream out(file);
+    out << "id,x,y,z,diameter\n";
+    const double d = 25e-6;
+    int id = 0;
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 40; ++i) out << ++id << "," << (i + 0.5) * d << "," << (j + 0.5) * d << "," << 0.5 * d << "," << d << "\n";
+    return file;
+  }
+
+  int run(const std::string& arguments) const {
+    const std::string command = std::string(SPREADSIM_BINARY) + " " + arguments + " >" +
+                                (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
+    return std::system(command.c_str());
+  }
+
+};
+
+TEST_F(AnalyzeCli, WritesLayerJsonTablesAndPicturesForALattice) {
+  const fs::path state = write_lattice();
+  const fs::path out = dir_ / "analysis";
+  ASSERT_EQ(run("analyze " + state.string() + " --window-mm 0,1,0,0.5 --voxel-um 0.5 --pixel-um 2.5 --no-plots --out " + out.string()), 0);
+  const auto m = nlohmann::json::parse(std::ifstream(out / "layer.json"));
+  EXPECT_NEAR(m["packing_fraction_mean"].get<double>(), std::numbers::pi / 6, 3e-3);
+  EXPECT_LT(m["packing_fraction_std"].get<double>(), 1e-6);
+  EXPECT_NEAR(m["mean_layer_height_um"].get<double>(), 25.0, 1e-6);
+  EXPECT_NEAR(m["effective_depth_mean_um"].get<double>(), 25.0 * std::numbers::pi / 6, 0.15);
+  EXPECT_GT(m["coverage"].get<double>(), 0.5);
+  EXPECT_EQ(m["bins"][0], 10);
+  for (const char* file : {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv",
+                           "layer_top.png", "packing_field.png", "effective_depth.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+TEST_F(AnalyzeCli, BadWindowFailsWithoutWritingAFolder) {
+  const fs::path state = write_lattice();
+  const fs::path out = dir_ / "analysis";
+  EXPECT_NE(run("analyze " + state.string() + " --window-mm 1,0,0,0.5 --no-plots --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out));
+  std::ifstream err(dir_ / "stderr.txt");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("--window-mm"), std::string::npos) << text;
+}
+
+}  // namespace
