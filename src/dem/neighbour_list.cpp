@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 namespace {
@@ -208,7 +209,7 @@ bool NeighbourList::needs_rebuild(const ParticleStore& particles, double skin) c
   const double limit_squared = 0.25 * skin * skin;
   const long n = static_cast<long>(particles.size());
   int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static)
+#pragma omp parallel for reduction(| : moved) schedule(static) if (worth_threading(particles.size()))
   for (long i = 0; i < n; ++i)
     moved |= norm_squared(particles.position[i] - position_at_build_[i]) > limit_squared;
   return moved != 0;

@@ -1,13 +1,16 @@
 #include "dem/simulation.hpp"
 
-#include <algorithm>
-#include <cstdio>
 #include <omp.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
+
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
                                    choose_contact_law(material));
@@ -18,8 +21,9 @@ NeighbourSettings with_reach_of(const Material& material, NeighbourSettings sett
 }
 
 Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
-                       std::vector<PlaneWall> walls)
+                       std::vector<PlaneWall> walls, std::vector<MeshWall> meshes)
     : settings_(std::move(settings)), particles_(std::move(particles)), walls_(std::move(walls)),
+      meshes_(std::move(meshes)),
       law_(choose_contact_law(settings_.material)),
       pair_parameters_(derive_contact_parameters(settings_.material)) {
   if (particles_.size() == 0) throw Error("the simulation has no particles");
@@ -28,11 +32,17 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   if (time_step_ > stable && !settings_.allow_unstable_time_step)
     throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " + format_number(stable, "s") +
                 " (0.75 * 0.22 * sqrt(m_min / k_n)); set allow_unstable_time_step = true to force it");
-  for (const auto& wall : walls_) {
-    wall_parameters_.push_back(with_wall(pair_parameters_, wall.friction, wall.surface_energy_factor));
+  const auto add_boundary = [&](double friction, double surface_energy_factor) {
+    wall_parameters_.push_back(with_wall(pair_parameters_, friction, surface_energy_factor));
     wall_history_.emplace_back(particles_.size());
     wall_touching_.emplace_back(particles_.size(), 0);
+  };
+  for (const auto& wall : walls_) add_boundary(wall.friction, wall.surface_energy_factor);
+  for (const auto& mesh : meshes_) {
+    if (!mesh.surface) throw Error("mesh wall '" + mesh.name + "' has no surface");
+    add_boundary(mesh.friction, mesh.surface_energy_factor);
   }
+  mesh_loads_.assign(meshes_.size(), {});
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
   rebuild_neighbours();
   compute_forces();
@@ -45,7 +55,7 @@ double Simulation::stable_time_step() const {
 void Simulation::rebuild_neighbours() {
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours);
   if (order.empty()) return;
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
+  for (std::size_t w = 0; w < wall_history_.size(); ++w) {
     apply_permutation(wall_history_[w], order);
     apply_permutation(wall_touching_[w], order);
   }
@@ -69,7 +79,7 @@ void Simulation::kick(double half_step) {
   auto& p = particles_;
   const long n = static_cast<long>(p.size());
   const Vec3 g = settings_.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threading(p.size()))
   for (long i = 0; i < n; ++i) {
     p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + g);
     p.angular_velocity[i] += (half_step * p.inverse_inertia[i]) * p.torque[i];
@@ -80,7 +90,7 @@ void Simulation::drift() {
   auto& p = particles_;
   const long n = static_cast<long>(p.size());
   const double dt = time_step_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threading(p.size()))
   for (long i = 0; i < n; ++i) p.position[i] += dt * p.velocity[i];
 }
 
@@ -133,6 +143,24 @@ void Simulation::pair_forces(int thread, std::uint32_t row_begin, std::uint32_t 
   }
 }
 
+// History bookkeeping shared by every boundary: live while overlapping, fresh at a new contact.
+template <typename Law>
+void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
+                              const ContactMotion& motion, std::size_t boundary,
+                              const ContactParameters& params, ContactResult& result) {
+  auto& touching = wall_touching_[boundary][i];
+  auto& history = wall_history_[boundary][i];
+  if (geometry.gap >= 0.0) {
+    touching = 0;
+  } else if (!touching) {
+    history = {};
+    touching = 1;
+  }
+  result = Law::evaluate(geometry, motion, history, params, time_step_);
+  particles_.force[i] += result.force_i;
+  particles_.torque[i] += result.torque_i;
+}
+
 template <typename Law>
 void Simulation::wall_forces(long begin, long end) {
   auto& p = particles_;
@@ -140,24 +168,58 @@ void Simulation::wall_forces(long begin, long end) {
     const PlaneWall& wall = walls_[w];
     const ContactParameters& params = wall_parameters_[w];
     const Vec3 wall_point = wall.point_at(time_);
-    auto& history = wall_history_[w];
-    auto& touching = wall_touching_[w];
     for (long i = begin; i < end; ++i) {
       const double height = dot(p.position[i] - wall_point, wall.normal);
       const double gap = height - p.radius[i];
-      if (height <= 0.0 || gap > Law::reach(p.radius[i], params)) { touching[i] = 0; continue; }
-      if (gap >= 0.0) {
-        touching[i] = 0;
-      } else if (!touching[i]) {
-        history[i] = {};
-        touching[i] = 1;
+      if (height <= 0.0 || gap > Law::reach(p.radius[i], params)) {
+        wall_touching_[w][i] = 0;
+        continue;
       }
-      const ContactGeometry geometry{-wall.normal, gap, p.radius[i], p.mass[i],
-                                     p.radius[i] + 0.5 * gap, 0.0};
-      const ContactMotion motion{p.velocity[i], wall.velocity, p.angular_velocity[i], {}};
-      const ContactResult r = Law::evaluate(geometry, motion, history[i], params, time_step_);
-      p.force[i] += r.force_i;
-      p.torque[i] += r.torque_i;
+      ContactResult r;
+      wall_contact<Law>(static_cast<std::size_t>(i),
+                        {-wall.normal, gap, p.radius[i], p.mass[i], p.radius[i] + 0.5 * gap, 0.0},
+                        {p.velocity[i], wall.velocity, p.angular_velocity[i], {}}, w, params, r);
+    }
+  }
+}
+
+template <typename Law>
+void Simulation::mesh_forces(long begin, long end, std::vector<BodyLoad>& loads) {
+  auto& p = particles_;
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    const MeshWall& body = meshes_[m];
+    const std::size_t boundary = walls_.size() + m;
+    const ContactParameters& params = wall_parameters_[boundary];
+    const motion::BodyState state = body.motion.at(time_);
+    const Vec3& axis = body.motion.axis;
+    const geometry::MeshIndex& surface = *body.surface;
+    for (long i = begin; i < end; ++i) {
+      const double reach = p.radius[i] + Law::reach(p.radius[i], params);
+      // Into the body frame: the mesh stays put, the particle moves.
+      const Vec3 local = motion::rotate(p.position[i] - state.position, axis, -state.angle);
+      const auto hit = norm_squared(local - surface.centre()) <= std::pow(surface.radius() + reach, 2)
+                           ? surface.closest(local, reach)
+                           : std::nullopt;
+      if (!hit) {
+        wall_touching_[boundary][i] = 0;
+        continue;
+      }
+      // A centre behind a face has gone through it: push it back out along the face normal.
+      const Vec3 face_normal = surface.mesh().normal(hit->triangle);
+      const bool behind = hit->feature == geometry::Feature::face && dot(local - hit->point, face_normal) < 0.0;
+      const Vec3 local_normal = (behind || hit->distance == 0.0) ? -face_normal
+                                                                 : (1.0 / hit->distance) * (hit->point - local);
+      const double gap = (behind ? -hit->distance : hit->distance) - p.radius[i];
+      const Vec3 lever = motion::rotate(hit->point, axis, state.angle);  // contact point - reference
+      const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
+      ContactResult r;
+      wall_contact<Law>(static_cast<std::size_t>(i),
+                        {motion::rotate(local_normal, axis, state.angle), gap, p.radius[i], p.mass[i],
+                         p.radius[i] + 0.5 * gap, 0.0},
+                        {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
+                        boundary, params, r);
+      loads[m].force -= r.force_i;
+      loads[m].torque -= cross(lever, r.force_i);
     }
   }
 }
@@ -181,10 +243,12 @@ void Simulation::compute_forces() {
     thread_force_.assign(ranges, {});
     thread_torque_.assign(ranges, {});
   }
+  thread_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
   std::visit(
       [&](auto law) {
         using Law = decltype(law);
-#pragma omp parallel num_threads(ranges)
+    // A small system runs every range on one thread: same sums, no fork (see threading.hpp).
+#pragma omp parallel num_threads(worth_threading(n) ? ranges : 1)
         {
           const int thread = omp_get_thread_num();
           const int team = omp_get_num_threads();
@@ -200,9 +264,21 @@ void Simulation::compute_forces() {
           const long begin = count * thread / team, end = count * (thread + 1) / team;
           reduce_thread_forces(begin, end);
           wall_forces<Law>(begin, end);
+          mesh_forces<Law>(begin, end, thread_mesh_loads_[thread]);
         }
       },
       law_);
+  sum_mesh_loads();
+}
+
+// In thread order, so the totals do not depend on which thread finished first.
+void Simulation::sum_mesh_loads() {
+  mesh_loads_.assign(meshes_.size(), BodyLoad{});
+  for (const auto& partial : thread_mesh_loads_)
+    for (std::size_t m = 0; m < partial.size(); ++m) {
+      mesh_loads_[m].force += partial[m].force;
+      mesh_loads_[m].torque += partial[m].torque;
+    }
 }
 
 std::size_t Simulation::touching_pairs() const {

@@ -7,6 +7,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/material.hpp"
+#include "dem/mesh_wall.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/plane_wall.hpp"
@@ -34,7 +35,8 @@ class Simulation {
  public:
   // Validates the time step (an error names the user's step and the stable one) and builds the
   // neighbour list and the first forces.
-  Simulation(SimulationSettings settings, ParticleStore particles, std::vector<PlaneWall> walls);
+  Simulation(SimulationSettings settings, ParticleStore particles, std::vector<PlaneWall> walls,
+             std::vector<MeshWall> meshes = {});
 
   void step();
   void run(std::int64_t steps);
@@ -42,6 +44,9 @@ class Simulation {
   const ParticleStore& particles() const { return particles_; }
   ParticleStore& particles() { return particles_; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
+  const std::vector<MeshWall>& meshes() const { return meshes_; }
+  // Force and torque the particles exert on each mesh body (same order as meshes()).
+  const std::vector<BodyLoad>& mesh_loads() const { return mesh_loads_; }
   const NeighbourList& neighbours() const { return neighbours_; }
   const SimulationSettings& settings() const { return settings_; }
   double time() const { return time_; }
@@ -58,20 +63,28 @@ class Simulation {
   void compute_forces();
   template <typename Law> void pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
+  template <typename Law> void mesh_forces(long begin, long end, std::vector<BodyLoad>& loads);
+  template <typename Law>
+  void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
+                    std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void reduce_thread_forces(long begin, long end);
+  void sum_mesh_loads();
   void kick(double half_step);
   void drift();
 
   SimulationSettings settings_;
   ParticleStore particles_;
   std::vector<PlaneWall> walls_;
+  std::vector<MeshWall> meshes_;
   AnyContactLaw law_;
   ContactParameters pair_parameters_;
-  std::vector<ContactParameters> wall_parameters_;
+  std::vector<ContactParameters> wall_parameters_;  // plane walls, then mesh walls
   NeighbourList neighbours_;
-  // Per wall and particle: contact history and whether it is live.
+  // Per boundary (plane walls, then mesh walls) and particle: contact history, and whether live.
   std::vector<std::vector<ContactHistory>> wall_history_;
   std::vector<std::vector<std::uint8_t>> wall_touching_;
+  std::vector<BodyLoad> mesh_loads_;
+  std::vector<std::vector<BodyLoad>> thread_mesh_loads_;
   // Force and torque buffers of threads 1..T-1 (thread 0 writes the particle arrays).
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
   double time_ = 0.0;

@@ -1,0 +1,89 @@
+#include "geometry/mesh_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace spreadsim::geometry {
+namespace {
+
+// Cells of a grid with `size`-sized cells starting at `origin` overlapped by [lo, hi] on one axis.
+std::pair<long, long> cell_range(double lo, double hi, double origin, double size, long count) {
+  const long first = std::clamp(static_cast<long>(std::floor((lo - origin) / size)), 0L, count - 1);
+  const long last = std::clamp(static_cast<long>(std::floor((hi - origin) / size)), 0L, count - 1);
+  return {first, last};
+}
+
+}  // namespace
+
+MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(mesh)) {
+  if (mesh_.triangles.empty()) throw Error("mesh '" + mesh_.name + "' has no triangles");
+  if (!(query_radius > 0.0)) throw Error("mesh query radius must be positive");
+  box_ = bounding_box(mesh_);
+  // Pad by the query radius so that any point within reach of the mesh lies inside the grid.
+  for (int a = 0; a < 3; ++a) {
+    box_.min[a] -= query_radius;
+    box_.max[a] += query_radius;
+  }
+  // Cells of at least the query radius, and at most about 64 per axis.
+  double longest = 0.0;
+  for (int a = 0; a < 3; ++a) longest = std::max(longest, box_.max[a] - box_.min[a]);
+  cell_size_ = std::max(query_radius, longest / 64.0);
+  for (int a = 0; a < 3; ++a)
+    cells_[a] = std::max(1L, static_cast<long>(std::ceil((box_.max[a] - box_.min[a]) / cell_size_)));
+
+  // Each triangle is listed in every cell its box, grown by the query radius, overlaps; a point's
+  // own cell then lists every triangle within the query radius of it.
+  const std::size_t cell_count = static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2]);
+  std::vector<std::vector<std::uint32_t>> lists(cell_count);
+  for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
+    std::array<std::pair<long, long>, 3> range;
+    for (int a = 0; a < 3; ++a) {
+      const double lo = std::min({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
+      const double hi = std::max({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
+      range[a] = cell_range(lo - query_radius, hi + query_radius, box_.min[a], cell_size_, cells_[a]);
+    }
+    for (long z = range[2].first; z <= range[2].second; ++z)
+      for (long y = range[1].first; y <= range[1].second; ++y)
+        for (long x = range[0].first; x <= range[0].second; ++x)
+          lists[static_cast<std::size_t>((z * cells_[1] + y) * cells_[0] + x)].push_back(t);
+  }
+  cell_start_.assign(cell_count + 1, 0);
+  for (std::size_t c = 0; c < cell_count; ++c)
+    cell_start_[c + 1] = cell_start_[c] + static_cast<std::uint32_t>(lists[c].size());
+  for (const auto& list : lists) cell_triangles_.insert(cell_triangles_.end(), list.begin(), list.end());
+
+  centre_ = 0.5 * (box_.min + box_.max);
+  radius_ = 0.5 * norm(box_.max - box_.min);
+}
+
+long MeshIndex::cell_index(const Vec3& p) const {
+  long index = 0, stride = 1;
+  for (int a = 0; a < 3; ++a) {
+    const double offset = (p[a] - box_.min[a]) / cell_size_;
+    if (offset < 0.0 || offset >= static_cast<double>(cells_[a])) return -1;
+    index += stride * static_cast<long>(offset);
+    stride *= cells_[a];
+  }
+  return index;
+}
+
+std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) const {
+  const long cell = cell_index(p);
+  if (cell < 0) return std::nullopt;
+  std::optional<MeshPoint> best;
+  double best_squared = max_distance * max_distance;
+  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+    const std::uint32_t t = cell_triangles_[k];
+    const TrianglePoint q = closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
+    const double d2 = norm_squared(q.point - p);
+    if (d2 > best_squared) continue;
+    best_squared = d2;
+    best = MeshPoint{q.point, 0.0, t, q.feature};
+  }
+  if (best) best->distance = std::sqrt(best_squared);
+  return best;
+}
+
+}  // namespace spreadsim::geometry

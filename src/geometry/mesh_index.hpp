@@ -1,0 +1,43 @@
+#pragma once
+// Closest-point queries against a triangle mesh, accelerated by a uniform grid of triangle lists
+// in the mesh's body frame (built once: the mesh is rigid, particles are moved into its frame).
+#include <optional>
+#include <vector>
+
+#include "geometry/closest_point.hpp"
+#include "geometry/triangle_mesh.hpp"
+
+namespace spreadsim::geometry {
+
+struct MeshPoint {
+  Vec3 point;
+  double distance = 0.0;
+  std::uint32_t triangle = 0;
+  Feature feature = Feature::face;
+};
+
+class MeshIndex {
+ public:
+  // `query_radius`: the largest distance queries will ask about; cells are that size at least.
+  MeshIndex(TriangleMesh mesh, double query_radius);
+
+  // The single closest point of the whole mesh within `max_distance` (<= query_radius), so a
+  // sphere touching two faces at their shared edge gets one contact, not two.
+  std::optional<MeshPoint> closest(const Vec3& p, double max_distance) const;
+  const TriangleMesh& mesh() const { return mesh_; }
+  // Centre and radius of a sphere enclosing the mesh, for a quick rejection.
+  const Vec3& centre() const { return centre_; }
+  double radius() const { return radius_; }
+
+ private:
+  long cell_index(const Vec3& p) const;  // -1 outside the grid
+  TriangleMesh mesh_;
+  Box3 box_;
+  double cell_size_ = 0.0;
+  std::array<long, 3> cells_{1, 1, 1};
+  std::vector<std::uint32_t> cell_start_, cell_triangles_;
+  Vec3 centre_;
+  double radius_ = 0.0;
+};
+
+}  // namespace spreadsim::geometry

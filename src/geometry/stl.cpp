@@ -1,0 +1,141 @@
+#include "geometry/stl.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+#include "core/error.hpp"
+
+namespace spreadsim::geometry {
+namespace {
+
+// Collects triangles, giving identical corner coordinates one shared vertex.
+class MeshBuilder {
+ public:
+  explicit MeshBuilder(std::string name) { mesh_.name = std::move(name); }
+  void add(const std::array<Vec3, 3>& corners) {
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) t[k] = vertex(corners[k]);
+    mesh_.triangles.push_back(t);
+  }
+  TriangleMesh take() { return std::move(mesh_); }
+
+ private:
+  std::uint32_t vertex(const Vec3& v) {
+    const auto key = std::make_tuple(v.x, v.y, v.z);
+    const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(mesh_.vertices.size()));
+    if (inserted) mesh_.vertices.push_back(v);
+    return it->second;
+  }
+  TriangleMesh mesh_;
+  std::map<std::tuple<double, double, double>, std::uint32_t> index_;
+};
+
+bool looks_binary(const std::string& bytes) {
+  if (bytes.size() < 84) return false;
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  return bytes.size() == 84 + 50ull * count;
+}
+
+TriangleMesh read_binary(const std::string& bytes, const std::string& file, double scale) {
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  MeshBuilder builder(std::filesystem::path(file).stem().string());
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const char* record = bytes.data() + 84 + 50ull * t + 12;  // skip the stored normal
+    std::array<Vec3, 3> corners;
+    for (int k = 0; k < 3; ++k) {
+      float xyz[3];
+      std::memcpy(xyz, record + 12 * k, 12);
+      corners[k] = {scale * xyz[0], scale * xyz[1], scale * xyz[2]};
+    }
+    builder.add(corners);
+  }
+  return builder.take();
+}
+
+TriangleMesh read_ascii(const std::string& bytes, const std::string& file, double scale) {
+  std::istringstream in(bytes);
+  std::string line, word;
+  MeshBuilder builder(std::filesystem::path(file).stem().string());
+  std::array<Vec3, 3> corners;
+  int corner = 0;
+  long line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    std::istringstream fields(line);
+    if (!(fields >> word) || word != "vertex") {
+      if (word == "endfacet" && corner != 3)
+        throw Error(file + ":" + std::to_string(line_number) + ": facet without three vertices");
+      if (word == "facet") corner = 0;
+      continue;
+    }
+    Vec3 v;
+    if (!(fields >> v.x >> v.y >> v.z) || corner >= 3)
+      throw Error(file + ":" + std::to_string(line_number) + ": bad vertex line");
+    corners[corner++] = scale * v;
+    if (corner == 3) builder.add(corners);
+  }
+  TriangleMesh mesh = builder.take();
+  if (mesh.triangles.empty()) throw Error(file + ": no triangles in ASCII STL");
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh read_stl(const std::filesystem::path& file, double scale) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open STL file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (looks_binary(bytes)) return read_binary(bytes, file.string(), scale);
+  if (bytes.rfind("solid", 0) != 0)
+    throw Error(file.string() + ": neither binary STL (size does not match its triangle count) nor ASCII STL");
+  return read_ascii(bytes, file.string(), scale);
+}
+
+void write_stl_ascii(const std::filesystem::path& file, const TriangleMesh& mesh) {
+  std::ofstream out(file);
+  if (!out) throw Error(file.string() + ": cannot write");
+  const std::string name = mesh.name.empty() ? "spreadsim" : mesh.name;
+  out.precision(9);
+  out << "solid " << name << "\n";
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    const Vec3 n = mesh.normal(t);
+    out << "  facet normal " << n.x << " " << n.y << " " << n.z << "\n    outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = mesh.corner(t, k);
+      out << "      vertex " << v.x << " " << v.y << " " << v.z << "\n";
+    }
+    out << "    endloop\n  endfacet\n";
+  }
+  out << "endsolid " << name << "\n";
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+void write_stl_binary(const std::filesystem::path& file, const TriangleMesh& mesh) {
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw Error(file.string() + ": cannot write");
+  char header[80] = {};
+  std::snprintf(header, sizeof header, "spreadsim %s", mesh.name.c_str());
+  out.write(header, 80);
+  const auto count = static_cast<std::uint32_t>(mesh.size());
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (std::size_t t = 0; t < mesh.size(); ++t) {
+    float record[12];
+    const Vec3 n = mesh.normal(t);
+    record[0] = static_cast<float>(n.x), record[1] = static_cast<float>(n.y), record[2] = static_cast<float>(n.z);
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) record[3 + 3 * k + a] = static_cast<float>(mesh.corner(t, k)[a]);
+    out.write(reinterpret_cast<const char*>(record), sizeof record);
+    const std::uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+}  // namespace spreadsim::geometry

@@ -1,0 +1,75 @@
+#pragma once
+// Motion laws of rigid bodies as typed pure functions of time, and their composition. A body
+// translates (sum of its translation laws) and turns about one fixed axis through its reference
+// point (sum of its rotation laws).
+//
+// Sign convention: angles and angular velocities are right-handed about the body's axis (+y for
+// a roller). A roller traversing in +x rolls forward (like a wheel) with a positive angular
+// velocity about +y; counter-rotation, the study's kinematic, turns the other way, so that the
+// roller's lower surface moves in +x, with the traverse, against the powder ahead of it.
+#include <limits>
+#include <variant>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace spreadsim::motion {
+
+// x(t) = velocity * (t - start), held constant before start and after end (piston lift, traverse).
+struct Traverse {
+  Vec3 velocity;
+  double start_s = 0.0;
+  double end_s = std::numeric_limits<double>::infinity();
+  Vec3 displacement(double t) const;
+  Vec3 velocity_at(double t) const;
+};
+
+// x(t) = direction * amplitude * sin(2 pi f t): transverse (y) or vertical (z) oscillation.
+struct LinearOscillation {
+  Vec3 direction;
+  double amplitude_m = 0.0;
+  double frequency_hz = 0.0;
+  Vec3 displacement(double t) const;
+  Vec3 velocity_at(double t) const;
+};
+
+// theta(t) = omega t (constant rotation; negative omega about +y is counter-rotation).
+struct Rotation {
+  double angular_velocity_rad_s = 0.0;
+  double angle(double t) const { return angular_velocity_rad_s * t; }
+  double rate(double) const { return angular_velocity_rad_s; }
+};
+
+// theta(t) = theta0 sin(2 pi f t).
+struct AngularOscillation {
+  double amplitude_rad = 0.0;
+  double frequency_hz = 0.0;
+  double angle(double t) const;
+  double rate(double t) const;
+};
+
+using TranslationLaw = std::variant<Traverse, LinearOscillation>;
+using RotationLaw = std::variant<Rotation, AngularOscillation>;
+
+// Where a body is at time t: reference point, its velocity, angle and rate about the axis.
+struct BodyState {
+  Vec3 position;
+  Vec3 velocity;
+  double angle = 0.0;
+  double angular_velocity = 0.0;
+};
+
+struct BodyMotion {
+  Vec3 origin;             // reference point at t = 0 (e.g. the roller's axis)
+  Vec3 axis{0.0, 1.0, 0.0};  // unit rotation axis through the reference point
+  std::vector<TranslationLaw> translations;
+  std::vector<RotationLaw> rotations;
+
+  BodyState at(double t) const;
+  bool moves() const { return !translations.empty() || !rotations.empty(); }
+};
+
+// Rotation of `v` by `angle` about the unit `axis` (Rodrigues' formula).
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle);
+
+}  // namespace spreadsim::motion

@@ -1,0 +1,135 @@
+// Triangle meshes: closest points by feature, STL round trips, the segmented roller, mesh index.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/error.hpp"
+#include "geometry/closest_point.hpp"
+#include "geometry/mesh_index.hpp"
+#include "geometry/shapes.hpp"
+#include "geometry/stl.hpp"
+#include "scratch_folder.hpp"
+
+namespace spreadsim::geometry {
+namespace {
+
+const Vec3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
+
+TEST(ClosestPoint, FaceEdgeAndVertexRegions) {
+  auto q = closest_point_on_triangle({0.2, 0.2, 0.7}, a, b, c);
+  EXPECT_EQ(q.feature, Feature::face);
+  EXPECT_NEAR(norm(q.point - Vec3{0.2, 0.2, 0.0}), 0.0, 1e-15);
+  q = closest_point_on_triangle({0.5, -1.0, 0.3}, a, b, c);
+  EXPECT_EQ(q.feature, Feature::edge);
+  EXPECT_EQ(q.index, 0);
+  EXPECT_EQ(q.point, (Vec3{0.5, 0.0, 0.0}));
+  q = closest_point_on_triangle({1.0, 1.0, 0.0}, a, b, c);
+  EXPECT_EQ(q.feature, Feature::edge);
+  EXPECT_EQ(q.index, 1);
+  EXPECT_NEAR(q.point.x, 0.5, 1e-15);
+  q = closest_point_on_triangle({-1.0, 0.5, 0.0}, a, b, c);
+  EXPECT_EQ(q.feature, Feature::edge);
+  EXPECT_EQ(q.index, 2);
+  EXPECT_EQ(closest_point_on_triangle({-1, -1, 2}, a, b, c).feature, Feature::vertex);
+  EXPECT_EQ(closest_point_on_triangle({2, -0.5, 0}, a, b, c).index, 1);
+  EXPECT_EQ(closest_point_on_triangle({-0.2, 3, 0}, a, b, c).index, 2);
+}
+
+TEST(ClosestPoint, IsNeverFartherThanAnySampledPointOfTheTriangle) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), w(0.0, 1.0);
+  for (int n = 0; n < 200; ++n) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const double best = norm(closest_point_on_triangle(p, a, b, c).point - p);
+    for (int k = 0; k < 50; ++k) {
+      double s = w(rng), t = w(rng);
+      if (s + t > 1) { s = 1 - s; t = 1 - t; }
+      ASSERT_LE(best, norm(a + s * (b - a) + t * (c - a) - p) + 1e-12);
+    }
+  }
+}
+
+TEST(Roller, StudyRollerHasItsSegmentsAreaAndOutwardNormals) {
+  const double d = 10e-3, width = 1e-3;
+  const TriangleMesh roller = make_roller(d, 125, 0.0, width);
+  EXPECT_EQ(roller.size(), 250u);
+  const double perimeter = 125 * d * std::sin(std::numbers::pi / 125);
+  EXPECT_NEAR(roller.area(), perimeter * width, 1e-12 * perimeter * width);
+  for (std::size_t t = 0; t < roller.size(); ++t) {
+    const Vec3 centroid = (1.0 / 3) * (roller.corner(t, 0) + roller.corner(t, 1) + roller.corner(t, 2));
+    EXPECT_GT(dot(roller.normal(t), Vec3{centroid.x, 0, centroid.z}), 0.0) << "triangle " << t;
+  }
+}
+
+TEST(Roller, SegmentedRollerStaysWithinItsSagittaOfTheCylinder) {
+  const double r = 5e-3, sagitta = r * (1 - std::cos(std::numbers::pi / 125));
+  const MeshIndex index(make_roller(2 * r, 125, 0.0, 1e-3), 50e-6);
+  for (int k = 0; k < 720; ++k) {
+    const double phi = 2 * std::numbers::pi * k / 720.0;
+    const Vec3 p{(r + 20e-6) * std::cos(phi), 0.5e-3, (r + 20e-6) * std::sin(phi)};
+    const auto hit = index.closest(p, 50e-6);
+    ASSERT_TRUE(hit);
+    const double cylinder_gap = 20e-6;
+    EXPECT_GE(hit->distance, cylinder_gap - 1e-12);
+    EXPECT_LE(hit->distance, cylinder_gap + sagitta + 1e-12);
+  }
+  EXPECT_NEAR(sagitta, 1.58e-6, 0.01e-6);
+}
+
+TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
+  const TriangleMesh mesh = make_blade(0.2e-3, 2e-3, 0.0, 1e-3);
+  const MeshIndex index(mesh, 0.1e-3);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-0.5e-3, 2.5e-3);
+  int found = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Vec3 p{u(rng) - 1e-3, u(rng) - 0.5e-3, u(rng)};
+    double brute = 1e300;
+    for (std::size_t t = 0; t < mesh.size(); ++t)
+      brute = std::min(brute, norm(closest_point_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)).point - p));
+    const auto hit = index.closest(p, 0.1e-3);
+    if (brute <= 0.1e-3) {
+      ASSERT_TRUE(hit);
+      EXPECT_NEAR(hit->distance, brute, 1e-15);
+      ++found;
+    } else {
+      EXPECT_FALSE(hit);
+    }
+  }
+  EXPECT_GT(found, 50);
+}
+
+class Stl : public test::ScratchFolderTest {};
+
+TEST_F(Stl, AsciiAndBinaryRoundTripsKeepTrianglesAndShareVertices) {
+  const TriangleMesh roller = make_roller(10e-3, 125, 0.0, 1e-3);
+  write_stl_ascii(dir_ / "roller_ascii.stl", roller);
+  write_stl_binary(dir_ / "roller_binary.stl", roller);
+  for (const char* name : {"roller_ascii.stl", "roller_binary.stl"}) {
+    const TriangleMesh back = read_stl(dir_ / name);
+    ASSERT_EQ(back.size(), roller.size()) << name;
+    EXPECT_EQ(back.vertices.size(), roller.vertices.size()) << name << ": corners must be merged";
+    for (std::size_t t = 0; t < roller.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        ASSERT_NEAR(norm(back.corner(t, k) - roller.corner(t, k)), 0.0, 1e-9) << name;
+  }
+  const TriangleMesh mm = read_stl(dir_ / "roller_ascii.stl", 1e3);  // scaled on reading
+  EXPECT_NEAR(bounding_box(mm).max.x, 5.0, 1e-6);
+}
+
+TEST_F(Stl, BrokenFilesFailWithTheirName) {
+  const auto truncated = write("truncated.stl", "solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n endloop\n endfacet\n");
+  try {
+    read_stl(truncated);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated.stl:7"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_stl(write("junk.stl", std::string(200, 'x'))), Error);
+  EXPECT_THROW(read_stl(dir_ / "absent.stl"), Error);
+}
+
+}  // namespace
+}  // namespace spreadsim::geometry

@@ -1,0 +1,111 @@
+// Particle contact with triangle-mesh bodies: equal to the analytic plane, one contact at shared
+// edges, surface velocity of moving and rotating bodies, and the load on the body.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "geometry/shapes.hpp"
+#include "test_support.hpp"
+
+namespace spreadsim::dem {
+namespace {
+
+constexpr double radius = 15e-6;
+
+MeshWall floor_mesh(const Material& m, motion::BodyMotion motion = {}) {
+  // Two triangles sharing the diagonal (0,0)-(1,1) mm, normal +z.
+  auto surface = std::make_shared<geometry::MeshIndex>(
+      geometry::make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}), 4 * radius);
+  return {"floor", surface, std::move(motion), m.friction, 1.0};
+}
+
+// A particle dropped obliquely onto the floor, either a plane wall or the mesh rectangle, landing
+// on the rectangle's diagonal where its two triangles meet.
+ParticleStore drop(bool as_mesh) {
+  Material m;  // the study's law, adhesion included
+  ParticleStore p;
+  p.add(1, {0.5e-3, 0.5e-3, radius + 2e-6}, radius, 4430.0, {0.02, -0.01, -0.05});
+  auto settings = test::box_settings(m, 1e-3, false, {0, 0, -9.81});
+  std::vector<PlaneWall> planes;
+  std::vector<MeshWall> meshes;
+  if (as_mesh) meshes.push_back(floor_mesh(m));
+  else planes.push_back({{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0});
+  Simulation sim(settings, std::move(p), planes, meshes);
+  sim.run(3000);
+  return sim.particles();
+}
+
+TEST(MeshContact, RectangleMeshActsExactlyLikeThePlaneAlsoOnItsSharedEdge) {
+  const ParticleStore plane = drop(false), mesh = drop(true);
+  EXPECT_LT(plane.position[0].z, radius);  // it landed and stuck (adhesion)
+  EXPECT_NEAR(norm(mesh.position[0] - plane.position[0]), 0.0, 1e-15);
+  EXPECT_NEAR(norm(mesh.velocity[0] - plane.velocity[0]), 0.0, 1e-12);
+  EXPECT_NEAR(norm(mesh.angular_velocity[0] - plane.angular_velocity[0]), 0.0, 1e-6);
+}
+
+TEST(MeshContact, RestingParticleLoadsTheBodyWithItsWeightAndAdhesionBalance) {
+  Material m = test::plain_material(0.3);
+  m.friction = 0.5;
+  ParticleStore p;
+  p.add(1, {0.3e-3, 0.3e-3, radius}, radius, 4430.0);
+  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {}, {floor_mesh(m)});
+  sim.run(20000);
+  const double weight = test::sphere_mass(radius) * 9.81;
+  EXPECT_NEAR(sim.mesh_loads()[0].force.z, -weight, 1e-3 * weight);
+  EXPECT_NEAR(sim.particles().velocity[0].z, 0.0, 1e-6);
+}
+
+TEST(MeshContact, RisingPistonCarriesTheParticleAtItsSpeed) {
+  Material m = test::plain_material(0.3);
+  motion::BodyMotion lift;
+  lift.translations.push_back(motion::Traverse{{0, 0, 0.01}, 0.0, 1.0});
+  ParticleStore p;
+  p.add(1, {0.3e-3, 0.3e-3, radius}, radius, 4430.0);
+  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {}, {floor_mesh(m, lift)});
+  sim.run(static_cast<std::int64_t>(0.01 / sim.time_step()));
+  EXPECT_NEAR(sim.particles().velocity[0].z, 0.01, 1e-4);
+  EXPECT_NEAR(sim.particles().position[0].z, radius + 0.01 * sim.time(), 2e-6);
+}
+
+TEST(MeshContact, RotatingRollerDragsAParticleOnItsTopAlongItsSurfaceVelocity) {
+  // omega > 0 about +y moves the roller's top towards +x and its bottom towards -x.
+  Material m = test::plain_material(0.3);
+  m.friction = 0.8;
+  m.tension_cutoff = true;
+  const double r = 0.5e-3, omega = 20.0;
+  motion::BodyMotion spin;
+  spin.origin = {0.5e-3, 0.0, 0.2e-3};
+  spin.rotations.push_back(motion::Rotation{omega});
+  auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
+  ParticleStore p;
+  p.add(1, {0.5e-3, 0.5e-3, 0.2e-3 + r + radius}, radius, 4430.0);
+  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {},
+                 {{"roller", surface, spin, m.friction, 1.0}});
+  sim.run(500);  // landed (the top face lies 0.16 um below the circle), still accelerating
+  EXPECT_LT(sim.mesh_loads()[0].torque.y, 0.0);  // friction from the particle brakes the roller
+  sim.run(2000);
+  EXPECT_GT(sim.particles().velocity[0].x, 0.0);
+  EXPECT_LT(sim.particles().velocity[0].x, omega * r * 1.01);
+}
+
+TEST(MeshContact, EdgeOfTwoRollerFacesGivesOneContact) {
+  // A particle pressed onto the corner line between two segments feels one normal force, the
+  // same as when it is pressed onto the middle of a face.
+  Material m = test::plain_material(0.3);
+  const double r = 0.5e-3;
+  auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 8, 0.0, 1e-3), 4 * radius);
+  const auto load_at = [&](double phi) {
+    ParticleStore p;
+    const double centre = r + radius - 1e-7;  // 0.1 um into the corner
+    p.add(1, {centre * std::cos(phi), 0.5e-3, centre * std::sin(phi)}, radius, 4430.0);
+    Simulation sim(test::box_settings(m, 2e-3, false), std::move(p), {}, {{"roller", surface, {}, 0.0, 1.0}});
+    return norm(sim.mesh_loads()[0].force);
+  };
+  const double corner = load_at(0.0);  // corners of the 8-gon sit at multiples of 45 degrees
+  EXPECT_NEAR(corner, 0.34 * 1e-7, 1e-3 * 0.34 * 1e-7);
+}
+
+}  // namespace
+}  // namespace spreadsim::dem
