@@ -1,7 +1,7 @@
 // `spreadsim analyze` end to end on a known packing: the numbers in layer.json and every file.
 #include <gtest/gtest.h>
 
-#include "scratch_folder.hpp"
+#include "cli_fixture.hpp"
 
 #include <unistd.h>
 
@@ -16,27 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class AnalyzeCli : public spreadsim::test::ScratchFolderTest {
- protected:
-  // Simple cubic monolayer of 25 um spheres over 1 x 0.5 mm, touching the substrate at z = 0.
-  fs::path write_lattice() const {
-    const fs::path file = dir_ / "lattice.csv";
-    std::ofstream out(file);
-    out << "id,x,y,z,diameter\n";
-    const double d = 25e-6;
-    int id = 0;
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 40; ++i) out << ++id << "," << (i + 0.5) * d << "," << (j + 0.5) * d << "," << 0.5 * d << "," << d << "\n";
-    return file;
-  }
-
-  int run(const std::string& arguments) const {
-    const std::string command = std::string(SPREADSIM_BINARY) + " " + arguments + " >" +
-                                (dir_ / "stdout.txt").string() + " 2>" + (dir_ / "stderr.txt").string();
-    return std::system(command.c_str());
-  }
-
-};
+class AnalyzeCli : public spreadsim::test::CliTest {};
 
 TEST_F(AnalyzeCli, WritesLayerJsonTablesAndPicturesForALattice) {
   const fs::path state = write_lattice();
@@ -59,8 +39,7 @@ TEST_F(AnalyzeCli, BadWindowFailsWithoutWritingAFolder) {
   const fs::path out = dir_ / "analysis";
   EXPECT_NE(run("analyze " + state.string() + " --window-mm 1,0,0,0.5 --no-plots --out " + out.string()), 0);
   EXPECT_FALSE(fs::exists(out));
-  std::ifstream err(dir_ / "stderr.txt");
-  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  const std::string text = stderr_text();
   EXPECT_NE(text.find("--window-mm"), std::string::npos) << text;
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Line plots of a layer analysis folder written by `spreadsim analyze` (or `xray analyze`):
+"""Line plots of a layer analysis folder written by `spreadsim analyze` or `spreadsim xray analyze`:
 the CDF of the effective depth and its power spectral density, total and in the spreading and
-transverse sectors. Reads depth_cdf.csv, depth_psd.csv and layer.json; writes layer_plots.png.
+transverse sectors. Reads depth_cdf.csv, depth_psd.csv and layer.json (xray.json where there is no
+layer.json); writes layer_plots.png.
 Usage: python3 tools/plot_layer.py FOLDER    (needs Debian's python3-matplotlib)"""
 import csv
 import json
@@ -21,9 +22,17 @@ def columns(path):
     return {key: [float(r[key]) for r in rows] for key in rows[0]} if rows else {}
 
 
+def metrics_of(folder):
+    """The numbers of the folder: both reports share the keys plotted here."""
+    for name in ("layer.json", "xray.json"):
+        if (folder / name).exists():
+            return json.loads((folder / name).read_text())
+    sys.exit(f"{folder}: neither layer.json nor xray.json")
+
+
 def main(folder):
     folder = Path(folder)
-    metrics = json.loads((folder / "layer.json").read_text())
+    metrics = metrics_of(folder)
     cdf = columns(folder / "depth_cdf.csv")
     psd = columns(folder / "depth_psd.csv")
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))

@@ -13,16 +13,7 @@ LayerQuality analyse_layer(const std::vector<Sphere>& spheres, const LayerAnalys
   } else {  // a bare window: no layer to divide by
     q.packing_map = q.effective_depth;
   }
-  q.depth_statistics = coverage_statistics(q.effective_depth, s.coverage_threshold_m);
-  q.depth_distribution = value_distribution(q.effective_depth);
-  q.depth_spectrum = radial_spectrum(power_spectrum(q.effective_depth, s.hann_window),
-                                     s.sector_half_angle_deg);
-  const auto peak = [&](const std::vector<double>& density) {
-    return peak_wavelength(q.depth_spectrum, density, s.band_min_per_m, s.band_max_per_m);
-  };
-  q.peak_wavelength_total_m = peak(q.depth_spectrum.total);
-  q.peak_wavelength_spreading_m = peak(q.depth_spectrum.spreading);
-  q.peak_wavelength_transverse_m = peak(q.depth_spectrum.transverse);
+  q.depth = summarise_map(q.effective_depth, s);
   return q;
 }
 

@@ -10,15 +10,12 @@
 
 namespace spreadsim::analysis {
 
-struct LayerAnalysisSettings {
+// The statistics settings (coverage threshold, PSD sectors and band) apply to the depth map.
+struct LayerAnalysisSettings : MapStatisticsSettings {
   LayerWindow window;
   PackingFieldSettings packing;
   double pixel_m = 10e-6;                    // effective-depth pixels
   std::optional<double> layer_thickness_m;   // packing map = depth / thickness; default: mean layer height
-  double coverage_threshold_m = 10e-6;
-  double sector_half_angle_deg = 15.0;
-  double band_min_per_m = 1e3, band_max_per_m = 1e4;  // 1-10 per mm
-  bool hann_window = false;
 };
 
 struct LayerQuality {
@@ -27,11 +24,7 @@ struct LayerQuality {
   Map2D top_surface;         // [m] above the substrate
   Map2D packing_map;         // depth / thickness
   double layer_thickness_m = 0.0;
-  CoverageStatistics depth_statistics;
-  Distribution depth_distribution;
-  RadialSpectrum depth_spectrum;
-  double peak_wavelength_total_m = 0.0, peak_wavelength_spreading_m = 0.0,
-         peak_wavelength_transverse_m = 0.0;  // NaN when the band holds no power
+  MapSummary depth;          // statistics of effective_depth
 };
 
 LayerQuality analyse_layer(const std::vector<Sphere>& spheres, const LayerAnalysisSettings& settings);

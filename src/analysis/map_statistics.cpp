@@ -207,4 +207,18 @@ double peak_wavelength(const RadialSpectrum& spectrum, const std::vector<double>
   return best > 0.0 ? 1.0 / best_f : std::numeric_limits<double>::quiet_NaN();
 }
 
+MapSummary summarise_map(const Map2D& map, const MapStatisticsSettings& s) {
+  MapSummary m;
+  m.statistics = coverage_statistics(map, s.coverage_threshold_m);
+  m.distribution = value_distribution(map);
+  m.spectrum = radial_spectrum(power_spectrum(map, s.hann_window), s.sector_half_angle_deg);
+  const auto peak = [&](const std::vector<double>& density) {
+    return peak_wavelength(m.spectrum, density, s.band_min_per_m, s.band_max_per_m);
+  };
+  m.peak_wavelength_total_m = peak(m.spectrum.total);
+  m.peak_wavelength_spreading_m = peak(m.spectrum.spreading);
+  m.peak_wavelength_transverse_m = peak(m.spectrum.transverse);
+  return m;
+}
+
 }  // namespace spreadsim::analysis

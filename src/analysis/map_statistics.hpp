@@ -55,4 +55,23 @@ RadialSpectrum radial_spectrum(const PowerSpectrum2D& spectrum, double sector_ha
 double peak_wavelength(const RadialSpectrum& spectrum, const std::vector<double>& density,
                        double f_min, double f_max);
 
+// How a depth map is judged; the study's values by default (coverage above 10 um, sectors of
+// +-15 deg, peak wavelength searched in 1-10 per mm).
+struct MapStatisticsSettings {
+  double coverage_threshold_m = 10e-6;
+  double sector_half_angle_deg = 15.0;
+  double band_min_per_m = 1e3, band_max_per_m = 1e4;
+  bool hann_window = false;
+};
+
+// Everything the study reports about one depth map, simulated or measured.
+struct MapSummary {
+  CoverageStatistics statistics;
+  Distribution distribution;
+  RadialSpectrum spectrum;
+  double peak_wavelength_total_m = 0.0, peak_wavelength_spreading_m = 0.0,
+         peak_wavelength_transverse_m = 0.0;  // NaN when the band holds no power
+};
+MapSummary summarise_map(const Map2D& map, const MapStatisticsSettings& settings);
+
 }  // namespace spreadsim::analysis

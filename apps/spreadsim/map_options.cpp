@@ -1,0 +1,58 @@
+#include "map_options.hpp"
+
+#include <cstdlib>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "spreadsim/build_info.hpp"
+
+namespace spreadsim::cli {
+
+analysis::LayerWindow layer_window(const std::vector<double>& mm, double substrate_z_mm,
+                                   double periodic_width_mm) {
+  const analysis::LayerWindow w{mm.at(0) * 1e-3, mm.at(1) * 1e-3,       mm.at(2) * 1e-3,
+                                mm.at(3) * 1e-3, substrate_z_mm * 1e-3, periodic_width_mm * 1e-3};
+  if (!(w.x1 > w.x0) || !(w.y1 > w.y0))
+    throw Error("--window-mm: expected x0,x1,y0,y1 with x1 > x0 and y1 > y0");
+  return w;
+}
+
+void add_statistics_options(CLI::App* cmd, StatisticsArguments& a) {
+  cmd->add_option("--coverage-threshold-um", a.coverage_threshold_um,
+                  "Depth above which a pixel counts as covered [um] (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--sector-deg", a.sector_deg,
+                  "Half-angle of the PSD direction sectors [deg] (default 15)")
+      ->check(CLI::Range(0.0, 45.0));
+  cmd->add_option("--band-per-mm", a.band_per_mm,
+                  "Band for the peak wavelength, min,max [1/mm] (default 1,10)")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_flag("--hann", a.hann, "Apply a power-preserving Hann window before the FFT");
+}
+
+analysis::MapStatisticsSettings statistics_settings(const StatisticsArguments& a) {
+  analysis::MapStatisticsSettings s;
+  s.coverage_threshold_m = a.coverage_threshold_um * 1e-6;
+  s.sector_half_angle_deg = a.sector_deg;
+  s.band_min_per_m = a.band_per_mm[0] * 1e3;
+  s.band_max_per_m = a.band_per_mm[1] * 1e3;
+  if (!(s.band_max_per_m > s.band_min_per_m))
+    throw Error("--band-per-mm: expected min,max with max > min");
+  s.hann_window = a.hann;
+  return s;
+}
+
+void plot_depth_statistics(const std::filesystem::path& folder, const std::string& command_name) {
+  const std::string script = std::string(build_info::source_dir) + "/tools/plot_layer.py";
+  // Debian's interpreter is the one python3-matplotlib installs into; fall back to PATH.
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command =
+      python + " '" + script + "' '" + folder.string() + "' >/dev/null 2>&1";
+  if (std::system(command.c_str()) != 0)
+    std::cerr << "spreadsim " << command_name
+              << ": line plots skipped (needs python3-matplotlib): " << script << "\n";
+}
+
+}  // namespace spreadsim::cli

@@ -1,0 +1,42 @@
+#include "io/report_files.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "core/error.hpp"
+
+namespace spreadsim::io {
+
+CsvFile::CsvFile(const std::filesystem::path& file, const char* header) : file_(file), out_(file) {
+  if (!out_) throw Error(file.string() + ": cannot write");
+  out_ << header << "\n";
+}
+
+void CsvFile::row(std::initializer_list<double> values) {
+  char buffer[40];
+  bool first = true;
+  for (const double v : values) {
+    std::snprintf(buffer, sizeof buffer, first ? "%.9g" : ",%.9g", v);
+    out_ << buffer;
+    first = false;
+  }
+  out_ << "\n";
+}
+
+CsvFile::~CsvFile() noexcept(false) {
+  out_.close();
+  if (!out_ && std::uncaught_exceptions() == 0) throw Error(file_.string() + ": write failed");
+}
+
+void write_json_file(const std::filesystem::path& file, const nlohmann::json& document) {
+  std::ofstream out(file);
+  out << document.dump(2) << "\n";
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace spreadsim::io

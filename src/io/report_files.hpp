@@ -1,0 +1,33 @@
+#pragma once
+// The small writers every report shares: CSV tables of numbers and JSON documents. Errors name
+// the file.
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+
+#include <nlohmann/json.hpp>
+
+namespace spreadsim::io {
+
+// A CSV file with a header, one row of numbers (9 significant digits) at a time. The destructor
+// reports a failed write unless an exception is already on its way.
+class CsvFile {
+ public:
+  CsvFile(const std::filesystem::path& file, const char* header);
+  void row(std::initializer_list<double> values);
+  ~CsvFile() noexcept(false);
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+
+ private:
+  std::filesystem::path file_;
+  std::ofstream out_;
+};
+
+// Pretty-printed (indent 2) with a final newline.
+void write_json_file(const std::filesystem::path& file, const nlohmann::json& document);
+
+// JSON has no NaN: quantities that do not exist (no peak in the band) are null.
+nlohmann::json finite_or_null(double value);
+
+}  // namespace spreadsim::io

@@ -1,0 +1,167 @@
+// TIFF images through libtiff: round trips of 8/16-bit and float pages and multi-page stacks,
+// files written here with libtiff directly (tiled, compressed, signed), and broken files that
+// must fail with the file named.
+#include <gtest/gtest.h>
+#include <tiffio.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "core/error.hpp"
+#include "scratch_folder.hpp"
+#include "xray/exposures.hpp"
+#include "xray/tiff_image.hpp"
+#include "xray_test_support.hpp"
+
+namespace spreadsim::xray {
+namespace {
+
+namespace fs = std::filesystem;
+
+class XrayTiff : public test::ScratchFolderTest {};
+
+Image ramp(std::size_t width, std::size_t height, double step, double offset = 0.0) {
+  Image image(width, height);
+  for (std::size_t i = 0; i < image.size(); ++i)
+    image.values[i] = offset + step * static_cast<double>(i);
+  return image;
+}
+
+// A 16-bit signed, LZW-compressed, tiled page written with libtiff's own calls, so the reader is
+// not only checked against the writer of this code base.
+void write_tiled_int16(const fs::path& file, std::uint32_t width, std::uint32_t height,
+                       const std::vector<std::int16_t>& values) {
+  TIFF* t = TIFFOpen(file.c_str(), "w");
+  ASSERT_NE(t, nullptr);
+  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, width);
+  TIFFSetField(t, TIFFTAG_IMAGELENGTH, height);
+  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
+  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 16);
+  TIFFSetField(t, TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_INT);
+  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(t, TIFFTAG_COMPRESSION, COMPRESSION_LZW);
+  TIFFSetField(t, TIFFTAG_TILEWIDTH, 16);
+  TIFFSetField(t, TIFFTAG_TILELENGTH, 16);
+  std::vector<std::int16_t> tile(16 * 16);
+  for (std::uint32_t y = 0; y < height; y += 16)
+    for (std::uint32_t x = 0; x < width; x += 16) {
+      std::fill(tile.begin(), tile.end(), std::int16_t{0});
+      for (std::uint32_t r = 0; r < 16 && y + r < height; ++r)
+        for (std::uint32_t c = 0; c < 16 && x + c < width; ++c)
+          tile[r * 16 + c] = values[(y + r) * width + x + c];
+      ASSERT_GE(TIFFWriteTile(t, tile.data(), x, y, 0, 0), 0);
+    }
+  TIFFClose(t);
+}
+
+void expect_error_naming(const std::function<void()>& action, const fs::path& file,
+                         const std::string& what) {
+  try {
+    action();
+    ADD_FAILURE() << "no error for " << file;
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    EXPECT_NE(message.find(what), std::string::npos) << message;
+  }
+}
+
+TEST_F(XrayTiff, EightAndSixteenBitPagesRoundTripExactly) {
+  const Image bytes = ramp(17, 5, 3.0);         // 0 .. 252
+  const Image words = ramp(31, 9, 233.0, 7.0);  // up to 64 786
+  write_tiff(dir_ / "u8.tif", {bytes}, {TiffSampleFormat::uint8});
+  write_tiff(dir_ / "u16.tif", {words}, {TiffSampleFormat::uint16, 10e-6, "counts"});
+  const auto u8 = read_tiff(dir_ / "u8.tif");
+  const auto u16 = read_tiff(dir_ / "u16.tif");
+  ASSERT_EQ(u8.size(), 1u);
+  ASSERT_EQ(u16.size(), 1u);
+  EXPECT_EQ(u8[0].width, 17u);
+  EXPECT_EQ(u8[0].height, 5u);
+  EXPECT_EQ(u8[0].values, bytes.values);
+  EXPECT_EQ(u16[0].values, words.values);
+}
+
+TEST_F(XrayTiff, FloatPagesKeepSinglePrecisionAndStacksKeepTheirOrder) {
+  std::vector<Image> pages;
+  for (int k = 0; k < 3; ++k) pages.push_back(ramp(8, 6, 0.125, 1000.0 * k + 0.1));
+  write_tiff(dir_ / "stack.tif", pages);
+  const auto back = read_tiff(dir_ / "stack.tif");
+  ASSERT_EQ(back.size(), 3u);
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t i = 0; i < pages[k].size(); ++i)
+      EXPECT_EQ(back[k].values[i], static_cast<double>(static_cast<float>(pages[k].values[i])));
+}
+
+TEST_F(XrayTiff, ReadsTiledCompressedSignedImagesWrittenByLibtiff) {
+  std::vector<std::int16_t> values(40 * 21);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    values[i] = static_cast<std::int16_t>(i * 37 % 30000);
+  write_tiled_int16(dir_ / "tiled.tif", 40, 21, values);
+  const auto pages = read_tiff(dir_ / "tiled.tif");
+  ASSERT_EQ(pages.size(), 1u);
+  ASSERT_EQ(pages[0].width, 40u);
+  ASSERT_EQ(pages[0].height, 21u);
+  for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(pages[0].values[i], values[i]) << i;
+}
+
+TEST_F(XrayTiff, MeanAndSumOfAStack) {
+  write_tiff(dir_ / "stack.tif", {Image(4, 3, 10.0), Image(4, 3, 30.0)},
+             {TiffSampleFormat::uint16});
+  const Frame mean = load_frame(dir_ / "stack.tif", StackMode::mean);
+  const Frame sum = load_frame(dir_ / "stack.tif", StackMode::sum);
+  EXPECT_EQ(mean.pages, 2u);
+  EXPECT_EQ(mean.image.values, std::vector<double>(12, 20.0));
+  EXPECT_EQ(sum.image.values, std::vector<double>(12, 40.0));
+}
+
+TEST_F(XrayTiff, TruncatedFilesAreErrorsNamingThem) {
+  // Pixels cut short behind an intact directory (one strip, so the first row already fails).
+  test::write_cut_tiff(dir_ / "short.tif", 32, 16, 32 * 7 + 5);
+  expect_error_naming([&] { read_tiff(dir_ / "short.tif"); }, dir_ / "short.tif",
+                      "page 1: cannot read row 0");
+  expect_error_naming([&] { read_tiff(dir_ / "short.tif"); }, dir_ / "short.tif",
+                      "got 229 bytes, expected 512");
+  // libtiff puts the directory last, so a cut file of its own has lost it.
+  write_tiff(dir_ / "full.tif", {ramp(64, 64, 1.0)}, {TiffSampleFormat::uint16});
+  fs::copy_file(dir_ / "full.tif", dir_ / "cut.tif");
+  fs::resize_file(dir_ / "cut.tif", fs::file_size(dir_ / "full.tif") / 2);
+  expect_error_naming([&] { read_tiff(dir_ / "cut.tif"); }, dir_ / "cut.tif",
+                      "cannot read as TIFF");
+  // A stack cut inside its second page: the first page's directory points past the end.
+  write_tiff(dir_ / "stack.tif", {ramp(64, 64, 1.0), ramp(64, 64, 2.0)},
+             {TiffSampleFormat::uint16});
+  fs::copy_file(dir_ / "stack.tif", dir_ / "cut-stack.tif");
+  fs::resize_file(dir_ / "cut-stack.tif", fs::file_size(dir_ / "stack.tif") - 100);
+  expect_error_naming([&] { read_tiff(dir_ / "cut-stack.tif"); }, dir_ / "cut-stack.tif",
+                      "page 2: unreadable");
+}
+
+TEST_F(XrayTiff, NotATiffIsAnErrorNamingIt) {
+  const fs::path file = write("image.tif", "P2\n2 2\n255\n0 1 2 3\n");
+  expect_error_naming([&] { read_tiff(file); }, file, "cannot read as TIFF");
+}
+
+TEST_F(XrayTiff, NegativeIntensityIsAnErrorNamingFilePageAndPixel) {
+  std::vector<std::int16_t> values(20 * 20, 500);
+  values[3 * 20 + 7] = -12;  // row 3, column 7
+  write_tiled_int16(dir_ / "signed.tif", 20, 20, values);
+  expect_error_naming([&] { load_frame(dir_ / "signed.tif", StackMode::mean); },
+                      dir_ / "signed.tif", "page 1, pixel (7, 3): intensity -12");
+}
+
+TEST_F(XrayTiff, StackPagesOfDifferentSizesAreAnError) {
+  write_tiff(dir_ / "mixed.tif", {Image(4, 3, 1.0), Image(3, 4, 1.0)}, {TiffSampleFormat::uint8});
+  expect_error_naming([&] { load_frame(dir_ / "mixed.tif", StackMode::mean); }, dir_ / "mixed.tif",
+                      "page 2 is 3 x 4 pixels");
+}
+
+TEST_F(XrayTiff, ValuesOutsideAnIntegerFormatAreRefusedNotClipped) {
+  expect_error_naming(
+      [&] { write_tiff(dir_ / "big.tif", {Image(2, 2, 70000.0)}, {TiffSampleFormat::uint16}); },
+      dir_ / "big.tif", "outside the range of 16-bit samples");
+}
+
+}  // namespace
+}  // namespace spreadsim::xray
