@@ -7,6 +7,10 @@ namespace spreadsim::cli {
 void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
+void add_xray_command(CLI::App& app);
+void add_actuator_command(CLI::App& app);
+void add_powder_command(CLI::App& app);
+void add_kinematics_command(CLI::App& app);
 // Applies --threads (0: OpenMP's default).
 void use_threads(int threads);
 

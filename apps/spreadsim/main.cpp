@@ -11,6 +11,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   spreadsim::cli::add_run_command(app);
   spreadsim::cli::add_analyze_command(app);
+  spreadsim::cli::add_xray_command(app);
+  spreadsim::cli::add_actuator_command(app);
+  spreadsim::cli::add_powder_command(app);
+  spreadsim::cli::add_kinematics_command(app);
   spreadsim::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -1,2 +1,2 @@
 add_library(spreadsim_process explicit_scenario.cpp run_scenario.cpp benchmark_workload.cpp)
-target_link_libraries(spreadsim_process PUBLIC spreadsim_io)
+target_link_libraries(spreadsim_process PUBLIC spreadsim_io spreadsim_xray spreadsim_powder)
