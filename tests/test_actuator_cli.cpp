@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "scratch_folder.hpp"
 
 namespace spreadsim::actuator {
@@ -45,7 +45,7 @@ TEST_F(ActuatorCli, ForceWritesTheSweepAndTheSetsOfTheExample) {
   EXPECT_NEAR(j["spring_sets"][4]["natural_frequency_hz"].get<double>(), 900.316, 1e-3);
   EXPECT_TRUE(j["spring_sets"][0]["band_continuous_hz"].is_array());
   const auto table = CsvTable::read(out / "force_vs_frequency.csv");
-  EXPECT_EQ(table.rows(), 146u);  // 50, 60, ..., 1500 Hz
+  EXPECT_EQ(table.row_count(), 146u);  // 50, 60, ..., 1500 Hz
   EXPECT_TRUE(table.has_column("force_n_F"));
   EXPECT_EQ(table.texts("best_set").back(), "F");
   EXPECT_NE(text_of("stdout.txt").find("covered within the intermittent limit [Hz]: 50-1364"),
@@ -57,7 +57,7 @@ TEST_F(ActuatorCli, ReachComparesWithTheCameraValidation) {
   const fs::path out = dir_ / "reach";
   ASSERT_EQ(run("reach --no-plots --out " + out.string()), 0) << text_of("stderr.txt");
   const auto table = CsvTable::read(out / "reach_vs_measured.csv");
-  ASSERT_EQ(table.rows(), 19u);
+  ASSERT_EQ(table.row_count(), 19u);
   EXPECT_EQ(table.numbers("f_real_hz")[0], 204.0);
   EXPECT_TRUE(CsvTable::read(out / "reach.csv").has_column("best_intermittent_um"));
   EXPECT_EQ(json_of(out / "reach.json")["measurements"], 19);
@@ -81,7 +81,7 @@ TEST_F(ActuatorCli, SampledTraceFitsBackToItsSine) {
   EXPECT_NEAR(f["frequency_hz"].get<double>(), 1000.0, 1.0);
   EXPECT_NEAR(f["amplitude_um"].get<double>(), 25.0, 0.5);
   EXPECT_NEAR(f["surface_speed_mm_s"].get<double>(), 2.0 * 3.14159265 * 1000.0 * 0.025, 3.0);
-  EXPECT_EQ(CsvTable::read(fitted / "fit.csv").rows(), 400u);
+  EXPECT_EQ(CsvTable::read(fitted / "fit.csv").row_count(), 400u);
 }
 
 TEST_F(ActuatorCli, BatchWritesTheValidationTable) {
@@ -100,7 +100,7 @@ TEST_F(ActuatorCli, BatchWritesTheValidationTable) {
             0)
       << text_of("stderr.txt");
   const auto table = CsvTable::read(out / "validation_table.csv");
-  ASSERT_EQ(table.rows(), 2u);
+  ASSERT_EQ(table.row_count(), 2u);
   EXPECT_NEAR(table.numbers("err_a_pct")[1], 40.0, 1.0);
   EXPECT_NEAR(table.numbers("f_fit_hz")[1], 800.0, 0.8);
   EXPECT_EQ(json_of(out / "fits.json").size(), 2u);

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "actuator/frequency_sweep.hpp"
 #include "core/error.hpp"
 #include "spreadsim/build_info.hpp"

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "motion/equivalence.hpp"
 #include "spreadsim/build_info.hpp"
@@ -26,7 +26,7 @@ std::filesystem::path reference(const std::string& name) {
 
 // The simulated roller's radius from reference/experiment_setup.csv (item,value,unit).
 double simulation_roller_radius_m() {
-  const auto table = actuator::CsvTable::read(reference("experiment_setup.csv"));
+  const auto table = CsvTable::read(reference("experiment_setup.csv"));
   const auto items = table.texts("item"), values = table.texts("value");
   for (std::size_t r = 0; r < items.size(); ++r)
     if (items[r] == "roller_diameter_simulation") return 0.5e-3 * std::stod(values[r]);
@@ -42,7 +42,7 @@ TEST(Equivalence, OneDegreeOnTheTenMillimetreRollerIsPointZeroEightSevenMillimet
 
 TEST(Equivalence, ReproducesTheStudysFrequencyForEachEquivalentRpm) {
   const double radius_m = simulation_roller_radius_m();
-  const auto table = actuator::CsvTable::read(reference("oscillation_equivalence.csv"));
+  const auto table = CsvTable::read(reference("oscillation_equivalence.csv"));
   const auto rpm = table.numbers("equivalent_rpm"), frequency_hz = table.numbers("frequency_hz");
   ASSERT_EQ(rpm.size(), 7u);
   for (std::size_t r = 0; r < rpm.size(); ++r) {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <optional>
 
-#include "actuator/csv_table.hpp"
+#include "actuator/csv_writer.hpp"
 #include "core/error.hpp"
 #include "motion/equivalence.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 
 namespace spreadsim::actuator {
@@ -40,7 +40,7 @@ std::map<std::string, Target> read_targets(const fs::path& folder,
   const auto names = table.texts("trace");
   const auto frequency_hz = table.numbers("f_target_hz"),
              amplitude_um = table.numbers("a_target_um");
-  for (std::size_t r = 0; r < table.rows(); ++r) {
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
     if (std::find(traces.begin(), traces.end(), names[r]) == traces.end())
       throw Error(table.where(r) + ": no trace file '" + names[r] + "' in the folder");
     if (!(frequency_hz[r] > 0.0 && amplitude_um[r] > 0.0))

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 
@@ -134,7 +134,7 @@ std::vector<MeasuredMotion> read_measured_motion(const std::filesystem::path& fi
   const auto f_target = table.numbers("f_target_hz"), f_real = table.numbers("f_real_hz");
   const auto a_target = table.numbers("a_target_um"), a_real = table.numbers("a_real_um");
   std::vector<MeasuredMotion> rows;
-  for (std::size_t r = 0; r < table.rows(); ++r)
+  for (std::size_t r = 0; r < table.row_count(); ++r)
     rows.push_back({f_target[r], f_real[r], a_target[r] * kMicrometre, a_real[r] * kMicrometre});
   return rows;
 }

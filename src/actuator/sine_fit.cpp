@@ -1,15 +1,13 @@
 #include "actuator/sine_fit.hpp"
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
-#include <mutex>
 #include <numbers>
 #include <numeric>
 
+#include "analysis/real_fft.hpp"
 #include "core/error.hpp"
 
 namespace spreadsim::actuator {
@@ -100,31 +98,13 @@ LinearSine fit_at(const CentredTrace& s, double w) {
   return fit;
 }
 
-// FFTW's planner is not thread-safe; execution is. (src/analysis guards its own plans alike;
-// no command plans in both at once.)
-std::mutex& planner_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 std::vector<double> hann_spectrum_magnitude(std::vector<double> x) {
   const std::size_t n = x.size();
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(n);
   for (std::size_t i = 0; i < n; ++i)
     x[i] = (x[i] - mean) *
            (0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(i) / static_cast<double>(n)));
-  std::vector<std::complex<double>> out(n / 2 + 1);
-  fftw_plan plan;
-  {
-    std::lock_guard lock(planner_mutex());
-    plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), x.data(),
-                                reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
-  }
-  fftw_execute(plan);
-  {
-    std::lock_guard lock(planner_mutex());
-    fftw_destroy_plan(plan);
-  }
+  const auto out = analysis::real_fft(std::move(x));
   std::vector<double> magnitude(out.size());
   for (std::size_t k = 0; k < out.size(); ++k) magnitude[k] = std::abs(out[k]);
   return magnitude;

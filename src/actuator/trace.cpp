@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "actuator/csv_table.hpp"
+#include "core/csv_table.hpp"
+#include "actuator/csv_writer.hpp"
 #include "core/error.hpp"
 
 namespace spreadsim::actuator {
@@ -27,7 +28,7 @@ void check_steady_time(const std::vector<double>& time_s, const CsvTable& table)
 
 Trace read_trace(const std::filesystem::path& file) {
   const CsvTable table = CsvTable::read(file);
-  if (table.rows() == 0) throw Error(file.string() + ": no samples");
+  if (table.row_count() == 0) throw Error(file.string() + ": no samples");
   Trace trace;
   trace.time_s = table.numbers("time_s");
   check_steady_time(trace.time_s, table);

@@ -1,12 +1,10 @@
 #include "analysis/map_statistics.hpp"
-
-#include <fftw3.h>
+#include "analysis/real_fft.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <mutex>
 #include <numbers>
 
 namespace spreadsim::analysis {
@@ -47,27 +45,9 @@ void apply_hann(std::vector<double>& field, std::size_t nx, std::size_t ny) {
     for (std::size_t ix = 0; ix < nx; ++ix) field[iy * nx + ix] *= wx[ix] * wy[iy] * scale;
 }
 
-// FFTW's planner (creation and destruction) is not thread-safe; fftw_execute is.
-std::mutex& fftw_planner_mutex() {
-  static std::mutex m;
-  return m;
-}
-
 // Half-spectrum |F|^2 of a real ny x nx row-major field: ny rows of nx/2 + 1 bins.
 std::vector<double> half_power(std::vector<double>& field, std::size_t nx, std::size_t ny) {
-  const std::size_t nh = nx / 2 + 1;
-  std::vector<std::complex<double>> out(ny * nh);
-  fftw_plan plan;
-  {
-    std::lock_guard lock(fftw_planner_mutex());
-    plan = fftw_plan_dft_r2c_2d(static_cast<int>(ny), static_cast<int>(nx), field.data(),
-                                reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
-  }
-  fftw_execute(plan);
-  {
-    std::lock_guard lock(fftw_planner_mutex());
-    fftw_destroy_plan(plan);
-  }
+  const auto out = real_fft_2d(field, nx, ny);
   std::vector<double> power(out.size());
   for (std::size_t i = 0; i < out.size(); ++i) power[i] = std::norm(out[i]);
   return power;

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "xray/csv_table.hpp"
+#include "core/csv_table.hpp"
 #include "xray/interpolation.hpp"
 
 namespace spreadsim::xray {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "xray/csv_table.hpp"
+#include "core/csv_table.hpp"
 
 namespace spreadsim::xray {
 

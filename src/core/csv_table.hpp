@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace spreadsim::xray {
+namespace spreadsim {
 
 struct CsvRow {
   long line = 0;  // 1-based line in the file
@@ -18,6 +18,7 @@ class CsvTable {
  public:
   // Throws spreadsim::Error for a missing file, no header, or a row of the wrong width.
   explicit CsvTable(const std::filesystem::path& file);
+  static CsvTable read(const std::filesystem::path& file) { return CsvTable(file); }
 
   const std::filesystem::path& file() const { return file_; }
   const std::vector<std::string>& header() const { return header_; }
@@ -29,10 +30,18 @@ class CsvTable {
   double number(const CsvRow& row, std::size_t column) const;
   std::string where(const CsvRow& row) const;
 
+  // Column-wise access, for tables read whole: a column's cells as finite numbers or as text.
+  std::size_t row_count() const { return rows_.size(); }
+  bool has_column(const std::string& name) const;
+  std::vector<double> numbers(const std::string& name) const;
+  std::vector<std::string> texts(const std::string& name) const;
+  // "file:line" of the data row with this index (the file alone if there is none).
+  std::string where(std::size_t row_index) const;
+
  private:
   std::filesystem::path file_;
   std::vector<std::string> header_;
   std::vector<CsvRow> rows_;
 };
 
-}  // namespace spreadsim::xray
+}  // namespace spreadsim

@@ -1,4 +1,4 @@
-#include "xray/csv_table.hpp"
+#include "core/csv_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 
-namespace spreadsim::xray {
+namespace spreadsim {
 namespace {
 
 std::string trimmed(std::string text) {
@@ -73,4 +73,28 @@ std::string CsvTable::where(const CsvRow& row) const {
   return file_.string() + ":" + std::to_string(row.line);
 }
 
-}  // namespace spreadsim::xray
+std::string CsvTable::where(std::size_t row_index) const {
+  return row_index < rows_.size() ? where(rows_[row_index]) : file_.string();
+}
+
+bool CsvTable::has_column(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
+}
+
+std::vector<double> CsvTable::numbers(const std::string& name) const {
+  const std::size_t c = column(name);
+  std::vector<double> values;
+  values.reserve(rows_.size());
+  for (const CsvRow& row : rows_) values.push_back(number(row, c));
+  return values;
+}
+
+std::vector<std::string> CsvTable::texts(const std::string& name) const {
+  const std::size_t c = column(name);
+  std::vector<std::string> values;
+  values.reserve(rows_.size());
+  for (const CsvRow& row : rows_) values.push_back(row.cells[c]);
+  return values;
+}
+
+}  // namespace spreadsim
