@@ -11,25 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "core/csv_table.hpp"
-#include "scratch_folder.hpp"
+#include "cli_fixture.hpp"
 
 namespace spreadsim::actuator {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ActuatorCli : public test::ScratchFolderTest {
+class ActuatorCli : public test::CliTest {
  protected:
-  int run(const std::string& arguments) const {
-    const std::string command = std::string(SPREADSIM_BINARY) + " actuator " + arguments + " >" +
-                                (dir_ / "stdout.txt").string() + " 2>" +
-                                (dir_ / "stderr.txt").string();
-    return std::system(command.c_str());
-  }
-  std::string text_of(const std::string& name) const {
-    std::ifstream in(dir_ / name);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
+  int run(const std::string& arguments) const { return CliTest::run("actuator " + arguments); }
   nlohmann::json json_of(const fs::path& file) const {
     return nlohmann::json::parse(std::ifstream(file));
   }
@@ -37,7 +28,7 @@ class ActuatorCli : public test::ScratchFolderTest {
 
 TEST_F(ActuatorCli, ForceWritesTheSweepAndTheSetsOfTheExample) {
   const fs::path out = dir_ / "force";
-  ASSERT_EQ(run("force --no-plots --step-hz 10 --out " + out.string()), 0) << text_of("stderr.txt");
+  ASSERT_EQ(run("force --no-plots --step-hz 10 --out " + out.string()), 0) << stderr_text();
   const auto j = json_of(out / "spring_sets.json");
   EXPECT_EQ(j["amplitude_um"], 50.0);
   ASSERT_EQ(j["spring_sets"].size(), 7u);
@@ -48,14 +39,14 @@ TEST_F(ActuatorCli, ForceWritesTheSweepAndTheSetsOfTheExample) {
   EXPECT_EQ(table.row_count(), 146u);  // 50, 60, ..., 1500 Hz
   EXPECT_TRUE(table.has_column("force_n_F"));
   EXPECT_EQ(table.texts("best_set").back(), "F");
-  EXPECT_NE(text_of("stdout.txt").find("covered within the intermittent limit [Hz]: 50-1364"),
+  EXPECT_NE(stdout_text().find("covered within the intermittent limit [Hz]: 50-1364"),
             std::string::npos)
-      << text_of("stdout.txt");
+      << stdout_text();
 }
 
 TEST_F(ActuatorCli, ReachComparesWithTheCameraValidation) {
   const fs::path out = dir_ / "reach";
-  ASSERT_EQ(run("reach --no-plots --out " + out.string()), 0) << text_of("stderr.txt");
+  ASSERT_EQ(run("reach --no-plots --out " + out.string()), 0) << stderr_text();
   const auto table = CsvTable::read(out / "reach_vs_measured.csv");
   ASSERT_EQ(table.row_count(), 19u);
   EXPECT_EQ(table.numbers("f_real_hz")[0], 204.0);
@@ -69,14 +60,14 @@ TEST_F(ActuatorCli, SampledTraceFitsBackToItsSine) {
                 "--duration-s 0.05 --no-plots --out " +
                 sampled.string()),
             0)
-      << text_of("stderr.txt");
+      << stderr_text();
   const auto s = json_of(sampled / "sampling.json");
   EXPECT_EQ(s["samples_per_period"], 8.0);
   EXPECT_NEAR(s["zero_order_hold_worst_um"].get<double>(), 19.134, 1e-3);
   EXPECT_NEAR(s["linear_interpolation_worst_um"].get<double>(), 1.903, 1e-3);
   ASSERT_EQ(run("fit " + (sampled / "trace.csv").string() + " --no-plots --out " + fitted.string()),
             0)
-      << text_of("stderr.txt");
+      << stderr_text();
   const auto f = json_of(fitted / "fit.json");
   EXPECT_NEAR(f["frequency_hz"].get<double>(), 1000.0, 1.0);
   EXPECT_NEAR(f["amplitude_um"].get<double>(), 25.0, 0.5);
@@ -98,7 +89,7 @@ TEST_F(ActuatorCli, BatchWritesTheValidationTable) {
   const fs::path out = dir_ / "table";
   ASSERT_EQ(run("fit --batch " + (dir_ / "traces").string() + " --no-plots --out " + out.string()),
             0)
-      << text_of("stderr.txt");
+      << stderr_text();
   const auto table = CsvTable::read(out / "validation_table.csv");
   ASSERT_EQ(table.row_count(), 2u);
   EXPECT_NEAR(table.numbers("err_a_pct")[1], 40.0, 1.0);
@@ -114,14 +105,14 @@ TEST_F(ActuatorCli, MistakesFailWithoutWritingAFolder) {
             "[[spring_sets]]\nname = \"none\"\n");
   EXPECT_NE(run("force " + sets.string() + " --out " + (dir_ / "out").string()), 0);
   EXPECT_FALSE(fs::exists(dir_ / "out"));
-  EXPECT_NE(text_of("stderr.txt").find("sets.toml:3: key 'oscillator.mass_kg': unknown key"),
+  EXPECT_NE(stderr_text().find("sets.toml:3: key 'oscillator.mass_kg': unknown key"),
             std::string::npos)
-      << text_of("stderr.txt");
+      << stderr_text();
   EXPECT_NE(run("sample --frequency-hz 5000 --out " + (dir_ / "out").string()), 0);
-  EXPECT_NE(text_of("stderr.txt").find("Nyquist"), std::string::npos) << text_of("stderr.txt");
+  EXPECT_NE(stderr_text().find("Nyquist"), std::string::npos) << stderr_text();
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   EXPECT_NE(run("fit"), 0);
-  EXPECT_NE(text_of("stderr.txt").find("either a trace file or --batch"), std::string::npos);
+  EXPECT_NE(stderr_text().find("either a trace file or --batch"), std::string::npos);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 #include "powder/self_similarity.hpp"
 #include "powder/size_distribution.hpp"
 #include "powder/standard_normal.hpp"
-#include "scratch_folder.hpp"
+#include "cli_fixture.hpp"
 
 namespace {
 
@@ -220,18 +220,10 @@ TEST(PowderSelfSimilarity, RuleAndRatiosAgainstHandNumbers) {
             std::string::npos);
 }
 
-class PowderCli : public spreadsim::test::ScratchFolderTest {
+class PowderCli : public spreadsim::test::CliTest {
  protected:
-  int run(const std::string& arguments) const {
-    const std::string command = std::string(SPREADSIM_BINARY) + " powder " + arguments + " >" +
-                                (dir_ / "stdout.txt").string() + " 2>" +
-                                (dir_ / "stderr.txt").string();
-    return std::system(command.c_str());
-  }
-  std::string read(const std::string& name) const {
-    std::ifstream in(dir_ / name);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
+  int run(const std::string& arguments) const { return CliTest::run("powder " + arguments); }
+  std::string read(const std::string& name) const { return text_of(dir_ / name); }
   // The numbers printed after `label` on its line of stdout, separated by single spaces.
   std::string columns_after(const std::string& label) const {
     std::istringstream lines(read("stdout.txt"));

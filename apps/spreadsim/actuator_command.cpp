@@ -15,6 +15,7 @@
 #include "actuator/frequency_sweep.hpp"
 #include "actuator/sampling.hpp"
 #include "commands.hpp"
+#include "plot_script.hpp"
 #include "core/error.hpp"
 #include "io/run_folder.hpp"
 #include "spreadsim/build_info.hpp"
@@ -45,23 +46,13 @@ void add_output_options(CLI::App* cmd, OutputOptions& o, const std::string& file
   cmd->add_flag("--no-plots", o.no_plots, "Do not run tools/plot_actuator.py for the PNG plots");
 }
 
-void plot(const std::string& mode, const fs::path& folder) {
-  const std::string script = std::string(build_info::source_dir) + "/tools/plot_actuator.py";
-  // Debian's interpreter is the one python3-matplotlib installs into; fall back to PATH.
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command =
-      python + " '" + script + "' " + mode + " '" + folder.string() + "' >/dev/null 2>&1";
-  if (std::system(command.c_str()) != 0)
-    std::cerr << "spreadsim actuator: plots skipped (needs python3-matplotlib): " << script << "\n";
-}
-
 // Writes the files into a folder that appears only when complete, with the plots of `mode`.
 template <typename Write>
 void write_outputs(const OutputOptions& o, const std::string& mode, Write write) {
   if (o.out.empty()) return;
   io::RunFolder folder(o.out);
   write(folder.path());
-  if (!o.no_plots) plot(mode, folder.path());
+  if (!o.no_plots) run_plot_script("plot_actuator.py", mode, folder.path(), "actuator");
   folder.commit();
   std::cout << "output folder: " << o.out << "\n";
 }

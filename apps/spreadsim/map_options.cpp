@@ -1,10 +1,7 @@
 #include "map_options.hpp"
 
-#include <cstdlib>
-#include <iostream>
-
 #include "core/error.hpp"
-#include "spreadsim/build_info.hpp"
+#include "plot_script.hpp"
 
 namespace spreadsim::cli {
 
@@ -44,15 +41,7 @@ analysis::MapStatisticsSettings statistics_settings(const StatisticsArguments& a
 }
 
 void plot_depth_statistics(const std::filesystem::path& folder, const std::string& command_name) {
-  const std::string script = std::string(build_info::source_dir) + "/tools/plot_layer.py";
-  // Debian's interpreter is the one python3-matplotlib installs into; fall back to PATH.
-  const std::string python =
-      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command =
-      python + " '" + script + "' '" + folder.string() + "' >/dev/null 2>&1";
-  if (std::system(command.c_str()) != 0)
-    std::cerr << "spreadsim " << command_name
-              << ": line plots skipped (needs python3-matplotlib): " << script << "\n";
+  run_plot_script("plot_layer.py", "", folder, command_name);
 }
 
 }  // namespace spreadsim::cli
