@@ -77,7 +77,7 @@ TEST(MeshContact, RotatingRollerDragsAParticleOnItsTopAlongItsSurfaceVelocity) {
   const double r = 0.5e-3, omega = 20.0;
   motion::BodyMotion spin;
   spin.origin = {0.5e-3, 0.0, 0.2e-3};
-  spin.rotations.push_back(motion::Rotation{omega});
+  spin.rotations.push_back(motion::Rotation{omega, {}});
   auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
   ParticleStore p;
   p.add(1, {0.5e-3, 0.5e-3, 0.2e-3 + r + radius}, radius, 4430.0);

@@ -15,10 +15,10 @@ BodyMotion combined() {
   BodyMotion m;
   m.origin = {-1e-3, 0.0, 5.1e-3};
   m.translations.push_back(Traverse{{25e-3, 0, 0}, 0.0, 0.4});
-  m.translations.push_back(LinearOscillation{{0, 1, 0}, 87e-6, 477.0});
-  m.translations.push_back(LinearOscillation{{0, 0, 1}, 5e-6, 100.0});
-  m.rotations.push_back(Rotation{-20.0});
-  m.rotations.push_back(AngularOscillation{pi / 180, 477.0});
+  m.translations.push_back(LinearOscillation{{0, 1, 0}, 87e-6, 477.0, {}});
+  m.translations.push_back(LinearOscillation{{0, 0, 1}, 5e-6, 100.0, {}});
+  m.rotations.push_back(Rotation{-20.0, {}});
+  m.rotations.push_back(AngularOscillation{pi / 180, 477.0, {}});
   return m;
 }
 
@@ -50,6 +50,44 @@ TEST(Motion, TraverseHoldsStillOutsideItsInterval) {
   EXPECT_NEAR(lift.displacement(0.5).z, 2e-4, 1e-18);
   EXPECT_EQ(lift.velocity_at(0.5).z, 0.0);
   EXPECT_EQ(lift.velocity_at(0.2).z, 1e-3);
+}
+
+TEST(Motion, SmoothTraverseStartsAndStopsAtRestAndCoversItsDistance) {
+  const SmoothTraverse lift{{0, 0, 2e-3}, 0.1, 0.3};
+  EXPECT_EQ(lift.displacement(0.05).z, 0.0);
+  EXPECT_EQ(lift.velocity_at(0.1).z, 0.0);
+  EXPECT_NEAR(lift.displacement(0.2).z, 1e-3, 1e-18);
+  EXPECT_NEAR(lift.velocity_at(0.2).z, 0.5 * pi * 2e-3 / 0.2, 1e-15);  // the peak, mid-way
+  EXPECT_NEAR(lift.velocity_at(0.3 - 1e-9).z, 0.0, 1e-9);
+  EXPECT_NEAR(lift.displacement(0.7).z, 2e-3, 1e-18);
+  EXPECT_EQ(lift.velocity_at(0.7).z, 0.0);
+  const double h = 1e-8;
+  for (const double t : {0.11, 0.17, 0.29})
+    EXPECT_NEAR((lift.displacement(t + h).z - lift.displacement(t - h).z) / (2 * h), lift.velocity_at(t).z, 1e-7);
+}
+
+TEST(Motion, WindowedLawsRunOnTheirOwnClockAndHoldWhenStopped) {
+  const ActiveWindow spread{0.2, 0.5};
+  const LinearOscillation shake{{0, 1, 0}, 87e-6, 477.0, spread};
+  EXPECT_EQ(shake.displacement(0.1).y, 0.0);
+  EXPECT_EQ(shake.velocity_at(0.1).y, 0.0);
+  EXPECT_NEAR(shake.velocity_at(0.2).y, 2 * pi * 477 * 87e-6, 1e-12);  // sin phase starts at 0
+  EXPECT_NEAR(shake.displacement(0.25).y, 87e-6 * std::sin(2 * pi * 477 * 0.05), 1e-15);
+  EXPECT_EQ(shake.displacement(0.9).y, shake.displacement(0.5).y);     // held where it stopped
+  EXPECT_EQ(shake.velocity_at(0.9).y, 0.0);
+  const Rotation spin{-20.0, spread};
+  EXPECT_EQ(spin.angle(0.1), 0.0);
+  EXPECT_NEAR(spin.angle(0.3), -2.0, 1e-15);
+  EXPECT_NEAR(spin.angle(0.8), -6.0, 1e-14);
+  EXPECT_EQ(spin.rate(0.8), 0.0);
+  const AngularOscillation rock{pi / 180, 477.0, spread};
+  EXPECT_EQ(rock.rate(0.6), 0.0);
+  EXPECT_NEAR(rock.rate(0.2), pi / 180 * 2 * pi * 477, 1e-12);
+  const double h = 1e-8;
+  for (const double t : {0.21, 0.333, 0.49}) {
+    EXPECT_NEAR((shake.displacement(t + h).y - shake.displacement(t - h).y) / (2 * h), shake.velocity_at(t).y, 1e-6 * 0.26);
+    EXPECT_NEAR((rock.angle(t + h) - rock.angle(t - h)) / (2 * h), rock.rate(t), 1e-6 * 52.3);
+  }
 }
 
 TEST(Motion, CounterRotationMovesTheLowerSurfaceWithTheTraverse) {

@@ -2,6 +2,7 @@
 // The simulation box: bounds and which axes wrap around.
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/vec3.hpp"
 
@@ -26,6 +27,18 @@ struct Domain {
   bool contains(const Vec3& p) const {
     for (int axis = 0; axis < 3; ++axis)
       if (p[axis] < min[axis] || p[axis] > max[axis]) return false;
+    return true;
+  }
+};
+
+// An axis-aligned box, unbounded unless told otherwise.
+struct Bounds {
+  static constexpr double huge = std::numeric_limits<double>::infinity();
+  Vec3 min{-huge, -huge, -huge};
+  Vec3 max{huge, huge, huge};
+  bool contains(const Vec3& p) const {
+    for (int axis = 0; axis < 3; ++axis)
+      if (!(p[axis] >= min[axis] && p[axis] <= max[axis])) return false;
     return true;
   }
 };

@@ -1,19 +1,18 @@
 #pragma once
-// A rigid tool or boundary made of triangles (a roller, a blade, a piston, an STL part) moving
-// by a motion law. Contact with a particle is at the closest point of the whole mesh, so there is
-// one contact per particle and body; the body's surface velocity there enters the contact law.
-#include <memory>
+// A rigid tool or boundary (a roller, a blade, a piston, an STL part, an analytic cylinder) moving
+// by a motion law. Contact with a particle is at the closest point of the whole surface, so there
+// is one contact per particle and body; the body's surface velocity there enters the contact law.
 #include <string>
 
-#include "geometry/mesh_index.hpp"
+#include "dem/body_surface.hpp"
 #include "motion/motion_law.hpp"
 
 namespace spreadsim::dem {
 
 struct MeshWall {
   std::string name;
-  std::shared_ptr<const geometry::MeshIndex> surface;  // in the body frame
-  motion::BodyMotion motion;                           // places the body frame in the world
+  BodySurface surface;        // in the body frame
+  motion::BodyMotion motion;  // places the body frame in the world
   double friction = 0.8;
   double surface_energy_factor = 1.0;
 };

@@ -77,24 +77,36 @@ std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles
 }
 
 std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
-    std::span<const std::uint32_t> order) const {
+    std::span<const std::uint32_t> order, std::size_t old_count) const {
+  constexpr std::uint32_t dropped = ~std::uint32_t{0};
   std::vector<std::uint32_t> new_index;
   if (!order.empty()) {
-    new_index.resize(order.size());
+    new_index.assign(old_count, dropped);
     for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
   }
   auto renumber = [&](std::uint32_t old) { return new_index.empty() ? old : new_index[old]; };
   std::vector<CarriedContact> carried;
   for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
-    for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p)
-      if (touching[p]) carried.push_back({renumber(i), renumber(partner[p]), history[p]});
+    for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
+      if (!touching[p]) continue;
+      const std::uint32_t owner = renumber(i), other = renumber(partner[p]);
+      if (owner != dropped && other != dropped) carried.push_back({owner, other, history[p]});
+    }
   return carried;
 }
 
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
-                                                const NeighbourSettings& settings) {
-  const std::size_t n = particles.size();
+                                                const NeighbourSettings& settings,
+                                                const std::vector<std::uint32_t>* keep) {
   for (auto& p : particles.position) p = domain.wrapped(p);
+  std::vector<std::uint32_t> order;
+  std::vector<CarriedContact> carried;
+  if (keep) {
+    order = *keep;
+    carried = touching_contacts(order, particles.size());
+    particles.permute(order);
+  }
+  const std::size_t n = particles.size();
   setup_grid(domain, cell_size_for(particles.largest_radius(), settings));
   std::vector<std::uint32_t> cell = cell_of(particles, domain);
   const std::size_t cell_count = static_cast<std::size_t>(cells_per_axis_[0]) *
@@ -103,10 +115,9 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   bucket_by_cell(cell, cell_count, start, members);
 
   // Re-sorting by cell keeps neighbours close in memory; `members` is already that order.
-  std::vector<std::uint32_t> order;
-  const bool resort = settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
+  const bool resort = !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
   if (resort) order = members;
-  const std::vector<CarriedContact> carried = touching_contacts(order);
+  if (!keep) carried = touching_contacts(order, n);
   if (resort) {
     particles.permute(order);
     apply_permutation(cell, order);
@@ -202,6 +213,36 @@ void NeighbourList::balance_threads() {
     }
     thread_rows_[t] = lo;
   }
+}
+
+void NeighbourList::save(BinaryWriter& out) const {
+  out.array(row_start);
+  out.array(partner);
+  out.array(image);
+  out.array(touching);
+  out.array(history);
+  out.value(cells_per_axis_);
+  out.value(inverse_cell_size_);
+  out.value(shifts_);
+  out.array(position_at_build_);
+  out.value(builds_);
+}
+
+void NeighbourList::load(BinaryReader& in) {
+  in.array(row_start);
+  in.array(partner);
+  in.array(image);
+  in.array(touching);
+  in.array(history);
+  in.value(cells_per_axis_);
+  in.value(inverse_cell_size_);
+  in.value(shifts_);
+  in.array(position_at_build_);
+  in.value(builds_);
+  if (row_start.empty() || partner.size() != row_start.back() || image.size() != partner.size() ||
+      touching.size() != partner.size() || history.size() != partner.size())
+    throw Error(in.source() + ": inconsistent neighbour list");
+  balance_threads();
 }
 
 bool NeighbourList::needs_rebuild(const ParticleStore& particles, double skin) const {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/binary_archive.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/particles.hpp"
@@ -38,12 +39,18 @@ class NeighbourList {
 
   // Rebuilds the list for the particles' current positions. Wraps periodic positions, re-sorts
   // particles by cell when due (returning the order applied, else empty), and carries the
-  // history of touching pairs over to the new list.
+  // history of touching pairs over to the new list. With `keep`, only those particles stay (in
+  // that order, which is returned) and the contacts of the others are dropped; such a build does
+  // not also re-sort.
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
-                                   const NeighbourSettings& settings);
+                                   const NeighbourSettings& settings,
+                                   const std::vector<std::uint32_t>* keep = nullptr);
   // True when some particle moved more than half the skin since the last build.
   bool needs_rebuild(const ParticleStore& particles, double skin) const;
   std::int64_t builds() const { return builds_; }
+  // The whole list, bit for bit (checkpoints); loading rebalances rows over this run's threads.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
   // Rows per thread so that each thread gets about the same number of pairs.
   const std::vector<std::uint32_t>& thread_row_bounds() const { return thread_rows_; }
 
@@ -52,7 +59,9 @@ class NeighbourList {
     std::uint32_t owner, other;
     ContactHistory history;
   };
-  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order) const;
+  // Live contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
+  // particles the order leaves out are dropped.
+  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order, std::size_t old_count) const;
   void setup_grid(const Domain& domain, double cell_size);
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
   void balance_threads();

@@ -23,7 +23,8 @@ struct ParticleStore {
   std::size_t size() const { return id.size(); }
   void add(std::int64_t particle_id, const Vec3& where, double particle_radius, double density,
            const Vec3& v = {}, const Vec3& omega = {});
-  // Reorders every field so that new index k holds the particle that was at order[k].
+  // Reorders every field so that new index k holds the particle that was at order[k] (dropping
+  // the particles `order` does not name).
   void permute(std::span<const std::uint32_t> order);
 
   double kinetic_energy() const;     // sum of m v^2 / 2
@@ -33,10 +34,11 @@ struct ParticleStore {
   double largest_radius() const;
 };
 
-// Applies `order` (new index k <- old index order[k]) to any per-particle array.
+// Applies `order` (new index k <- old index order[k]) to any per-particle array. An order shorter
+// than the array keeps only the particles it names.
 template <typename T>
 void apply_permutation(std::vector<T>& values, std::span<const std::uint32_t> order) {
-  std::vector<T> reordered(values.size());
+  std::vector<T> reordered(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = values[order[k]];
   values.swap(reordered);
 }

@@ -39,7 +39,8 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   };
   for (const auto& wall : walls_) add_boundary(wall.friction, wall.surface_energy_factor);
   for (const auto& mesh : meshes_) {
-    if (!mesh.surface) throw Error("mesh wall '" + mesh.name + "' has no surface");
+    const auto* triangles = std::get_if<std::shared_ptr<const geometry::MeshIndex>>(&mesh.surface);
+    if (triangles && !*triangles) throw Error("body '" + mesh.name + "' has no surface");
     add_boundary(mesh.friction, mesh.surface_energy_factor);
   }
   mesh_loads_.assign(meshes_.size(), {});
@@ -53,7 +54,12 @@ double Simulation::stable_time_step() const {
 }
 
 void Simulation::rebuild_neighbours() {
-  const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours);
+  std::vector<std::uint32_t> keep;
+  for (std::uint32_t i = 0; i < particles_.size(); ++i)
+    if (settings_.keep_region.contains(settings_.domain.wrapped(particles_.position[i]))) keep.push_back(i);
+  const bool removing = keep.size() < particles_.size();
+  removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
+  const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
   if (order.empty()) return;
   for (std::size_t w = 0; w < wall_history_.size(); ++w) {
     apply_permutation(wall_history_[w], order);
@@ -185,42 +191,38 @@ void Simulation::wall_forces(long begin, long end) {
 
 template <typename Law>
 void Simulation::mesh_forces(long begin, long end, std::vector<BodyLoad>& loads) {
+  for (std::size_t m = 0; m < meshes_.size(); ++m)
+    std::visit([&](const auto& surface) { body_forces<Law>(m, shape_of(surface), begin, end, loads[m]); },
+               meshes_[m].surface);
+}
+
+template <typename Law, typename Shape>
+void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long end, BodyLoad& load) {
   auto& p = particles_;
-  for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    const MeshWall& body = meshes_[m];
-    const std::size_t boundary = walls_.size() + m;
-    const ContactParameters& params = wall_parameters_[boundary];
-    const motion::BodyState state = body.motion.at(time_);
-    const Vec3& axis = body.motion.axis;
-    const geometry::MeshIndex& surface = *body.surface;
-    for (long i = begin; i < end; ++i) {
-      const double reach = p.radius[i] + Law::reach(p.radius[i], params);
-      // Into the body frame: the mesh stays put, the particle moves.
-      const Vec3 local = motion::rotate(p.position[i] - state.position, axis, -state.angle);
-      const auto hit = norm_squared(local - surface.centre()) <= std::pow(surface.radius() + reach, 2)
-                           ? surface.closest(local, reach)
-                           : std::nullopt;
-      if (!hit) {
-        wall_touching_[boundary][i] = 0;
-        continue;
-      }
-      // A centre behind a face has gone through it: push it back out along the face normal.
-      const Vec3 face_normal = surface.mesh().normal(hit->triangle);
-      const bool behind = hit->feature == geometry::Feature::face && dot(local - hit->point, face_normal) < 0.0;
-      const Vec3 local_normal = (behind || hit->distance == 0.0) ? -face_normal
-                                                                 : (1.0 / hit->distance) * (hit->point - local);
-      const double gap = (behind ? -hit->distance : hit->distance) - p.radius[i];
-      const Vec3 lever = motion::rotate(hit->point, axis, state.angle);  // contact point - reference
-      const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
-      ContactResult r;
-      wall_contact<Law>(static_cast<std::size_t>(i),
-                        {motion::rotate(local_normal, axis, state.angle), gap, p.radius[i], p.mass[i],
-                         p.radius[i] + 0.5 * gap, 0.0},
-                        {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
-                        boundary, params, r);
-      loads[m].force -= r.force_i;
-      loads[m].torque -= cross(lever, r.force_i);
+  const MeshWall& body = meshes_[m];
+  const std::size_t boundary = walls_.size() + m;
+  const ContactParameters& params = wall_parameters_[boundary];
+  const motion::BodyState state = body.motion.at(time_);
+  const Vec3& axis = body.motion.axis;
+  for (long i = begin; i < end; ++i) {
+    // Into the body frame: the surface stays put, the particle moves.
+    const Vec3 local = motion::rotate(p.position[i] - state.position, axis, -state.angle);
+    const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params));
+    if (!hit) {
+      wall_touching_[boundary][i] = 0;
+      continue;
     }
+    const double gap = hit->centre_distance - p.radius[i];
+    const Vec3 lever = motion::rotate(hit->point, axis, state.angle);  // contact point - reference
+    const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
+    ContactResult r;
+    wall_contact<Law>(static_cast<std::size_t>(i),
+                      {motion::rotate(hit->normal, axis, state.angle), gap, p.radius[i], p.mass[i],
+                       p.radius[i] + 0.5 * gap, 0.0},
+                      {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
+                      boundary, params, r);
+    load.force -= r.force_i;
+    load.torque -= cross(lever, r.force_i);
   }
 }
 
@@ -279,6 +281,71 @@ void Simulation::sum_mesh_loads() {
       mesh_loads_[m].force += partial[m].force;
       mesh_loads_[m].torque += partial[m].torque;
     }
+}
+
+std::optional<Instability> Simulation::find_instability(double speed_limit_m_s) const {
+  const auto& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double speed = norm(p.velocity[i]);
+    const Vec3& x = p.position[i];
+    const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(speed) &&
+                        std::isfinite(norm(p.angular_velocity[i]));
+    if (!finite || speed > speed_limit_m_s) return Instability{p.id[i], x, speed};
+  }
+  return std::nullopt;
+}
+
+namespace {
+constexpr std::uint64_t state_format = 1;
+}
+
+void Simulation::save_state(BinaryWriter& out) const {
+  const auto& p = particles_;
+  out.value(state_format);
+  out.value(time_step_);
+  out.value(time_);
+  out.value(steps_);
+  out.value(removed_);
+  out.array(p.id); out.array(p.radius); out.array(p.mass); out.array(p.inverse_mass);
+  out.array(p.inverse_inertia); out.array(p.position); out.array(p.velocity);
+  out.array(p.angular_velocity); out.array(p.force); out.array(p.torque);
+  neighbours_.save(out);
+  out.value(static_cast<std::uint64_t>(wall_history_.size()));
+  for (std::size_t b = 0; b < wall_history_.size(); ++b) {
+    out.array(wall_history_[b]);
+    out.array(wall_touching_[b]);
+  }
+  out.array(mesh_loads_);
+}
+
+void Simulation::restore_state(BinaryReader& in) {
+  if (in.value<std::uint64_t>() != state_format) throw Error(in.source() + ": unknown checkpoint format");
+  if (in.value<double>() != time_step_)
+    throw Error(in.source() + ": the checkpoint was made with another time step than this scenario gives");
+  auto& p = particles_;
+  in.value(time_);
+  in.value(steps_);
+  in.value(removed_);
+  in.array(p.id); in.array(p.radius); in.array(p.mass); in.array(p.inverse_mass);
+  in.array(p.inverse_inertia); in.array(p.position); in.array(p.velocity);
+  in.array(p.angular_velocity); in.array(p.force); in.array(p.torque);
+  const std::size_t n = p.size();
+  for (const std::size_t size : {p.radius.size(), p.mass.size(), p.inverse_mass.size(), p.inverse_inertia.size(),
+                                 p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(),
+                                 p.torque.size()})
+    if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
+  neighbours_.load(in);
+  if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
+  if (in.value<std::uint64_t>() != wall_history_.size())
+    throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
+  for (std::size_t b = 0; b < wall_history_.size(); ++b) {
+    in.array(wall_history_[b]);
+    in.array(wall_touching_[b]);
+    if (wall_history_[b].size() != p.size() || wall_touching_[b].size() != p.size())
+      throw Error(in.source() + ": inconsistent wall contact history");
+  }
+  in.array(mesh_loads_);
+  if (mesh_loads_.size() != meshes_.size()) throw Error(in.source() + ": inconsistent body loads");
 }
 
 std::size_t Simulation::touching_pairs() const {

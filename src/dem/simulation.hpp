@@ -2,6 +2,7 @@
 // The engine facade: particles, walls, the chosen contact law and the velocity-Verlet loop.
 // It holds state and advances it; it writes no files.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dem/contact_law.hpp"
@@ -21,11 +22,22 @@ struct SimulationSettings {
   double time_step = 0.0;  // <= 0: the default step from the smallest particle
   bool allow_unstable_time_step = false;
   NeighbourSettings neighbours;
+  // Particles whose centre leaves this box are removed at the next neighbour rebuild (powder
+  // falling off the end of the bed, or lost through a gap).
+  Bounds keep_region;
 };
 
 struct StepCounters {
   std::int64_t steps = 0;
   std::int64_t neighbour_builds = 0;
+  std::int64_t particles_removed = 0;
+};
+
+// A particle whose state is not finite or whose speed passed a limit: the run has gone unstable.
+struct Instability {
+  std::int64_t particle_id = 0;
+  Vec3 position;
+  double speed_m_s = 0.0;
 };
 
 // The neighbour settings with the pair reach of the material's contact law filled in.
@@ -52,7 +64,16 @@ class Simulation {
   double time() const { return time_; }
   double time_step() const { return time_step_; }
   double stable_time_step() const;
-  StepCounters counters() const { return {steps_, neighbours_.builds()}; }
+  StepCounters counters() const { return {steps_, neighbours_.builds(), removed_}; }
+
+  // The first particle (by index) with a non-finite position or velocity or a speed above
+  // `speed_limit_m_s`, if any.
+  std::optional<Instability> find_instability(double speed_limit_m_s) const;
+
+  // The complete dynamic state, bit for bit, for checkpoints. Restoring into a Simulation built
+  // from the same scenario continues the saved run exactly (same thread count).
+  void save_state(BinaryWriter& out) const;
+  void restore_state(BinaryReader& in);
 
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
   double elastic_energy() const;
@@ -64,6 +85,8 @@ class Simulation {
   template <typename Law> void pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
   template <typename Law> void mesh_forces(long begin, long end, std::vector<BodyLoad>& loads);
+  template <typename Law, typename Shape>
+  void body_forces(std::size_t m, const Shape& shape, long begin, long end, BodyLoad& load);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
@@ -90,6 +113,7 @@ class Simulation {
   double time_ = 0.0;
   double time_step_ = 0.0;
   std::int64_t steps_ = 0;
+  std::int64_t removed_ = 0;
 };
 
 }  // namespace spreadsim::dem

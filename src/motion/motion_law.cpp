@@ -17,20 +17,35 @@ Vec3 Traverse::velocity_at(double t) const {
   return (t >= start_s && t < end_s) ? velocity : Vec3{};
 }
 
+double ActiveWindow::elapsed(double t) const { return std::clamp(t, start_s, end_s) - start_s; }
+
+Vec3 SmoothTraverse::displacement(double t) const {
+  const double tau = std::clamp((t - start_s) / (end_s - start_s), 0.0, 1.0);
+  return (0.5 * (1.0 - std::cos(std::numbers::pi * tau))) * distance;
+}
+
+Vec3 SmoothTraverse::velocity_at(double t) const {
+  if (t < start_s || t >= end_s) return {};
+  const double duration = end_s - start_s;
+  return (0.5 * std::numbers::pi / duration * std::sin(std::numbers::pi * (t - start_s) / duration)) * distance;
+}
+
 Vec3 LinearOscillation::displacement(double t) const {
-  return (amplitude_m * std::sin(two_pi * frequency_hz * t)) * direction;
+  return (amplitude_m * std::sin(two_pi * frequency_hz * window.elapsed(t))) * direction;
 }
 
 Vec3 LinearOscillation::velocity_at(double t) const {
-  return (amplitude_m * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * t)) * direction;
+  if (!window.contains(t)) return {};
+  return (amplitude_m * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * window.elapsed(t))) * direction;
 }
 
 double AngularOscillation::angle(double t) const {
-  return amplitude_rad * std::sin(two_pi * frequency_hz * t);
+  return amplitude_rad * std::sin(two_pi * frequency_hz * window.elapsed(t));
 }
 
 double AngularOscillation::rate(double t) const {
-  return amplitude_rad * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * t);
+  if (!window.contains(t)) return 0.0;
+  return amplitude_rad * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * window.elapsed(t));
 }
 
 BodyState BodyMotion::at(double t) const {

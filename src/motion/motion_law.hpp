@@ -15,7 +15,17 @@
 
 namespace spreadsim::motion {
 
-// x(t) = velocity * (t - start), held constant before start and after end (piston lift, traverse).
+// The time interval in which a law acts. Before it the law contributes nothing; after it the law
+// holds the displacement or angle it reached, with zero velocity (a tool stops where it is).
+struct ActiveWindow {
+  double start_s = 0.0;
+  double end_s = std::numeric_limits<double>::infinity();
+  bool contains(double t) const { return t >= start_s && t < end_s; }
+  // Time since the start, clamped to the window: the law's own clock.
+  double elapsed(double t) const;
+};
+
+// x(t) = velocity * (t - start) inside the window (the tool's traverse).
 struct Traverse {
   Vec3 velocity;
   double start_s = 0.0;
@@ -24,31 +34,45 @@ struct Traverse {
   Vec3 velocity_at(double t) const;
 };
 
-// x(t) = direction * amplitude * sin(2 pi f t): transverse (y) or vertical (z) oscillation.
-struct LinearOscillation {
-  Vec3 direction;
-  double amplitude_m = 0.0;
-  double frequency_hz = 0.0;
+// Moves by `distance` between start and end with the velocity profile sin(pi tau), zero at
+// both ends, so that a piston lifting a loose pile does not throw it (the piston lift).
+struct SmoothTraverse {
+  Vec3 distance;
+  double start_s = 0.0;
+  double end_s = 1.0;
   Vec3 displacement(double t) const;
   Vec3 velocity_at(double t) const;
 };
 
-// theta(t) = omega t (constant rotation; negative omega about +y is counter-rotation).
-struct Rotation {
-  double angular_velocity_rad_s = 0.0;
-  double angle(double t) const { return angular_velocity_rad_s * t; }
-  double rate(double) const { return angular_velocity_rad_s; }
+// x(t) = direction * amplitude * sin(2 pi f (t - start)): transverse (y) or vertical (z)
+// oscillation.
+struct LinearOscillation {
+  Vec3 direction;
+  double amplitude_m = 0.0;
+  double frequency_hz = 0.0;
+  ActiveWindow window;
+  Vec3 displacement(double t) const;
+  Vec3 velocity_at(double t) const;
 };
 
-// theta(t) = theta0 sin(2 pi f t).
+// theta(t) = omega (t - start) (constant rotation; negative omega about +y is counter-rotation).
+struct Rotation {
+  double angular_velocity_rad_s = 0.0;
+  ActiveWindow window;
+  double angle(double t) const { return angular_velocity_rad_s * window.elapsed(t); }
+  double rate(double t) const { return window.contains(t) ? angular_velocity_rad_s : 0.0; }
+};
+
+// theta(t) = theta0 sin(2 pi f (t - start)).
 struct AngularOscillation {
   double amplitude_rad = 0.0;
   double frequency_hz = 0.0;
+  ActiveWindow window;
   double angle(double t) const;
   double rate(double t) const;
 };
 
-using TranslationLaw = std::variant<Traverse, LinearOscillation>;
+using TranslationLaw = std::variant<Traverse, SmoothTraverse, LinearOscillation>;
 using RotationLaw = std::variant<Rotation, AngularOscillation>;
 
 // Where a body is at time t: reference point, its velocity, angle and rate about the axis.
