@@ -120,6 +120,33 @@ TEST(Config, FromFileNamesThePathAndKnowsItsFolder) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Config, ExtendsReadsTheBaseAndReplacesItsValuesTableByTable) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("spreadsim-test-extends-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "base" / "parts");
+  const auto write = [](const std::filesystem::path& file, const std::string& text) { std::ofstream(file) << text; };
+  write(dir / "base" / "setup.toml", "[a]\nx = 1\ny = 2\n[b]\nz = 3\n[c]\nf = \"parts/tool.stl\"\n");
+  write(dir / "base" / "parts" / "tool.stl", "solid t\nendsolid t\n");
+  write(dir / "case.toml", "extends = \"base/setup.toml\"\n[a]\ny = 20\nw = 4\n");
+  auto doc = ConfigDocument::from_file(dir / "case.toml");
+  const ConfigSection a = doc.root().section("a");
+  EXPECT_EQ(a.number("x", 0), 1.0);   // kept from the base
+  EXPECT_EQ(a.number("y", 0), 20.0);  // replaced
+  EXPECT_EQ(a.number("w", 0), 4.0);   // added
+  EXPECT_EQ(doc.root().section("b").number("z", 0), 3.0);
+  // A path in the base is relative to the base's folder.
+  EXPECT_EQ(doc.root().section("c").existing_file("f"), dir / "base" / "parts" / "tool.stl");
+  doc.reject_unknown_keys();
+  // Errors name the file each value came from.
+  const ConfigError e = config_error_of([&] { doc.root().section("b").boolean("z", false); });
+  EXPECT_TRUE(mentions(e.what(), (dir / "base" / "setup.toml").string() + ":5")) << e.what();
+  write(dir / "loop.toml", "extends = \"loop.toml\"\n");
+  EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "loop.toml"); }).what(), "extends"));
+  write(dir / "missing.toml", "extends = \"nowhere.toml\"\n");
+  EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "missing.toml"); }).what(), "nowhere.toml"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Config, Vec3AndBool3) {
   auto doc = ConfigDocument::from_string(
       "[domain]\n"

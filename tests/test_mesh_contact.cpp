@@ -107,5 +107,67 @@ TEST(MeshContact, EdgeOfTwoRollerFacesGivesOneContact) {
   EXPECT_NEAR(corner, 0.34 * 1e-7, 1e-3 * 0.34 * 1e-7);
 }
 
+// Normal load of a particle pressed `overlap` into the circle of radius r at angle phi (in the
+// x-z plane) by a body of the given surface.
+// A small box around `where`: the roller is large, the particle's neighbourhood is not.
+SimulationSettings settings_around(const Material& m, const Vec3& where) {
+  SimulationSettings s = test::box_settings(m, 1e-3, false);
+  s.domain.min = where - Vec3{0.2e-3, 0.2e-3, 0.2e-3};
+  s.domain.max = where + Vec3{0.2e-3, 0.2e-3, 0.2e-3};
+  return s;
+}
+
+double pressed_load(const BodySurface& surface, double r, double phi, double overlap) {
+  Material m = test::plain_material(0.3);
+  ParticleStore p;
+  const double centre = r + radius - overlap;
+  const Vec3 where{centre * std::cos(phi), 0.5e-3, centre * std::sin(phi)};
+  p.add(1, where, radius, 4430.0);
+  Simulation sim(settings_around(m, where), std::move(p), {}, {{"tool", surface, {}, 0.0, 1.0}});
+  return norm(sim.mesh_loads()[0].force);
+}
+
+TEST(MeshContact, SegmentedRollerMatchesTheAnalyticCylinderWithinItsSagitta) {
+  // The study's roller: 10 mm, 125 segments, corners on the circle. The analytic cylinder is
+  // exact; the mesh agrees at a corner and lies the sagitta R (1 - cos(pi / 125)) = 1.58 um
+  // inside mid-face, which is the stated tolerance of the segmented roller.
+  const double r = 5e-3, k = 0.34;
+  const auto mesh = std::make_shared<const geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
+  const BodySurface cylinder = geometry::Cylinder{r};
+  const double sagitta = r * (1.0 - std::cos(std::numbers::pi / 125));
+  ASSERT_NEAR(sagitta, 1.579e-6, 1e-9);
+  const Vec3 corner = mesh->mesh().vertices[0];
+  const double corner_angle = std::atan2(corner.z, corner.x);
+  const double face_angle = corner_angle + std::numbers::pi / 125;  // middle of the face next to it
+  const double overlap = 3e-6;
+  for (const double phi : {corner_angle, face_angle})
+    EXPECT_NEAR(pressed_load(cylinder, r, phi, overlap), k * overlap, 1e-9 * k * overlap) << phi;
+  EXPECT_NEAR(pressed_load(mesh, r, corner_angle, overlap), k * overlap, 1e-6 * k * overlap);
+  EXPECT_NEAR(pressed_load(mesh, r, face_angle, overlap), k * (overlap - sagitta), 1e-3 * k * overlap);
+}
+
+TEST(MeshContact, ParticleBouncesOffTheCylinderAsOffAPlane) {
+  // Normal impact on the top of the analytic cylinder: the law sees a wall (R* = R_i), so the
+  // particle rebounds exactly as from the plane tangent there.
+  Material m = test::plain_material(0.3);
+  const double r = 5e-3, v = 0.05;
+  const Vec3 start{0.0, 0.5e-3, r + radius + 1e-6};
+  const auto rebound = [&](bool cylinder) {
+    ParticleStore p;
+    p.add(1, start, radius, 4430.0, {0.0, 0.0, -v});
+    std::vector<PlaneWall> planes;
+    std::vector<MeshWall> bodies;
+    if (cylinder) bodies.push_back({"tool", geometry::Cylinder{r}, {}, 0.0, 1.0});
+    else planes.push_back({{0, 0, r}, {0, 0, 1}, {}, 0.0, 1.0});
+    Simulation sim(settings_around(m, start), std::move(p), planes, bodies);
+    sim.run(400);
+    return sim.particles().velocity[0];
+  };
+  const Vec3 on_cylinder = rebound(true), on_plane = rebound(false);
+  EXPECT_GT(on_cylinder.z, 0.25 * v);  // e = 0.3 up to the coarse step's error
+  EXPECT_NEAR(on_cylinder.z, on_plane.z, 1e-12 * v);
+  EXPECT_NEAR(on_cylinder.x, 0.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace spreadsim::dem

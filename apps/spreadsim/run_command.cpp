@@ -4,8 +4,11 @@
 
 #include "commands.hpp"
 #include "core/config.hpp"
+#include "core/error.hpp"
+#include "io/run_folder.hpp"
 #include "process/explicit_scenario.hpp"
 #include "process/run_scenario.hpp"
+#include "process/run_spreading.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::cli {
@@ -21,17 +24,59 @@ struct RunArguments {
   int threads = 0;
   bool quiet = false;
   std::vector<std::string> overrides;
+  std::string restart;
+  double pause_at_s = 0.0;
 };
 
 std::string default_scenario() {
-  return std::string(build_info::source_dir) + "/scenarios/drop_demo/drop_demo.toml";
+  return std::string(build_info::source_dir) + "/scenarios/spreading_demo/spreading_demo.toml";
+}
+
+std::ostream* progress_stream(const RunArguments& args) { return args.quiet ? nullptr : &std::cerr; }
+
+void report(const process::SpreadingOutcome& outcome) {
+  if (!outcome.finished) {
+    std::cout << "paused; work folder: " << outcome.folder.string() << "\n";
+    return;
+  }
+  const auto& m = outcome.metrics;
+  std::cout << "run folder: " << outcome.folder.string() << "\n"
+            << "steps: " << m["steps"] << ", wall time: " << m["wall_time_s"]
+            << " s, particle-steps/s: " << m["particle_steps_per_s"] << "\n";
+  for (const char* key : {"packing_fraction_mean", "packing_fraction_std", "mean_layer_height_um", "coverage",
+                          "particles_removed"})
+    std::cout << key << ": " << m[key] << "\n";
+}
+
+void run_spreading(const process::SpreadingScenario& scenario, const std::filesystem::path& out,
+                   const RunArguments& args, bool restart) {
+  process::SpreadingRunOptions options{out, progress_stream(args), restart, std::nullopt};
+  if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
+  if (!args.quiet)
+    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles << " particles, "
+              << to_string(scenario.kinematics.type) << ", " << omp_get_max_threads() << " threads) -> " << out.string()
+              << "\n";
+  report(process::run_spreading(scenario, options));
+}
+
+void restart(const RunArguments& args) {
+  if (!args.scenario.empty() || !args.overrides.empty())
+    throw Error("--restart continues the run exactly as it was started: give no scenario and no --set");
+  const std::filesystem::path out = io::RunFolder::destination_of_partial(args.restart);
+  run_spreading(process::scenario_of_work_folder(out.string() + ".partial"), out, args, true);
 }
 
 void run(const RunArguments& args) {
   use_threads(args.threads);
+  if (!args.restart.empty()) return restart(args);
   const std::string file = args.scenario.empty() ? default_scenario() : args.scenario;
   ConfigDocument document = ConfigDocument::from_file(file);
   for (const auto& assignment : args.overrides) document.apply_override(assignment);
+  if (process::is_spreading_scenario(document)) {
+    const process::SpreadingScenario scenario = process::read_spreading_scenario(document);
+    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name : args.out, args, false);
+  }
+  if (args.pause_at_s > 0.0) throw Error("--pause-at-s needs a spreading scenario");
   const process::ExplicitScenario scenario = process::read_explicit_scenario(document);
   const std::filesystem::path out = args.out.empty() ? "runs/" + scenario.name : args.out;
   if (!args.quiet)
@@ -49,7 +94,8 @@ void run(const RunArguments& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run a scenario (default: the shipped demo scenarios/drop_demo/drop_demo.toml)");
+      "run", "Run a scenario: a spreading process or explicit particles (default: the spreading demo "
+             "scenarios/spreading_demo/spreading_demo.toml)");
   cmd->add_option("scenario", args->scenario, "Scenario TOML file");
   cmd->add_option("--out", args->out, "Run folder to write (default: runs/<scenario name>)");
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
@@ -57,6 +103,11 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", args->overrides,
                   "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  cmd->add_option("--restart", args->restart,
+                  "Continue an unfinished spreading run from the checkpoint in DIR (the run's .partial folder)");
+  cmd->add_option("--pause-at-s", args->pause_at_s,
+                  "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args] { run(*args); });
 }
 

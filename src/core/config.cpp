@@ -53,19 +53,45 @@ void collect_unknown(const toml::node& node, const std::string& path,
   if (!used.count(path)) unknown.emplace_back(&node, path);
 }
 
+// Values of `over` replace those of `base`; tables merge key by key.
+void merge_into(toml::table& base, const toml::table& over) {
+  for (const auto& [key, node] : over) {
+    auto* existing = base.get(key);
+    if (existing && existing->is_table() && node.is_table()) merge_into(*existing->as_table(), *node.as_table());
+    else base.insert_or_assign(key, node);
+  }
+}
+
+toml::table parse_with_bases(const std::filesystem::path& file, int depth) {
+  if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such file");
+  toml::table table;
+  try {
+    table = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(file.string(), e.source().begin.line, "", "invalid TOML: " + std::string(e.description()));
+  }
+  const toml::node* extends = table.get("extends");
+  if (!extends) return table;
+  const auto line = static_cast<long>(extends->source().begin.line);
+  if (!extends->is_string()) throw ConfigError(file.string(), line, "extends", "expected the file name of a base scenario");
+  if (depth >= 8) throw ConfigError(file.string(), line, "extends", "more than 8 levels of extends (a cycle?)");
+  const std::filesystem::path base_file =
+      std::filesystem::absolute(file).parent_path() / std::string(*extends->value<std::string>());
+  if (!std::filesystem::exists(base_file))
+    throw ConfigError(file.string(), line, "extends", "base scenario not found: " + base_file.string());
+  toml::table merged = parse_with_bases(base_file, depth + 1);
+  table.erase("extends");
+  merge_into(merged, table);
+  return merged;
+}
+
 }  // namespace
 
 ConfigDocument ConfigDocument::from_file(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such file");
   ConfigDocument doc;
   doc.source_name_ = file.string();
   doc.base_dir_ = std::filesystem::absolute(file).parent_path();
-  try {
-    doc.table_ = std::make_shared<toml::table>(toml::parse_file(file.string()));
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(doc.source_name_, e.source().begin.line, "",
-                      "invalid TOML: " + std::string(e.description()));
-  }
+  doc.table_ = std::make_shared<toml::table>(parse_with_bases(file, 0));
   doc.used_keys_ = std::make_shared<std::set<std::string>>();
   return doc;
 }
@@ -234,7 +260,13 @@ std::array<bool, 3> ConfigSection::bool3(const std::string& key,
 std::filesystem::path ConfigSection::path(const std::string& key,
                                           const std::string& fallback) const {
   const std::filesystem::path value = string(key, fallback);
-  return value.is_absolute() ? value : doc_->base_dir() / value;
+  if (value.is_absolute()) return value;
+  // Relative to the file the value was written in (a base scenario may live elsewhere).
+  const toml::node* node = table_ ? table_->get(key) : nullptr;
+  const auto& source = node ? node->source().path : nullptr;
+  if (source && std::filesystem::is_regular_file(*source))
+    return std::filesystem::absolute(*source).parent_path() / value;
+  return doc_->base_dir() / value;
 }
 
 std::filesystem::path ConfigSection::existing_file(const std::string& key) const {

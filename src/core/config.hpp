@@ -20,6 +20,9 @@ class ConfigSection;
 // A parsed TOML document plus the bookkeeping of which keys were read.
 class ConfigDocument {
  public:
+  // A file may start from another: `extends = "base.toml"` (relative to the file) reads the
+  // base first and lets this file's keys replace its values, table by table. Errors still name
+  // the file and line each value came from.
   static ConfigDocument from_file(const std::filesystem::path& file);
   static ConfigDocument from_string(std::string_view text, std::string source_name);
 

@@ -9,7 +9,7 @@ std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, c
   const auto hit = mesh.closest(centre, reach);
   if (!hit) return std::nullopt;
   // A centre behind a face has gone through it: push it back out along the face normal.
-  const Vec3 face_normal = mesh.mesh().normal(hit->triangle);
+  const Vec3& face_normal = mesh.normal(hit->triangle);
   const bool behind = hit->feature == geometry::Feature::face && dot(centre - hit->point, face_normal) < 0.0;
   const Vec3 normal = (behind || hit->distance == 0.0) ? -face_normal : (1.0 / hit->distance) * (hit->point - centre);
   return SurfaceContact{hit->point, normal, behind ? -hit->distance : hit->distance};

@@ -204,20 +204,22 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long
   const ContactParameters& params = wall_parameters_[boundary];
   const motion::BodyState state = body.motion.at(time_);
   const Vec3& axis = body.motion.axis;
+  const motion::Rotor to_world(axis, state.angle);
+  const motion::Rotor to_body = to_world.inverse();
   for (long i = begin; i < end; ++i) {
     // Into the body frame: the surface stays put, the particle moves.
-    const Vec3 local = motion::rotate(p.position[i] - state.position, axis, -state.angle);
+    const Vec3 local = to_body(p.position[i] - state.position);
     const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params));
     if (!hit) {
       wall_touching_[boundary][i] = 0;
       continue;
     }
     const double gap = hit->centre_distance - p.radius[i];
-    const Vec3 lever = motion::rotate(hit->point, axis, state.angle);  // contact point - reference
+    const Vec3 lever = to_world(hit->point);  // contact point - reference
     const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
     ContactResult r;
     wall_contact<Law>(static_cast<std::size_t>(i),
-                      {motion::rotate(hit->normal, axis, state.angle), gap, p.radius[i], p.mass[i],
+                      {to_world(hit->normal), gap, p.radius[i], p.mass[i],
                        p.radius[i] + 0.5 * gap, 0.0},
                       {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
                       boundary, params, r);

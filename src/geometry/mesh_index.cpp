@@ -26,12 +26,21 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
     box_.min[a] -= query_radius;
     box_.max[a] += query_radius;
   }
-  // Cells of at least the query radius, and at most about 64 per axis.
-  double longest = 0.0;
-  for (int a = 0; a < 3; ++a) longest = std::max(longest, box_.max[a] - box_.min[a]);
-  cell_size_ = std::max(query_radius, longest / 64.0);
-  for (int a = 0; a < 3; ++a)
-    cells_[a] = std::max(1L, static_cast<long>(std::ceil((box_.max[a] - box_.min[a]) / cell_size_)));
+  // Cells of the query radius, so that a cell lists few triangles, unless that needs more than
+  // max_cells cells.
+  constexpr double max_cells = 4e6;
+  cell_size_ = query_radius;
+  const auto count_cells = [&] {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      cells_[a] = std::max(1L, static_cast<long>(std::ceil((box_.max[a] - box_.min[a]) / cell_size_)));
+      total *= static_cast<double>(cells_[a]);
+    }
+    return total;
+  };
+  while (count_cells() > max_cells) cell_size_ *= 1.25;
+  normals_.reserve(mesh_.size());
+  for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
 
   // Each triangle is listed in every cell its box, grown by the query radius, overlaps; a point's
   // own cell then lists every triangle within the query radius of it.
@@ -76,6 +85,9 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
   double best_squared = max_distance * max_distance;
   for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
     const std::uint32_t t = cell_triangles_[k];
+    // Farther from the triangle's plane than the best so far: cannot be closer.
+    const double from_plane = dot(p - mesh_.corner(t, 0), normals_[t]);
+    if (from_plane * from_plane > best_squared) continue;
     const TrianglePoint q = closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
     const double d2 = norm_squared(q.point - p);
     if (d2 > best_squared) continue;

@@ -25,6 +25,7 @@ class MeshIndex {
   // sphere touching two faces at their shared edge gets one contact, not two.
   std::optional<MeshPoint> closest(const Vec3& p, double max_distance) const;
   const TriangleMesh& mesh() const { return mesh_; }
+  const Vec3& normal(std::uint32_t triangle) const { return normals_[triangle]; }
   // Centre and radius of a sphere enclosing the mesh, for a quick rejection.
   const Vec3& centre() const { return centre_; }
   double radius() const { return radius_; }
@@ -32,6 +33,7 @@ class MeshIndex {
  private:
   long cell_index(const Vec3& p) const;  // -1 outside the grid
   TriangleMesh mesh_;
+  std::vector<Vec3> normals_;  // unit, per triangle
   Box3 box_;
   double cell_size_ = 0.0;
   std::array<long, 3> cells_{1, 1, 1};

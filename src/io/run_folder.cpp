@@ -23,8 +23,47 @@ RunFolder::RunFolder(fs::path destination) : destination_(fs::absolute(std::move
   if (ec) throw Error(temporary_.string() + ": cannot create folder: " + ec.message());
 }
 
+namespace {
+constexpr const char* partial_suffix = ".partial";
+}
+
+RunFolder::RunFolder(fs::path destination, Resumable, bool continue_existing)
+    : destination_(fs::absolute(std::move(destination))), keep_on_failure_(true) {
+  if (destination_.filename().empty()) destination_ = destination_.parent_path();
+  temporary_ = destination_.parent_path() / (destination_.filename().string() + partial_suffix);
+  std::error_code ec;
+  if (continue_existing) {
+    if (!fs::is_directory(temporary_)) throw Error(temporary_.string() + ": no unfinished run to continue");
+    return;
+  }
+  fs::create_directories(destination_.parent_path(), ec);
+  fs::remove_all(temporary_, ec);
+  fs::create_directory(temporary_, ec);
+  if (ec) throw Error(temporary_.string() + ": cannot create folder: " + ec.message());
+}
+
+RunFolder RunFolder::resumable(fs::path destination, bool continue_existing) {
+  return RunFolder(std::move(destination), Resumable{}, continue_existing);
+}
+
+fs::path RunFolder::destination_of_partial(const fs::path& partial) {
+  fs::path folder = fs::absolute(partial);
+  if (folder.filename().empty()) folder = folder.parent_path();
+  const std::string name = folder.filename().string();
+  const std::string suffix = partial_suffix;
+  if (name.size() > suffix.size() && name.ends_with(suffix))
+    return folder.parent_path() / name.substr(0, name.size() - suffix.size());
+  return folder;  // the destination itself was named
+}
+
+RunFolder::RunFolder(RunFolder&& other) noexcept
+    : destination_(std::move(other.destination_)), temporary_(std::move(other.temporary_)),
+      committed_(other.committed_), keep_on_failure_(other.keep_on_failure_) {
+  other.committed_ = true;  // the moved-from folder owns nothing
+}
+
 RunFolder::~RunFolder() {
-  if (committed_) return;
+  if (committed_ || keep_on_failure_) return;
   std::error_code ec;
   fs::remove_all(temporary_, ec);
 }

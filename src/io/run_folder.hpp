@@ -8,7 +8,15 @@ namespace spreadsim::io {
 class RunFolder {
  public:
   explicit RunFolder(std::filesystem::path destination);
-  ~RunFolder();  // removes the temporary folder unless committed
+
+  // A run that can be restarted works in the visible sibling `<destination>.partial`, which is
+  // kept when the run fails so that its checkpoint can be continued. `continue_existing` opens
+  // that folder as it is (a restart); otherwise an old one is cleared.
+  static RunFolder resumable(std::filesystem::path destination, bool continue_existing);
+  // The destination a `.partial` work folder belongs to.
+  static std::filesystem::path destination_of_partial(const std::filesystem::path& partial);
+  ~RunFolder();  // removes the temporary folder unless committed (or resumable)
+  RunFolder(RunFolder&& other) noexcept;
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
@@ -18,8 +26,11 @@ class RunFolder {
   void commit();
 
  private:
+  struct Resumable {};
+  RunFolder(std::filesystem::path destination, Resumable, bool continue_existing);
   std::filesystem::path destination_, temporary_;
   bool committed_ = false;
+  bool keep_on_failure_ = false;
 };
 
 }  // namespace spreadsim::io

@@ -63,9 +63,6 @@ BodyState BodyMotion::at(double t) const {
   return s;
 }
 
-Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return c * v + s * cross(axis, v) + ((1.0 - c) * dot(axis, v)) * axis;
-}
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) { return Rotor(axis, angle)(v); }
 
 }  // namespace spreadsim::motion

@@ -7,6 +7,7 @@
 // a roller). A roller traversing in +x rolls forward (like a wheel) with a positive angular
 // velocity about +y; counter-rotation, the study's kinematic, turns the other way, so that the
 // roller's lower surface moves in +x, with the traverse, against the powder ahead of it.
+#include <cmath>
 #include <limits>
 #include <variant>
 #include <vector>
@@ -95,5 +96,14 @@ struct BodyMotion {
 
 // Rotation of `v` by `angle` about the unit `axis` (Rodrigues' formula).
 Vec3 rotate(const Vec3& v, const Vec3& axis, double angle);
+
+// The same rotation with its cosine and sine computed once, for applying it to many vectors.
+struct Rotor {
+  Vec3 axis;
+  double c = 1.0, s = 0.0;
+  Rotor(const Vec3& unit_axis, double angle) : axis(unit_axis), c(std::cos(angle)), s(std::sin(angle)) {}
+  Vec3 operator()(const Vec3& v) const { return c * v + s * cross(axis, v) + ((1.0 - c) * dot(axis, v)) * axis; }
+  Rotor inverse() const { Rotor r = *this; r.s = -s; return r; }
+};
 
 }  // namespace spreadsim::motion

@@ -1,2 +1,3 @@
-add_library(spreadsim_process explicit_scenario.cpp run_scenario.cpp benchmark_workload.cpp)
-target_link_libraries(spreadsim_process PUBLIC spreadsim_io spreadsim_xray spreadsim_powder)
+file(GLOB process_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(spreadsim_process ${process_sources})
+target_link_libraries(spreadsim_process PUBLIC spreadsim_io spreadsim_xray spreadsim_powder spreadsim_analysis)

@@ -7,13 +7,10 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "process/scenario_sections.hpp"
 
 namespace spreadsim::process {
 namespace {
-
-void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
-  if (!ok) section.fail(key, why);
-}
 
 dem::Domain read_domain(const ConfigSection& s) {
   dem::Domain d;
@@ -23,36 +20,6 @@ dem::Domain read_domain(const ConfigSection& s) {
   for (int axis = 0; axis < 3; ++axis)
     require(d.max[axis] > d.min[axis], s, "max_m", "must exceed min_m on every axis");
   return d;
-}
-
-dem::Material read_material(const ConfigSection& s) {
-  dem::Material m;
-  m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
-  require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
-  m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
-  require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio", "must be in (-1, 0.5]");
-  m.normal_stiffness_n_m = s.number("normal_stiffness_n_m", m.normal_stiffness_n_m);
-  require(m.normal_stiffness_n_m > 0, s, "normal_stiffness_n_m", "must be positive");
-  m.restitution = s.number("restitution", m.restitution);
-  require(m.restitution >= 0.0 && m.restitution <= 1.0, s, "restitution", "must be in [0, 1]");
-  m.friction = s.number("friction", m.friction);
-  require(m.friction >= 0.0, s, "friction", "must not be negative");
-  m.rolling_friction = s.number("rolling_friction", m.rolling_friction);
-  require(m.rolling_friction >= 0.0, s, "rolling_friction", "must not be negative");
-  m.rolling_model = dem::rolling_model_from_string(
-      s.choice("rolling_model", dem::to_string(m.rolling_model), {"coulomb", "viscous", "none"}));
-  m.rolling_reference_speed_m_s = s.number("rolling_reference_speed_m_s", m.rolling_reference_speed_m_s);
-  require(m.rolling_reference_speed_m_s > 0.0, s, "rolling_reference_speed_m_s", "must be positive");
-  m.surface_energy_j_m2 = s.number("surface_energy_j_m2", m.surface_energy_j_m2);
-  require(m.surface_energy_j_m2 >= 0.0, s, "surface_energy_j_m2", "must not be negative");
-  m.hamaker_j = s.number("hamaker_j", m.hamaker_j);
-  require(m.hamaker_j >= 0.0, s, "hamaker_j", "must not be negative");
-  m.adhesion_cutoff_relative = s.number("adhesion_cutoff_relative", m.adhesion_cutoff_relative);
-  require(m.adhesion_cutoff_relative >= 0.0, s, "adhesion_cutoff_relative", "must not be negative");
-  m.adhesion_cutoff_m = s.number("adhesion_cutoff_m", m.adhesion_cutoff_m);
-  require(m.adhesion_cutoff_m >= 0.0, s, "adhesion_cutoff_m", "must not be negative");
-  m.tension_cutoff = s.boolean("tension_cutoff", m.tension_cutoff);
-  return m;
 }
 
 dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material) {
@@ -99,8 +66,6 @@ void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& dom
                                   " m) must be at least three interaction ranges (" +
                                   format_number(needed) + " m)");
 }
-
-toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
 
 }  // namespace
 
@@ -172,21 +137,7 @@ dem::ParticleStore ExplicitScenario::particle_store() const {
 }
 
 toml::table ExplicitScenario::resolved() const {
-  const auto& m = simulation.material;
   const auto& d = simulation.domain;
-  toml::table material{{"density_kg_m3", m.density_kg_m3},
-                       {"poisson_ratio", m.poisson_ratio},
-                       {"normal_stiffness_n_m", m.normal_stiffness_n_m},
-                       {"restitution", m.restitution},
-                       {"friction", m.friction},
-                       {"rolling_friction", m.rolling_friction},
-                       {"rolling_model", dem::to_string(m.rolling_model)},
-                       {"rolling_reference_speed_m_s", m.rolling_reference_speed_m_s},
-                       {"surface_energy_j_m2", m.surface_energy_j_m2},
-                       {"hamaker_j", m.hamaker_j},
-                       {"adhesion_cutoff_relative", m.adhesion_cutoff_relative},
-                       {"adhesion_cutoff_m", m.adhesion_cutoff_m},
-                       {"tension_cutoff", m.tension_cutoff}};
   toml::array walls_out;
   for (const auto& w : walls)
     walls_out.push_back(toml::table{{"type", "plane"},
@@ -208,7 +159,7 @@ toml::table ExplicitScenario::resolved() const {
                    {"gravity_m_s2", to_array(simulation.gravity)},
                    {"neighbour_skin_m", simulation.neighbours.skin},
                    {"resort_every_builds", simulation.neighbours.resort_every_builds}}},
-      {"material", material},
+      {"material", material_table(simulation.material)},
       {"particles", toml::table{{"file", std::filesystem::absolute(particles_file).string()}}},
       {"output", output_out}};
   if (!walls_out.empty()) t.insert("walls", walls_out);

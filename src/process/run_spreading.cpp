@@ -1,0 +1,234 @@
+#include "process/run_spreading.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "analysis/layer_quality.hpp"
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/progress.hpp"
+#include "io/checkpoint.hpp"
+#include "io/layer_report.hpp"
+#include "io/particle_table.hpp"
+#include "io/run_folder.hpp"
+#include "io/vtk_writer.hpp"
+#include "process/posed_bodies.hpp"
+#include "process/run_scenario.hpp"
+#include "process/spreading_setup.hpp"
+#include "spreadsim/build_info.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::int64_t guard_every_steps = 200;
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+void write_scenario(const fs::path& file, const SpreadingScenario& scenario) {
+  std::ostringstream text;
+  text << "# Resolved spreading scenario: every value spreadsim used, defaults filled in.\n"
+       << scenario_table(scenario) << "\n";
+  write_text(file, text.str());
+}
+
+nlohmann::json to_json(const toml::table& table) {
+  std::stringstream text;
+  text << toml::json_formatter{table};
+  return nlohmann::json::parse(text.str());
+}
+
+// The set-up is built from the written scenario.toml, for a fresh run as for a restart, so both
+// use the very same numbers.
+SpreadingSetup setup_from_folder(const fs::path& folder, const std::string& name) {
+  SpreadingScenario scenario = scenario_of_work_folder(folder);
+  scenario.name = name;
+  return build_spreading_setup(scenario);
+}
+
+// The particles of the layer: centres at most `layer_top` above the substrate.
+std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const dem::Domain& domain, double layer_top) {
+  std::vector<analysis::Sphere> spheres;
+  spheres.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.position[i].z <= layer_top) spheres.push_back({domain.wrapped(p.position[i]), p.radius[i]});
+  return spheres;
+}
+
+class SpreadingRun {
+ public:
+  SpreadingRun(SpreadingSetup setup, io::RunFolder folder, const SpreadingRunOptions& options)
+      : setup_(std::move(setup)), folder_(std::move(folder)), options_(options),
+        sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
+        bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
+        total_steps_(static_cast<std::int64_t>(std::ceil(setup_.stages.relax_end_s / sim_.time_step() - 1e-9))) {
+    if (setup_.resolved.output.frames_every_s) {
+      frames_.emplace(folder_.path());
+      frame_every_ = std::max<std::int64_t>(1, std::llround(*setup_.resolved.output.frames_every_s / sim_.time_step()));
+    }
+  }
+
+  void start_fresh() {
+    if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+    log("fill: " + std::to_string(sim_.particles().size()) + " particles on the reservoir grid, reservoir depth " +
+        format_number(setup_.reservoir_depth_m * 1e3) + " mm");
+  }
+
+  void restore() {
+    const io::RunProgress saved = io::read_checkpoint(checkpoint_file(), sim_);
+    wall_before_ = saved.wall_time_s;
+    if (frames_) {
+      std::vector<std::string> names;
+      for (const auto& body : sim_.meshes()) names.push_back(body.name);
+      frames_->resume(saved.frame_times, names);
+    }
+    log("restart from the checkpoint at t = " + format_number(sim_.time()) + " s (step " +
+        std::to_string(sim_.counters().steps) + ")");
+  }
+
+  // Steps to the end or to the pause time; true when the end was reached.
+  bool advance() {
+    const std::int64_t first = sim_.counters().steps;
+    Progress progress(setup_.resolved.name, total_steps_, options_.progress, 2.0, first);
+    const auto session_start = Clock::now();
+    auto last_checkpoint = session_start;
+    const double checkpoint_every = 60.0 * setup_.resolved.output.checkpoint_every_min;
+    std::string stage = stage_at(setup_.stages, sim_.time());
+    for (std::int64_t s = first + 1; s <= total_steps_; ++s) {
+      sim_.step();
+      particle_steps_ += static_cast<std::int64_t>(sim_.particles().size());
+      if (frames_ && s % frame_every_ == 0) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+      if (const std::string now = stage_at(setup_.stages, sim_.time()); now != stage) {
+        log(now + " begins at t = " + format_number(sim_.time()) + " s");
+        stage = now;
+      }
+      if (s % guard_every_steps == 0 || s == total_steps_) {
+        guard();
+        if (std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= checkpoint_every) {
+          checkpoint(session_start);
+          last_checkpoint = Clock::now();
+        }
+      }
+      if (options_.pause_at_s && sim_.time() >= *options_.pause_at_s) {
+        guard();
+        checkpoint(session_start);
+        log("paused at t = " + format_number(sim_.time()) + " s; continue with --restart " + folder_.path().string());
+        return false;
+      }
+      progress.update(s, stage + ", t = " + format_number(sim_.time()) + " s, " +
+                             std::to_string(sim_.particles().size()) + " particles");
+    }
+    progress.finish();
+    wall_session_ = std::chrono::duration<double>(Clock::now() - session_start).count();
+    return true;
+  }
+
+  nlohmann::json finish() {
+    if (frames_) frames_->finish();
+    io::write_particle_csv(folder_.file(setup_.resolved.output.final_state_csv), sim_.particles());
+    const auto layer = layer_spheres(sim_.particles(), setup_.simulation.domain, *setup_.resolved.analysis.layer_top_m);
+    const auto quality = analysis::analyse_layer(layer, setup_.analysis);
+    nlohmann::json metrics = state_metrics(sim_);
+    const nlohmann::json layer_numbers = io::layer_metrics(quality, setup_.analysis);
+    for (const auto& [key, value] : layer_numbers.items()) metrics[key] = value;
+    metrics["particles_above_layer"] = sim_.particles().size() - layer.size();
+    add_process_metrics(metrics);
+    io::write_layer_report(folder_.path(), quality, setup_.analysis, {{"particles", sim_.particles().size()}});
+    write_text(folder_.file("metrics.json"), metrics.dump(2) + "\n");
+    std::error_code ec;
+    fs::remove(checkpoint_file(), ec);
+    folder_.commit();
+    return metrics;
+  }
+
+  const fs::path& work_folder() const { return folder_.path(); }
+
+ private:
+  fs::path checkpoint_file() const { return folder_.file("checkpoint.bin"); }
+
+  void log(const std::string& line) {
+    if (options_.progress) *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;
+    std::ofstream(folder_.file("log.txt"), std::ios::app) << line << "\n";
+  }
+
+  void guard() {
+    const auto bad = sim_.find_instability(setup_.resolved.numerics.max_particle_speed_m_s);
+    if (!bad) return;
+    const fs::path last = checkpoint_file();
+    throw Error("the run went unstable at t = " + format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
+                "): particle " + std::to_string(bad->particle_id) + " at (" + format_number(bad->position.x) + ", " +
+                format_number(bad->position.y) + ", " + format_number(bad->position.z) + ") m moves at " +
+                format_number(bad->speed_m_s) + " m/s (limit simulation.max_particle_speed_m_s = " +
+                format_number(setup_.resolved.numerics.max_particle_speed_m_s) + "); " +
+                (fs::exists(last) ? "the last good checkpoint is " + last.string() : "no checkpoint was written yet") +
+                "; a smaller simulation.time_step_s usually cures it");
+  }
+
+  void checkpoint(Clock::time_point session_start) {
+    const double wall = wall_before_ + std::chrono::duration<double>(Clock::now() - session_start).count();
+    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall});
+  }
+
+  void add_process_metrics(nlohmann::json& m) const {
+    const auto& sc = setup_.resolved;
+    const double wall = wall_before_ + wall_session_;
+    const auto& st = setup_.stages;
+    m["wall_time_s"] = wall;
+    m["threads"] = omp_get_max_threads();
+    m["particle_steps_per_s"] = wall_session_ > 0 ? static_cast<double>(particle_steps_) / wall_session_ : 0.0;
+    m["particles_initial"] = sc.powder.particles;
+    m["particles_removed"] = sim_.counters().particles_removed;
+    m["kinematics"] = to_string(sc.kinematics.type);
+    m["stage_end_times_s"] = {{"settle", st.settle_end_s}, {"lift", st.lift_end_s}, {"spread", st.spread_end_s},
+                              {"relax", st.relax_end_s}};
+    m["reservoir_depth_mm"] = setup_.reservoir_depth_m * 1e3;
+    m["powder_supply_ratio"] = setup_.powder_solid_volume_m3 /
+                               (sc.bed.bed_length_m * sc.bed.width_m * sc.bed.gap_m * 0.5);
+    m["frames"] = frames_ ? frames_->count() : 0;
+    m["spreadsim_version"] = build_info::version;
+    m["scenario"] = to_json(scenario_table(sc));
+  }
+
+  SpreadingSetup setup_;
+  io::RunFolder folder_;
+  const SpreadingRunOptions& options_;
+  dem::Simulation sim_;
+  PosedBodies bodies_;
+  std::int64_t total_steps_;
+  std::optional<io::FrameSeries> frames_;
+  std::int64_t frame_every_ = 0;
+  double wall_before_ = 0.0, wall_session_ = 0.0;
+  std::int64_t particle_steps_ = 0;
+};
+
+}  // namespace
+
+SpreadingScenario scenario_of_work_folder(const fs::path& partial_folder) {
+  if (!fs::is_regular_file(partial_folder / "scenario.toml"))
+    throw Error(partial_folder.string() + ": no unfinished run to continue (no scenario.toml there)");
+  ConfigDocument document = ConfigDocument::from_file(partial_folder / "scenario.toml");
+  return read_spreading_scenario(document);
+}
+
+SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const SpreadingRunOptions& options) {
+  io::RunFolder folder = io::RunFolder::resumable(options.out_dir, options.restart);
+  const std::string name = options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
+  if (!options.restart) write_scenario(folder.file("scenario.toml"), build_spreading_setup(scenario).resolved);
+  SpreadingSetup setup = setup_from_folder(folder.path(), name);
+  SpreadingRun run(std::move(setup), std::move(folder), options);
+  if (options.restart) run.restore(); else run.start_fresh();
+  if (!run.advance()) return {false, run.work_folder(), {}};
+  return {true, fs::absolute(options.out_dir), run.finish()};
+}
+
+}  // namespace spreadsim::process

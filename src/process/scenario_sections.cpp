@@ -1,0 +1,51 @@
+#include "process/scenario_sections.hpp"
+
+namespace spreadsim::process {
+
+dem::Material read_material(const ConfigSection& s) {
+  dem::Material m;
+  m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
+  require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
+  m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
+  require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio", "must be in (-1, 0.5]");
+  m.normal_stiffness_n_m = s.number("normal_stiffness_n_m", m.normal_stiffness_n_m);
+  require(m.normal_stiffness_n_m > 0, s, "normal_stiffness_n_m", "must be positive");
+  m.restitution = s.number("restitution", m.restitution);
+  require(m.restitution >= 0.0 && m.restitution <= 1.0, s, "restitution", "must be in [0, 1]");
+  m.friction = s.number("friction", m.friction);
+  require(m.friction >= 0.0, s, "friction", "must not be negative");
+  m.rolling_friction = s.number("rolling_friction", m.rolling_friction);
+  require(m.rolling_friction >= 0.0, s, "rolling_friction", "must not be negative");
+  m.rolling_model = dem::rolling_model_from_string(
+      s.choice("rolling_model", dem::to_string(m.rolling_model), {"coulomb", "viscous", "none"}));
+  m.rolling_reference_speed_m_s = s.number("rolling_reference_speed_m_s", m.rolling_reference_speed_m_s);
+  require(m.rolling_reference_speed_m_s > 0.0, s, "rolling_reference_speed_m_s", "must be positive");
+  m.surface_energy_j_m2 = s.number("surface_energy_j_m2", m.surface_energy_j_m2);
+  require(m.surface_energy_j_m2 >= 0.0, s, "surface_energy_j_m2", "must not be negative");
+  m.hamaker_j = s.number("hamaker_j", m.hamaker_j);
+  require(m.hamaker_j >= 0.0, s, "hamaker_j", "must not be negative");
+  m.adhesion_cutoff_relative = s.number("adhesion_cutoff_relative", m.adhesion_cutoff_relative);
+  require(m.adhesion_cutoff_relative >= 0.0, s, "adhesion_cutoff_relative", "must not be negative");
+  m.adhesion_cutoff_m = s.number("adhesion_cutoff_m", m.adhesion_cutoff_m);
+  require(m.adhesion_cutoff_m >= 0.0, s, "adhesion_cutoff_m", "must not be negative");
+  m.tension_cutoff = s.boolean("tension_cutoff", m.tension_cutoff);
+  return m;
+}
+
+toml::table material_table(const dem::Material& m) {
+  return toml::table{{"density_kg_m3", m.density_kg_m3},
+                       {"poisson_ratio", m.poisson_ratio},
+                       {"normal_stiffness_n_m", m.normal_stiffness_n_m},
+                       {"restitution", m.restitution},
+                       {"friction", m.friction},
+                       {"rolling_friction", m.rolling_friction},
+                       {"rolling_model", dem::to_string(m.rolling_model)},
+                       {"rolling_reference_speed_m_s", m.rolling_reference_speed_m_s},
+                       {"surface_energy_j_m2", m.surface_energy_j_m2},
+                       {"hamaker_j", m.hamaker_j},
+                       {"adhesion_cutoff_relative", m.adhesion_cutoff_relative},
+                       {"adhesion_cutoff_m", m.adhesion_cutoff_m},
+                       {"tension_cutoff", m.tension_cutoff}};
+}
+
+}  // namespace spreadsim::process

@@ -1,0 +1,24 @@
+#pragma once
+// Scenario sections every kind of run shares: the material table, and small helpers of the
+// readers (validation at a key, TOML arrays of vectors).
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "core/config.hpp"
+#include "dem/material.hpp"
+
+namespace spreadsim::process {
+
+// Throws ConfigError at `key` of `section` with `why` unless `ok`.
+inline void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
+  if (!ok) section.fail(key, why);
+}
+
+inline toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
+
+// [material]: the contact law's parameters, defaults from the reference study.
+dem::Material read_material(const ConfigSection& section);
+toml::table material_table(const dem::Material& material);
+
+}  // namespace spreadsim::process

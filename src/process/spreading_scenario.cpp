@@ -1,0 +1,317 @@
+#include "process/spreading_scenario.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+#include "motion/equivalence.hpp"
+#include "process/scenario_sections.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+constexpr double mm = 1e-3, um = 1e-6;
+constexpr double degree = std::numbers::pi / 180.0;
+
+double positive(const ConfigSection& s, const std::string& key, double fallback, double unit) {
+  const double value = s.number(key, fallback / unit) * unit;
+  require(value > 0.0, s, key, "must be positive");
+  return value;
+}
+
+std::optional<double> optional_positive(const ConfigSection& s, const std::string& key, double unit) {
+  const auto value = s.optional_number(key);
+  if (!value) return std::nullopt;
+  require(*value > 0.0, s, key, "must be positive");
+  return *value * unit;
+}
+
+PowderSpec read_powder(const ConfigSection& s) {
+  PowderSpec p;
+  const long count = s.integer("particles", p.particles);
+  require(count > 0 && count < 100'000'000, s, "particles", "must be between 1 and 1e8");
+  p.particles = count;
+  p.d10_m = positive(s, "d10_um", p.d10_m, um);
+  p.d50_m = positive(s, "d50_um", p.d50_m, um);
+  p.d90_m = positive(s, "d90_um", p.d90_m, um);
+  require(p.d10_m < p.d50_m && p.d50_m < p.d90_m, s, "d90_um", "percentiles must increase: D10 < D50 < D90");
+  p.cutoff_m = positive(s, "cutoff_um", p.cutoff_m, um);
+  require(p.cutoff_m > p.d90_m, s, "cutoff_um", "must exceed D90");
+  p.basis = s.choice("basis", "number", {"number", "volume"}) == "volume" ? powder::PercentileBasis::volume
+                                                                           : powder::PercentileBasis::number;
+  const long seed = s.integer("seed", 1);
+  require(seed >= 0, s, "seed", "must not be negative");
+  p.seed = static_cast<std::uint64_t>(seed);
+  return p;
+}
+
+BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate, const dem::Material& material) {
+  BedSpec b;
+  b.width_m = positive(g, "width_mm", b.width_m, mm);
+  b.bed_length_m = positive(g, "bed_length_mm", b.bed_length_m, mm);
+  b.gap_m = positive(g, "gap_um", b.gap_m, um);
+  b.reservoir_length_m = positive(g, "reservoir_length_mm", b.reservoir_length_m, mm);
+  if (const auto h = g.optional_number("piston_end_height_um")) b.piston_end_height_m = *h * um;
+  b.substrate_friction = substrate.number("friction", material.friction);
+  require(b.substrate_friction >= 0.0, substrate, "friction", "must not be negative");
+  b.substrate_surface_energy_factor = substrate.number("surface_energy_factor", 1.0);
+  require(b.substrate_surface_energy_factor >= 0.0, substrate, "surface_energy_factor", "must not be negative");
+  return b;
+}
+
+ToolSpec read_tool(const ConfigSection& s, const dem::Material& material) {
+  ToolSpec t;
+  const std::string shape = s.choice("type", "roller", {"roller", "cylinder", "blade", "stl"});
+  t.shape = shape == "roller" ? ToolShape::roller
+          : shape == "cylinder" ? ToolShape::cylinder
+          : shape == "blade" ? ToolShape::blade : ToolShape::stl;
+  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder) t.diameter_m = positive(s, "diameter_mm", t.diameter_m, mm);
+  if (t.shape == ToolShape::roller) {
+    t.segments = static_cast<int>(s.integer("segments", t.segments));
+    require(t.segments >= 3, s, "segments", "must be at least 3");
+  }
+  if (t.shape == ToolShape::blade) {
+    t.blade_thickness_m = positive(s, "thickness_mm", t.blade_thickness_m, mm);
+    t.blade_height_m = positive(s, "height_mm", t.blade_height_m, mm);
+  }
+  if (t.shape == ToolShape::stl) {
+    t.stl_file = s.existing_file("stl_file");
+    t.stl_unit_m = positive(s, "stl_unit_m", t.stl_unit_m, 1.0);
+  }
+  t.friction = s.number("friction", material.friction);
+  require(t.friction >= 0.0, s, "friction", "must not be negative");
+  t.surface_energy_factor = s.number("surface_energy_factor", 1.0);
+  require(t.surface_energy_factor >= 0.0, s, "surface_energy_factor", "must not be negative");
+  return t;
+}
+
+// An oscillation is given by its frequency or by its equivalent rpm, not both.
+double oscillation_frequency(const ConfigSection& s, double rpm_to_hz) {
+  const auto f = s.optional_number("frequency_hz");
+  const auto rpm = s.optional_number("rpm");
+  if (f && rpm) s.fail("rpm", "give frequency_hz or the equivalent rpm, not both");
+  if (!f && !rpm) s.fail("frequency_hz", "an oscillation needs frequency_hz (or its equivalent rpm)");
+  if (f) {
+    require(*f > 0.0, s, "frequency_hz", "must be positive");
+    return *f;
+  }
+  require(*rpm > 0.0, s, "rpm", "must be positive");
+  return *rpm * rpm_to_hz;
+}
+
+KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
+  KinematicSpec k;
+  const std::string type =
+      s.choice("type", "none", {"none", "counter_rotation", "angular_oscillation", "transverse_oscillation"});
+  const double radius = 0.5 * tool.diameter_m;
+  if (type == "counter_rotation") {
+    k.type = Kinematic::counter_rotation;
+    k.rpm = s.required_number("rpm");
+    require(k.rpm > 0.0, s, "rpm", "must be positive (the sense is fixed: the lower surface moves with the traverse)");
+  } else if (type == "angular_oscillation") {
+    k.type = Kinematic::angular_oscillation;
+    k.amplitude_rad = s.required_number("amplitude_deg") * degree;
+    require(k.amplitude_rad > 0.0, s, "amplitude_deg", "must be positive");
+    const double surface_speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
+    k.frequency_hz = oscillation_frequency(
+        s, motion::angular_oscillation_frequency_for_surface_speed(surface_speed_per_rpm, k.amplitude_rad, radius));
+  } else if (type == "transverse_oscillation") {
+    k.type = Kinematic::transverse_oscillation;
+    k.amplitude_m = s.required_number("amplitude_mm") * mm;
+    require(k.amplitude_m > 0.0, s, "amplitude_mm", "must be positive");
+    const double surface_speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
+    k.frequency_hz = oscillation_frequency(
+        s, motion::transverse_frequency_for_surface_speed(surface_speed_per_rpm, k.amplitude_m));
+  }
+  // Keys of the other kinematics may stay in the file (a study switches type with --set).
+  for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg"}) (void)s.optional_number(key);
+  return k;
+}
+
+StageSpec read_stages(const ConfigSection& s) {
+  StageSpec st;
+  st.traverse_velocity_m_s = positive(s, "traverse_velocity_mm_s", st.traverse_velocity_m_s, mm);
+  st.settle_s = optional_positive(s, "settle_s", 1.0);
+  st.lift_s = optional_positive(s, "lift_s", 1.0);
+  st.relax_s = s.number("relax_s", st.relax_s);
+  require(st.relax_s >= 0.0, s, "relax_s", "must not be negative");
+  if (const auto x = s.optional_number("tool_start_x_mm")) st.tool_start_x_m = *x * mm;
+  if (const auto x = s.optional_number("tool_stop_x_mm")) st.tool_stop_x_m = *x * mm;
+  if (st.tool_start_x_m && st.tool_stop_x_m && *st.tool_stop_x_m <= *st.tool_start_x_m)
+    s.fail("tool_stop_x_mm", "must lie ahead of tool_start_x_mm (the tool moves in +x)");
+  return st;
+}
+
+AnalysisSpec read_analysis(const ConfigSection& s, const BedSpec& bed) {
+  AnalysisSpec a;
+  a.window_start_m = s.number("window_start_mm", a.window_start_m / mm) * mm;
+  a.window_length_m = positive(s, "window_length_mm", a.window_length_m, mm);
+  require(a.window_start_m >= 0.0 && a.window_start_m + a.window_length_m <= bed.bed_length_m, s,
+          "window_length_mm", "the evaluation window must lie on the bed (0 to bed_length_mm)");
+  a.bin_m = positive(s, "bin_um", a.bin_m, um);
+  a.voxel_m = positive(s, "voxel_um", a.voxel_m, um);
+  a.pixel_m = positive(s, "pixel_um", a.pixel_m, um);
+  a.layer_top_m = optional_positive(s, "layer_top_um", um);
+  return a;
+}
+
+NumericsSpec read_numerics(const ConfigSection& s) {
+  NumericsSpec n;
+  n.gravity = s.vec3("gravity_m_s2", n.gravity);
+  n.time_step_s = optional_positive(s, "time_step_s", 1.0);
+  n.allow_unstable_time_step = s.boolean("allow_unstable_time_step", false);
+  n.neighbour_skin_m = optional_positive(s, "neighbour_skin_m", 1.0);
+  n.resort_every_builds = static_cast<int>(s.integer("resort_every_builds", n.resort_every_builds));
+  require(n.resort_every_builds >= 0, s, "resort_every_builds", "must not be negative");
+  n.max_particle_speed_m_s = positive(s, "max_particle_speed_m_s", n.max_particle_speed_m_s, 1.0);
+  return n;
+}
+
+SpreadOutputSpec read_output(const ConfigSection& s) {
+  SpreadOutputSpec o;
+  o.frames_every_s = optional_positive(s, "frames_every_s", 1.0);
+  o.checkpoint_every_min = positive(s, "checkpoint_every_min", o.checkpoint_every_min, 1.0);
+  o.final_state_csv = s.string("final_state_csv", o.final_state_csv);
+  require(!o.final_state_csv.empty() && std::filesystem::path(o.final_state_csv).filename() == o.final_state_csv,
+          s, "final_state_csv", "must be a plain file name inside the run folder");
+  return o;
+}
+
+}  // namespace
+
+std::string to_string(Kinematic kinematic) {
+  switch (kinematic) {
+    case Kinematic::counter_rotation: return "counter_rotation";
+    case Kinematic::angular_oscillation: return "angular_oscillation";
+    case Kinematic::transverse_oscillation: return "transverse_oscillation";
+    default: return "none";
+  }
+}
+
+std::string to_string(ToolShape shape) {
+  switch (shape) {
+    case ToolShape::cylinder: return "cylinder";
+    case ToolShape::blade: return "blade";
+    case ToolShape::stl: return "stl";
+    default: return "roller";
+  }
+}
+
+bool is_spreading_scenario(ConfigDocument& document) { return document.root().has("spreading"); }
+
+SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
+  ConfigSection root = document.root();
+  SpreadingScenario sc;
+  sc.source = document.source_name();
+  sc.name = std::filesystem::path(document.source_name()).stem().string();
+  sc.material = read_material(root.section("material"));
+  sc.powder = read_powder(root.section("powder"));
+  sc.bed = read_bed(root.section("geometry"), root.section("substrate"), sc.material);
+  sc.tool = read_tool(root.section("tool"), sc.material);
+  sc.kinematics = read_kinematics(root.section("kinematics"), sc.tool);
+  sc.stages = read_stages(root.section("spreading"));
+  sc.analysis = read_analysis(root.section("analysis"), sc.bed);
+  sc.numerics = read_numerics(root.section("simulation"));
+  sc.output = read_output(root.section("output"));
+  if (sc.kinematics.type != Kinematic::none && sc.tool.shape != ToolShape::roller && sc.tool.shape != ToolShape::cylinder &&
+      sc.kinematics.type != Kinematic::transverse_oscillation)
+    root.section("kinematics").fail("type", to_string(sc.kinematics.type) + " needs a roller or cylinder tool");
+  document.reject_unknown_keys();
+  return sc;
+}
+
+namespace {
+
+// `value / unit` with the fewest digits that read back (times `unit`) to exactly `value`, so that
+// 100 um is written as 100, not 100.00000000000001.
+double in_unit(double value, double unit) {
+  const double exact = value / unit;
+  for (int digits = 1; digits <= 17; ++digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, exact);
+    const double candidate = std::strtod(text, nullptr);
+    if (candidate * unit == value) return candidate;
+  }
+  return exact;
+}
+
+void insert_optional(toml::table& t, const char* key, const std::optional<double>& value, double unit) {
+  if (value) t.insert(key, in_unit(*value, unit));
+}
+
+toml::table kinematics_table(const KinematicSpec& k) {
+  toml::table t{{"type", to_string(k.type)}};
+  if (k.type == Kinematic::counter_rotation) t.insert("rpm", k.rpm);
+  if (k.type == Kinematic::angular_oscillation || k.type == Kinematic::transverse_oscillation)
+    t.insert("frequency_hz", k.frequency_hz);
+  if (k.type == Kinematic::angular_oscillation) t.insert("amplitude_deg", in_unit(k.amplitude_rad, degree));
+  if (k.type == Kinematic::transverse_oscillation) t.insert("amplitude_mm", in_unit(k.amplitude_m, mm));
+  return t;
+}
+
+toml::table tool_table(const ToolSpec& t) {
+  toml::table out{{"type", to_string(t.shape)}, {"friction", t.friction}, {"surface_energy_factor", t.surface_energy_factor}};
+  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder) out.insert("diameter_mm", in_unit(t.diameter_m, mm));
+  if (t.shape == ToolShape::roller) out.insert("segments", t.segments);
+  if (t.shape == ToolShape::blade) {
+    out.insert("thickness_mm", in_unit(t.blade_thickness_m, mm));
+    out.insert("height_mm", in_unit(t.blade_height_m, mm));
+  }
+  if (t.shape == ToolShape::stl) {
+    out.insert("stl_file", std::filesystem::absolute(t.stl_file).string());
+    out.insert("stl_unit_m", t.stl_unit_m);
+  }
+  return out;
+}
+
+}  // namespace
+
+toml::table scenario_table(const SpreadingScenario& sc) {
+  const auto& p = sc.powder;
+  const auto& b = sc.bed;
+  toml::table geometry{{"width_mm", in_unit(b.width_m, mm)},
+                       {"bed_length_mm", in_unit(b.bed_length_m, mm)},
+                       {"gap_um", in_unit(b.gap_m, um)},
+                       {"reservoir_length_mm", in_unit(b.reservoir_length_m, mm)}};
+  insert_optional(geometry, "piston_end_height_um", b.piston_end_height_m, um);
+  toml::table spreading{{"traverse_velocity_mm_s", in_unit(sc.stages.traverse_velocity_m_s, mm)}, {"relax_s", sc.stages.relax_s}};
+  insert_optional(spreading, "settle_s", sc.stages.settle_s, 1.0);
+  insert_optional(spreading, "lift_s", sc.stages.lift_s, 1.0);
+  insert_optional(spreading, "tool_start_x_mm", sc.stages.tool_start_x_m, mm);
+  insert_optional(spreading, "tool_stop_x_mm", sc.stages.tool_stop_x_m, mm);
+  const auto& n = sc.numerics;
+  toml::table simulation{{"gravity_m_s2", to_array(n.gravity)},
+                         {"allow_unstable_time_step", n.allow_unstable_time_step},
+                         {"resort_every_builds", n.resort_every_builds},
+                         {"max_particle_speed_m_s", n.max_particle_speed_m_s}};
+  insert_optional(simulation, "time_step_s", n.time_step_s, 1.0);
+  insert_optional(simulation, "neighbour_skin_m", n.neighbour_skin_m, 1.0);
+  toml::table output{{"checkpoint_every_min", sc.output.checkpoint_every_min}, {"final_state_csv", sc.output.final_state_csv}};
+  insert_optional(output, "frames_every_s", sc.output.frames_every_s, 1.0);
+  const auto& a = sc.analysis;
+  toml::table table{
+      {"spreading", spreading},
+      {"geometry", geometry},
+      {"substrate", toml::table{{"friction", b.substrate_friction}, {"surface_energy_factor", b.substrate_surface_energy_factor}}},
+      {"powder", toml::table{{"particles", p.particles},
+                             {"d10_um", in_unit(p.d10_m, um)},
+                             {"d50_um", in_unit(p.d50_m, um)},
+                             {"d90_um", in_unit(p.d90_m, um)},
+                             {"cutoff_um", in_unit(p.cutoff_m, um)},
+                             {"basis", powder::basis_name(p.basis)},
+                             {"seed", static_cast<std::int64_t>(p.seed)}}},
+      {"material", material_table(sc.material)},
+      {"tool", tool_table(sc.tool)},
+      {"kinematics", kinematics_table(sc.kinematics)},
+      {"analysis", toml::table{{"window_start_mm", in_unit(a.window_start_m, mm)},
+                               {"window_length_mm", in_unit(a.window_length_m, mm)},
+                               {"bin_um", in_unit(a.bin_m, um)},
+                               {"voxel_um", in_unit(a.voxel_m, um)},
+                               {"pixel_um", in_unit(a.pixel_m, um)}}},
+      {"simulation", simulation},
+      {"output", output}};
+  insert_optional(*table["analysis"].as_table(), "layer_top_um", a.layer_top_m, um);
+  return table;
+}
+
+}  // namespace spreadsim::process

@@ -1,0 +1,118 @@
+#pragma once
+// A spreading scenario: powder, bed and reservoir, tool and kinematic, stages, analysis, output
+// (DESIGN.md sections 2 to 5). Lengths are read in the units their keys name and held in SI.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "core/config.hpp"
+#include "dem/material.hpp"
+#include "powder/size_distribution.hpp"
+
+namespace spreadsim::process {
+
+enum class Kinematic { none, counter_rotation, angular_oscillation, transverse_oscillation };
+std::string to_string(Kinematic kinematic);
+
+struct PowderSpec {
+  long particles = 42000;
+  double d10_m = 23.4e-6, d50_m = 31.5e-6, d90_m = 43.4e-6, cutoff_m = 88e-6;
+  powder::PercentileBasis basis = powder::PercentileBasis::number;
+  std::uint64_t seed = 1;
+};
+
+// x spreads, y is periodic, z is up; the substrate is z = 0 over x in [0, bed_length], the
+// reservoir x in [-reservoir_length, 0] below it.
+struct BedSpec {
+  double width_m = 1e-3;
+  double bed_length_m = 12e-3;
+  double gap_m = 100e-6;              // tool's lowest point above the substrate
+  double reservoir_length_m = 2e-3;
+  std::optional<double> piston_end_height_m;  // piston top after the lift; default: the gap
+  double substrate_friction = 0.8;
+  double substrate_surface_energy_factor = 1.0;
+};
+
+enum class ToolShape { roller, cylinder, blade, stl };
+std::string to_string(ToolShape shape);
+
+struct ToolSpec {
+  ToolShape shape = ToolShape::roller;
+  double diameter_m = 10e-3;   // roller and cylinder
+  int segments = 125;          // roller
+  double blade_thickness_m = 1e-3, blade_height_m = 5e-3;
+  std::filesystem::path stl_file;
+  double stl_unit_m = 1e-3;    // STL coordinates are millimetres unless told
+  double friction = 0.8;
+  double surface_energy_factor = 1.0;
+};
+
+struct KinematicSpec {
+  Kinematic type = Kinematic::none;
+  double frequency_hz = 0.0;       // oscillations
+  double amplitude_m = 0.0;        // transverse oscillation
+  double amplitude_rad = 0.0;      // angular oscillation
+  double rpm = 0.0;                // counter-rotation
+};
+
+// Stage durations and tool travel; absent values are derived when the set-up is built.
+struct StageSpec {
+  double traverse_velocity_m_s = 25e-3;
+  std::optional<double> settle_s, lift_s;
+  double relax_s = 5e-3;
+  std::optional<double> tool_start_x_m, tool_stop_x_m;  // the tool's reference point
+};
+
+struct AnalysisSpec {
+  double window_start_m = 3e-3;
+  double window_length_m = 5e-3;
+  double bin_m = 100e-6;
+  double voxel_m = 2.5e-6;
+  double pixel_m = 10e-6;
+  // Particles whose centre is higher than this above the substrate are not part of the layer:
+  // in flight, or hanging on the tool. Default: twice the gap.
+  std::optional<double> layer_top_m;
+};
+
+struct NumericsSpec {
+  Vec3 gravity{0.0, 0.0, -9.81};
+  std::optional<double> time_step_s;      // default: 0.75 * 0.22 * sqrt(m_min / k_n)
+  bool allow_unstable_time_step = false;
+  std::optional<double> neighbour_skin_m;  // default: a quarter of the largest diameter
+  int resort_every_builds = 20;
+  double max_particle_speed_m_s = 5.0;    // the runaway guard
+};
+
+struct SpreadOutputSpec {
+  std::optional<double> frames_every_s;
+  double checkpoint_every_min = 10.0;
+  std::string final_state_csv = "final.csv";
+};
+
+struct SpreadingScenario {
+  std::string name;
+  std::filesystem::path source;
+  dem::Material material;
+  PowderSpec powder;
+  BedSpec bed;
+  ToolSpec tool;
+  KinematicSpec kinematics;
+  StageSpec stages;
+  AnalysisSpec analysis;
+  NumericsSpec numerics;
+  SpreadOutputSpec output;
+};
+
+// A document with a [spreading] table is a spreading scenario.
+bool is_spreading_scenario(ConfigDocument& document);
+// Reads and validates; every problem is a ConfigError naming file, line and key.
+SpreadingScenario read_spreading_scenario(ConfigDocument& document);
+
+// The scenario as TOML in the units of its keys, optional values only where present; reading
+// it again gives the same scenario (and, with the derived values filled in, the same run).
+toml::table scenario_table(const SpreadingScenario& scenario);
+
+}  // namespace spreadsim::process

@@ -1,0 +1,239 @@
+#include "process/spreading_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "geometry/shapes.hpp"
+#include "geometry/stl.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// Packing assumed for the lifted pile when the tool's start is placed behind it: looser than
+// the piles measured (0.35 in the demo), so the tool does not start inside the powder.
+constexpr double loosest_pile_packing = 0.25;
+
+// Uniform in [0, 1) from the 53 high bits: the same numbers with every standard library.
+double unit_uniform(std::mt19937_64& bits) { return static_cast<double>(bits() >> 11) * 0x1.0p-53; }
+
+struct FillGrid {
+  int nx = 0, ny = 0, layers = 0;
+  double pitch_x = 0.0, pitch_y = 0.0, pitch_z = 0.0;
+  double depth() const { return layers * pitch_z; }
+};
+
+FillGrid fill_grid(const BedSpec& bed, std::size_t count, double largest_diameter) {
+  // A little more than the largest particle, so every particle can be nudged within its site.
+  const double pitch = 1.02 * largest_diameter;
+  FillGrid g;
+  g.nx = static_cast<int>(std::floor(bed.reservoir_length_m / pitch));
+  g.ny = static_cast<int>(std::floor(bed.width_m / pitch));
+  if (g.nx < 1 || g.ny < 1)
+    throw Error("geometry.reservoir_length_mm and geometry.width_mm must each hold the largest particle (" +
+                format_number(largest_diameter * 1e6) + " um)");
+  g.pitch_x = bed.reservoir_length_m / g.nx;
+  g.pitch_y = bed.width_m / g.ny;
+  g.pitch_z = pitch;
+  const std::size_t per_layer = static_cast<std::size_t>(g.nx) * g.ny;
+  g.layers = static_cast<int>((count + per_layer - 1) / per_layer);
+  return g;
+}
+
+// Particles at random positions on the grid: site k (bottom layer first), nudged at random
+// within the room the site leaves around it, so no two overlap.
+dem::ParticleStore fill_reservoir(const std::vector<double>& diameters, const FillGrid& g, const BedSpec& bed,
+                                  double density, std::uint64_t seed) {
+  std::mt19937_64 bits(seed ^ 0x5eed'f111'0000'0001ull);
+  dem::ParticleStore store;
+  const double bottom = -g.depth();
+  for (std::size_t k = 0; k < diameters.size(); ++k) {
+    const double d = diameters[k];
+    const std::size_t column = k % (static_cast<std::size_t>(g.nx) * g.ny);
+    const std::size_t layer = k / (static_cast<std::size_t>(g.nx) * g.ny);
+    const auto nudge = [&](double pitch) { return (unit_uniform(bits) - 0.5) * (pitch - d); };
+    const Vec3 centre{-bed.reservoir_length_m + (static_cast<double>(column % g.nx) + 0.5) * g.pitch_x + nudge(g.pitch_x),
+                      (static_cast<double>(column / g.nx) + 0.5) * g.pitch_y + nudge(g.pitch_y),
+                      bottom + (static_cast<double>(layer) + 0.5) * g.pitch_z + nudge(g.pitch_z)};
+    store.add(static_cast<std::int64_t>(k + 1), centre, 0.5 * d, density);
+  }
+  return store;
+}
+
+std::vector<double> sample_diameters(const PowderSpec& p) {
+  const auto fit = powder::fit_d10_d50_d90(p.d10_m, p.d50_m, p.d90_m, p.basis);
+  powder::DiameterSampler sampler(fit.distribution, 0.0, p.cutoff_m, p.seed);
+  return sampler.sample(static_cast<std::size_t>(p.particles));
+}
+
+// The tool's surface in its body frame; the rotation axis (rollers) is the body's y axis.
+dem::BodySurface tool_surface(const ToolSpec& t, double y_begin, double y_end, double query_radius) {
+  const auto indexed = [&](geometry::TriangleMesh mesh) -> dem::BodySurface {
+    return std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius);
+  };
+  switch (t.shape) {
+    case ToolShape::cylinder: return geometry::Cylinder{0.5 * t.diameter_m};
+    case ToolShape::blade: return indexed(geometry::make_blade(t.blade_thickness_m, t.blade_height_m, y_begin, y_end));
+    case ToolShape::stl: return indexed(geometry::read_stl(t.stl_file, t.stl_unit_m));
+    default: return indexed(geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end));
+  }
+}
+
+// Lowest point and the foremost point below `height` above the lowest, in the body frame.
+struct ToolExtent {
+  double lowest_z = 0.0;
+  double front_x_below = 0.0;
+};
+
+ToolExtent tool_extent(const dem::BodySurface& surface, double height) {
+  if (const auto* c = std::get_if<geometry::Cylinder>(&surface)) {
+    const double r = c->radius, h = std::min(height, r);
+    return {-r, std::sqrt(std::max(0.0, r * r - (r - h) * (r - h)))};
+  }
+  const auto& mesh = std::get<std::shared_ptr<const geometry::MeshIndex>>(surface)->mesh();
+  const geometry::Box3 box = geometry::bounding_box(mesh);
+  ToolExtent e{box.min.z, -1e300};
+  for (const auto& v : mesh.vertices)
+    if (v.z <= box.min.z + height) e.front_x_below = std::max(e.front_x_below, v.x);
+  return e;
+}
+
+dem::MeshWall static_body(std::string name, geometry::TriangleMesh mesh, double query_radius, const BedSpec& bed) {
+  return {std::move(name), std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius), {},
+          bed.substrate_friction, bed.substrate_surface_energy_factor};
+}
+
+}  // namespace
+
+std::string stage_at(const StageTimes& s, double t) {
+  if (t < s.settle_end_s) return "settle";
+  if (t < s.lift_end_s) return "lift";
+  if (t < s.spread_end_s) return "spread";
+  if (t < s.relax_end_s) return "relax";
+  return "analyse";
+}
+
+SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
+  SpreadingSetup setup;
+  SpreadingScenario& sc = setup.resolved = scenario;
+  const BedSpec& bed = sc.bed;
+  const double g = norm(sc.numerics.gravity);
+
+  const std::vector<double> diameters = sample_diameters(sc.powder);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  setup.largest_diameter_m = d_max;
+  for (const double d : diameters) setup.powder_solid_volume_m3 += pi / 6.0 * d * d * d;
+  const FillGrid grid = fill_grid(bed, diameters.size(), d_max);
+  const double depth = setup.reservoir_depth_m = grid.depth();
+  setup.particles = fill_reservoir(diameters, grid, bed, sc.material.density_kg_m3, sc.powder.seed);
+
+  // Numerics.
+  const double stable = dem::default_time_step(setup.particles.smallest_mass(), sc.material.normal_stiffness_n_m);
+  if (!sc.numerics.time_step_s) sc.numerics.time_step_s = stable;
+  if (*sc.numerics.time_step_s > stable && !sc.numerics.allow_unstable_time_step)
+    throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) + " s exceeds the stable step " +
+                format_number(stable) + " s; set simulation.allow_unstable_time_step = true to force it");
+  if (!sc.numerics.neighbour_skin_m) sc.numerics.neighbour_skin_m = 0.25 * d_max;
+  if (!sc.bed.piston_end_height_m) sc.bed.piston_end_height_m = bed.gap_m;
+  if (!sc.analysis.layer_top_m) sc.analysis.layer_top_m = 2.0 * bed.gap_m;
+  const double piston_end = *sc.bed.piston_end_height_m;
+
+  // Stage schedule: the top layer's fall and 5 ms to come to rest (cohesion and e = 0.4 damp
+  // fast), then a lift whose peak acceleration pi^2 lift / (2 T^2) is 2 g, which the pile's
+  // cohesion (about 100 times its weight) holds on the piston.
+  const double g_safe = std::max(g, 1e-9);
+  if (!sc.stages.settle_s) sc.stages.settle_s = std::sqrt(2.0 * depth / g_safe) + 5e-3;
+  const double lift = depth + piston_end;
+  if (!sc.stages.lift_s) sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * lift / (4.0 * g_safe)));
+
+  // The tool: its lowest point at the gap, starting behind the pile (estimated at its loosest).
+  const double margin = sc.kinematics.amplitude_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
+  const double query_radius = d_max;
+  const dem::BodySurface tool = tool_surface(sc.tool, -margin, bed.width_m + margin, query_radius);
+  const double pile_top = piston_end + setup.powder_solid_volume_m3 /
+                                           (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  const ToolExtent extent = tool_extent(tool, pile_top - bed.gap_m);
+  if (!sc.stages.tool_start_x_m) sc.stages.tool_start_x_m = -bed.reservoir_length_m - extent.front_x_below - d_max;
+  if (!sc.stages.tool_stop_x_m) sc.stages.tool_stop_x_m = bed.bed_length_m + d_max;
+  if (*sc.stages.tool_stop_x_m <= *sc.stages.tool_start_x_m)
+    throw Error("spreading.tool_stop_x_mm must lie ahead of spreading.tool_start_x_mm");
+  StageTimes& st = setup.stages;
+  st.settle_end_s = *sc.stages.settle_s;
+  st.lift_end_s = st.settle_end_s + *sc.stages.lift_s;
+  st.spread_end_s = st.lift_end_s + (*sc.stages.tool_stop_x_m - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
+  st.relax_end_s = st.spread_end_s + sc.stages.relax_s;
+
+  motion::BodyMotion tool_motion;
+  tool_motion.origin = {*sc.stages.tool_start_x_m, 0.0, bed.gap_m - extent.lowest_z};
+  tool_motion.translations.push_back(
+      motion::Traverse{{sc.stages.traverse_velocity_m_s, 0, 0}, st.lift_end_s, st.spread_end_s});
+  const motion::ActiveWindow spreading{st.lift_end_s, st.spread_end_s};
+  const auto& k = sc.kinematics;
+  if (k.type == Kinematic::counter_rotation)
+    tool_motion.rotations.push_back(motion::Rotation{-k.rpm * 2.0 * pi / 60.0, spreading});
+  if (k.type == Kinematic::angular_oscillation)
+    tool_motion.rotations.push_back(motion::AngularOscillation{k.amplitude_rad, k.frequency_hz, spreading});
+  if (k.type == Kinematic::transverse_oscillation)
+    tool_motion.translations.push_back(motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, spreading});
+
+  // The bed: substrate, reservoir walls and the frame behind the reservoir, one rigid body.
+  const double y0 = -margin, wide = bed.width_m + 2.0 * margin;
+  const double floor_z = -depth - 2.0 * d_max;
+  const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) - 0.5 * sc.tool.diameter_m - 1e-3;
+  geometry::TriangleMesh frame;
+  frame.append(geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));            // substrate
+  frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));             // front wall
+  frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
+                                        {0, 0, piston_end - floor_z}));                                  // back wall
+  frame.append(geometry::make_rectangle({frame_begin, y0, piston_end},
+                                        {-bed.reservoir_length_m - frame_begin, 0, 0}, {0, wide, 0}));  // frame
+  frame.name = "bed";
+  setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, bed));
+
+  // The piston is a solid block: its top lifts the powder and, once above the substrate, its
+  // front face is the step of one gap down onto the bed (the bed is a layer below the supply).
+  const double block = depth + piston_end + 4.0 * d_max;
+  geometry::TriangleMesh block_mesh;
+  block_mesh.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, -depth}, {bed.reservoir_length_m, 0, 0}, {0, wide, 0}));
+  block_mesh.append(geometry::make_rectangle({0, y0, -depth - block}, {0, wide, 0}, {0, 0, block}));                  // front, +x
+  block_mesh.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, -depth - block}, {0, 0, block}, {0, wide, 0}));  // back, -x
+  block_mesh.name = "piston";
+  dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, bed);
+  piston.motion.translations.push_back(motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
+  setup.bodies.push_back(std::move(piston));
+  setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction, sc.tool.surface_energy_factor});
+
+  // The world: open in x and z, periodic across the width; powder leaving the bed's end or
+  // falling below the reservoir is removed.
+  dem::SimulationSettings& sim = setup.simulation;
+  sim.domain.min = {frame_begin, 0.0, floor_z - d_max};
+  sim.domain.max = {bed.bed_length_m + 4.0 * d_max, bed.width_m, std::max(pile_top, piston_end) + 2e-3};
+  sim.domain.periodic = {false, true, false};
+  sim.gravity = sc.numerics.gravity;
+  sim.material = sc.material;
+  sim.time_step = *sc.numerics.time_step_s;
+  sim.allow_unstable_time_step = sc.numerics.allow_unstable_time_step;
+  sim.neighbours.skin = *sc.numerics.neighbour_skin_m;
+  sim.neighbours.resort_every_builds = sc.numerics.resort_every_builds;
+  sim.keep_region.min = {-dem::Bounds::huge, -dem::Bounds::huge, floor_z};
+  sim.keep_region.max = {bed.bed_length_m + 2.0 * d_max, dem::Bounds::huge, dem::Bounds::huge};
+  const double needed = 3.0 * dem::cell_size_for(0.5 * d_max, dem::with_reach_of(sim.material, sim.neighbours));
+  if (bed.width_m < needed)
+    throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) + " mm) must be at least three interaction ranges (" +
+                format_number(needed * 1e3) + " mm) for a periodic width");
+
+  analysis::LayerAnalysisSettings& a = setup.analysis;
+  a.window = {sc.analysis.window_start_m, sc.analysis.window_start_m + sc.analysis.window_length_m, 0.0, bed.width_m, 0.0,
+              bed.width_m};
+  a.packing = {sc.analysis.bin_m, sc.analysis.voxel_m};
+  a.pixel_m = sc.analysis.pixel_m;
+  return setup;
+}
+
+}  // namespace spreadsim::process

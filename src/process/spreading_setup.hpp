@@ -1,0 +1,40 @@
+#pragma once
+// Turns a spreading scenario into the engine's world: the powder on its fill grid, the bed with
+// its reservoir and piston, the tool and its kinematic, and the stage schedule. Every body moves
+// by motion laws fixed here as functions of time, so a run is reproducible from the scenario
+// alone and a checkpoint needs only the engine state.
+#include <string>
+#include <vector>
+
+#include "analysis/layer_quality.hpp"
+#include "dem/simulation.hpp"
+#include "process/spreading_scenario.hpp"
+
+namespace spreadsim::process {
+
+// The stages follow each other: fill (at t = 0), settle, lift, spread, relax; then analyse.
+struct StageTimes {
+  double settle_end_s = 0.0;
+  double lift_end_s = 0.0;
+  double spread_end_s = 0.0;
+  double relax_end_s = 0.0;
+};
+std::string stage_at(const StageTimes& stages, double t);
+
+struct SpreadingSetup {
+  SpreadingScenario resolved;  // the scenario with every derived default filled in
+  dem::SimulationSettings simulation;
+  dem::ParticleStore particles;
+  std::vector<dem::MeshWall> bodies;  // "bed" (substrate and reservoir walls), "piston", "tool"
+  StageTimes stages;
+  double reservoir_depth_m = 0.0;     // piston top below the substrate before the lift
+  double largest_diameter_m = 0.0;
+  double powder_solid_volume_m3 = 0.0;
+  analysis::LayerAnalysisSettings analysis;
+};
+
+// Throws spreadsim::Error naming the scenario keys when the set-up cannot be built (a reservoir
+// narrower than the largest particle, a time step above the stable one).
+SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario);
+
+}  // namespace spreadsim::process

@@ -1,0 +1,98 @@
+// A whole spreading run, end to end: every stage, the layer it lays (a regression of its metrics
+// against tests/data/spreading_mini_expected.json), and a restart from a checkpoint that
+// continues the run bit-identically.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "process/run_spreading.hpp"
+#include "cli_fixture.hpp"
+#include "spreadsim/build_info.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+const std::filesystem::path data = std::filesystem::path(build_info::source_dir) / "tests" / "data";
+
+SpreadingScenario read_mini() {
+  ConfigDocument document = ConfigDocument::from_file(data / "spreading_mini.toml");
+  return read_spreading_scenario(document);
+}
+
+std::string text_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class SpreadingRun : public test::ScratchFolderTest {};
+
+TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
+  const SpreadingScenario scenario = read_mini();
+  const SpreadingOutcome whole = run_spreading(scenario, {dir_ / "whole", nullptr, false, std::nullopt});
+  ASSERT_TRUE(whole.finished);
+
+  const SpreadingOutcome first_half = run_spreading(scenario, {dir_ / "halves", nullptr, false, 0.05});
+  ASSERT_FALSE(first_half.finished);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "halves.partial" / "checkpoint.bin"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "halves"));
+  const SpreadingOutcome second_half = run_spreading(scenario_of_work_folder(dir_ / "halves.partial"),
+                                                     {dir_ / "halves", nullptr, true, std::nullopt});
+  ASSERT_TRUE(second_half.finished);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "halves.partial"));
+  EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
+  EXPECT_EQ(whole.metrics["packing_fraction_mean"], second_half.metrics["packing_fraction_mean"]);
+  EXPECT_EQ(whole.metrics["frames"], second_half.metrics["frames"]);
+
+  // The run folder holds what DESIGN.md section 8 lists.
+  for (const char* file : {"scenario.toml", "metrics.json", "layer.json", "final.csv", "frames.pvd", "log.txt",
+                           "layer_top.png", "packing_field.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "whole" / file)) << file;
+  EXPECT_NE(text_of(dir_ / "whole" / "frames.pvd").find("tool_000001.vtp"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "whole" / "checkpoint.bin"));
+
+  // Regression: the layer's metrics within the tolerances stated beside them.
+  const nlohmann::json expected = nlohmann::json::parse(std::ifstream(data / "spreading_mini_expected.json"));
+  for (const auto& [key, bounds] : expected["metrics"].items()) {
+    const double value = whole.metrics[key];
+    EXPECT_GE(value, bounds["min"].get<double>()) << key;
+    EXPECT_LE(value, bounds["max"].get<double>()) << key;
+  }
+}
+
+TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
+  SpreadingScenario scenario = read_mini();
+  scenario.numerics.max_particle_speed_m_s = 0.05;  // the falling powder passes this within the settle
+  try {
+    run_spreading(scenario, {dir_ / "unstable", nullptr, false, std::nullopt});
+    FAIL() << "the guard did not stop the run";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("unstable"), std::string::npos) << message;
+    EXPECT_NE(message.find("simulation.max_particle_speed_m_s"), std::string::npos) << message;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "unstable.partial" / "scenario.toml"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "unstable"));
+}
+
+class SpreadingCli : public test::CliTest {};
+
+TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
+  const std::string mini = (data / "spreading_mini.toml").string();
+  const std::string out = (dir_ / "cli").string();
+  ASSERT_EQ(run("run " + mini + " --quiet --out " + out + " --pause-at-s 0.004"), 0) << stderr_text();
+  EXPECT_NE(stdout_text().find("paused"), std::string::npos);
+  // A restart continues the run as it was started: no scenario, no overrides.
+  EXPECT_NE(run("run --restart " + out + ".partial --set powder.seed=2"), 0);
+  EXPECT_NE(stderr_text().find("--restart"), std::string::npos) << stderr_text();
+  ASSERT_EQ(run("run --restart " + out + ".partial --quiet --pause-at-s 0.008"), 0) << stderr_text();
+  EXPECT_NE(stdout_text().find("paused"), std::string::npos);
+  EXPECT_NE(text_of(dir_ / "cli.partial" / "log.txt").find("restart from the checkpoint at t = "), std::string::npos);
+  EXPECT_NE(run("run --restart " + (dir_ / "nothing").string()), 0);
+  EXPECT_NE(stderr_text().find("no unfinished run"), std::string::npos) << stderr_text();
+}
+
+}  // namespace
+}  // namespace spreadsim::process

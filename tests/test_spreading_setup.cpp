@@ -1,0 +1,184 @@
+// The spreading scenario and its set-up: keys and their errors, the study's defaults, the fill
+// grid, where the tool and the piston are at each stage, and the resolved scenario.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "process/posed_bodies.hpp"
+#include "process/spreading_setup.hpp"
+#include "spreadsim/build_info.hpp"
+
+namespace spreadsim::process {
+namespace {
+
+std::filesystem::path mini_file() {
+  return std::filesystem::path(build_info::source_dir) / "tests" / "data" / "spreading_mini.toml";
+}
+
+SpreadingScenario read_mini(const std::vector<std::string>& overrides = {}) {
+  ConfigDocument document = ConfigDocument::from_file(mini_file());
+  for (const auto& o : overrides) document.apply_override(o);
+  return read_spreading_scenario(document);
+}
+
+std::string error_of(const std::vector<std::string>& overrides) {
+  try {
+    read_mini(overrides);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SpreadingScenario, DefaultsAreTheStudysSetUp) {
+  ConfigDocument document = ConfigDocument::from_string("[spreading]\n", "defaults.toml");
+  const SpreadingScenario sc = read_spreading_scenario(document);
+  EXPECT_EQ(sc.powder.particles, 42000);
+  EXPECT_DOUBLE_EQ(sc.powder.d50_m, 31.5e-6);
+  EXPECT_DOUBLE_EQ(sc.powder.cutoff_m, 88e-6);
+  EXPECT_DOUBLE_EQ(sc.bed.width_m, 1e-3);
+  EXPECT_DOUBLE_EQ(sc.bed.bed_length_m, 12e-3);
+  EXPECT_DOUBLE_EQ(sc.bed.gap_m, 100e-6);
+  EXPECT_DOUBLE_EQ(sc.stages.traverse_velocity_m_s, 25e-3);
+  EXPECT_DOUBLE_EQ(sc.analysis.window_start_m, 3e-3);
+  EXPECT_DOUBLE_EQ(sc.analysis.window_length_m, 5e-3);
+  EXPECT_DOUBLE_EQ(sc.analysis.bin_m, 100e-6);
+  EXPECT_DOUBLE_EQ(sc.analysis.voxel_m, 2.5e-6);
+  EXPECT_EQ(sc.tool.shape, ToolShape::roller);
+  EXPECT_DOUBLE_EQ(sc.tool.diameter_m, 10e-3);
+  EXPECT_EQ(sc.tool.segments, 125);
+  EXPECT_EQ(sc.kinematics.type, Kinematic::none);
+  EXPECT_DOUBLE_EQ(sc.material.surface_energy_j_m2, 0.64e-3);
+  EXPECT_DOUBLE_EQ(sc.bed.substrate_surface_energy_factor, 1.0);
+}
+
+TEST(SpreadingScenario, OscillationFrequencyFollowsFromTheEquivalentRpm) {
+  // shared/reference/oscillation_equivalence.csv: 500 rpm is 477 Hz at 1 degree or 0.087 mm.
+  const auto read = [](const std::string& kinematics) {
+    ConfigDocument document = ConfigDocument::from_string("[spreading]\n[kinematics]\n" + kinematics, "k.toml");
+    return read_spreading_scenario(document);
+  };
+  const auto transverse = read("type = \"transverse_oscillation\"\namplitude_mm = 0.087\nrpm = 500\n");
+  EXPECT_NEAR(transverse.kinematics.frequency_hz, 477.0, 0.005 * 477.0);
+  const auto angular = read("type = \"angular_oscillation\"\namplitude_deg = 1\nrpm = 500\n");
+  EXPECT_NEAR(angular.kinematics.frequency_hz, 477.0, 0.005 * 477.0);
+  EXPECT_NEAR(angular.kinematics.amplitude_rad, std::numbers::pi / 180.0, 1e-15);
+  const auto rotation = read_mini({"kinematics.type=counter_rotation", "kinematics.rpm=250"});
+  EXPECT_EQ(rotation.kinematics.type, Kinematic::counter_rotation);
+  EXPECT_DOUBLE_EQ(rotation.kinematics.rpm, 250.0);
+}
+
+TEST(SpreadingScenario, ErrorsNameFileLineAndKey) {
+  EXPECT_NE(error_of({"kinematics.type=spin"}).find("kinematics.type"), std::string::npos);
+  EXPECT_NE(error_of({"kinematics.rpm=500"}).find("kinematics.rpm"), std::string::npos);  // and frequency_hz
+  EXPECT_NE(error_of({"kinematics.type=counter_rotation"}).find("kinematics.rpm"), std::string::npos);
+  EXPECT_NE(error_of({"analysis.window_length_mm=5"}).find("analysis.window_length_mm"), std::string::npos);
+  EXPECT_NE(error_of({"powder.d90_um=20"}).find("powder.d90_um"), std::string::npos);
+  EXPECT_NE(error_of({"tool.colour=\"red\""}).find("tool.colour"), std::string::npos);
+  EXPECT_NE(error_of({"tool.type=blade", "kinematics.type=counter_rotation", "kinematics.rpm=10"}).find("kinematics.type"),
+            std::string::npos);
+  const std::string located = error_of({"geometry.gap_um=-1"});
+  EXPECT_NE(located.find("geometry.gap_um"), std::string::npos);
+  EXPECT_NE(located.find("must be positive"), std::string::npos);
+}
+
+TEST(SpreadingScenario, ResolvedScenarioReadsBackToItself) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini());
+  std::ostringstream first;
+  first << scenario_table(setup.resolved);
+  ConfigDocument again = ConfigDocument::from_string(first.str(), "resolved.toml");
+  std::ostringstream second;
+  second << scenario_table(read_spreading_scenario(again));
+  EXPECT_EQ(first.str(), second.str());
+  EXPECT_NE(first.str().find("time_step_s"), std::string::npos);
+  EXPECT_NE(first.str().find("tool_start_x_mm"), std::string::npos);
+}
+
+TEST(SpreadingSetup, FillGridHoldsEveryParticleInTheReservoirWithoutOverlap) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini());
+  const auto& p = setup.particles;
+  ASSERT_EQ(p.size(), 1000u);
+  const auto& bed = setup.resolved.bed;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GE(p.position[i].x - p.radius[i], -bed.reservoir_length_m - 1e-15);
+    EXPECT_LE(p.position[i].x + p.radius[i], 1e-15);
+    EXPECT_GE(p.position[i].y - p.radius[i], -1e-15);
+    EXPECT_LE(p.position[i].y + p.radius[i], bed.width_m + 1e-15);
+    EXPECT_GE(p.position[i].z - p.radius[i], -setup.reservoir_depth_m - 1e-15);
+    EXPECT_LE(p.position[i].z + p.radius[i], 1e-15);
+  }
+  double closest_gap = 1.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      closest_gap = std::min(closest_gap, norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j]);
+  EXPECT_GE(closest_gap, 0.0);
+  // The same seed gives the same powder; another seed another.
+  const SpreadingSetup again = build_spreading_setup(read_mini());
+  EXPECT_EQ(again.particles.position, p.position);
+  EXPECT_EQ(again.particles.radius, p.radius);
+  EXPECT_NE(build_spreading_setup(read_mini({"powder.seed=8"})).particles.radius, p.radius);
+}
+
+double lowest_z(const geometry::TriangleMesh& mesh) {
+  double z = 1e300;
+  for (const auto& v : mesh.vertices) z = std::min(z, v.z);
+  return z;
+}
+
+double highest_z(const geometry::TriangleMesh& mesh) {
+  double z = -1e300;
+  for (const auto& v : mesh.vertices) z = std::max(z, v.z);
+  return z;
+}
+
+TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini());
+  const auto& st = setup.stages;
+  EXPECT_LT(0.0, st.settle_end_s);
+  EXPECT_LT(st.settle_end_s, st.lift_end_s);
+  EXPECT_LT(st.lift_end_s, st.spread_end_s);
+  EXPECT_LT(st.spread_end_s, st.relax_end_s);
+  EXPECT_EQ(stage_at(st, 0.5 * st.settle_end_s), "settle");
+  EXPECT_EQ(stage_at(st, st.lift_end_s), "spread");
+  EXPECT_EQ(stage_at(st, st.relax_end_s), "analyse");
+
+  ASSERT_EQ(setup.bodies.size(), 3u);
+  const auto& bed = setup.resolved.bed;
+  const PosedBodies posed(setup.bodies, bed.width_m);
+  const auto& tool = setup.bodies[2].motion;
+  // Behind the reservoir until the lift ends, its lowest point at the gap; then across the bed.
+  EXPECT_LT(tool.at(st.lift_end_s).position.x, -bed.reservoir_length_m);
+  EXPECT_NEAR(lowest_z(posed.at(0.0)[2]), bed.gap_m, 1e-12);
+  EXPECT_EQ(tool.at(0.0).position.x, tool.at(st.lift_end_s).position.x);
+  EXPECT_NEAR(tool.at(st.spread_end_s).position.x, *setup.resolved.stages.tool_stop_x_m, 1e-12);
+  EXPECT_GT(*setup.resolved.stages.tool_stop_x_m, bed.bed_length_m);
+  // Transverse oscillation only while spreading.
+  EXPECT_EQ(tool.at(st.lift_end_s - 1e-6).position.y, 0.0);
+  EXPECT_NE(tool.at(st.lift_end_s + 3e-4).velocity.y, 0.0);
+  EXPECT_EQ(tool.at(st.relax_end_s).velocity.y, 0.0);
+  // The piston lifts its top from the reservoir floor to the gap height, at rest at both ends.
+  const auto piston_top = [&](double t) { return highest_z(posed.at(t)[1]); };
+  EXPECT_NEAR(piston_top(st.settle_end_s), -setup.reservoir_depth_m, 1e-12);
+  EXPECT_NEAR(piston_top(st.lift_end_s), bed.gap_m, 1e-12);
+  EXPECT_EQ(setup.bodies[1].motion.at(st.lift_end_s).velocity.z, 0.0);
+}
+
+TEST(SpreadingSetup, ImpossibleSetUpsNameTheirKeys) {
+  auto error = [](const std::vector<std::string>& overrides) {
+    try {
+      build_spreading_setup(read_mini(overrides));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({"geometry.width_mm=0.2"}).find("geometry.width_mm"), std::string::npos);
+  EXPECT_NE(error({"geometry.reservoir_length_mm=0.05"}).find("geometry.reservoir_length_mm"), std::string::npos);
+  EXPECT_NE(error({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace spreadsim::process
