@@ -54,9 +54,13 @@ double Simulation::stable_time_step() const {
 }
 
 void Simulation::rebuild_neighbours() {
+  const auto& regions = settings_.keep_regions;
   std::vector<std::uint32_t> keep;
-  for (std::uint32_t i = 0; i < particles_.size(); ++i)
-    if (settings_.keep_region.contains(settings_.domain.wrapped(particles_.position[i]))) keep.push_back(i);
+  for (std::uint32_t i = 0; i < particles_.size(); ++i) {
+    const Vec3 x = settings_.domain.wrapped(particles_.position[i]);
+    if (regions.empty() || std::any_of(regions.begin(), regions.end(), [&](const Bounds& b) { return b.contains(x); }))
+      keep.push_back(i);
+  }
   const bool removing = keep.size() < particles_.size();
   removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
@@ -299,18 +303,23 @@ std::optional<Instability> Simulation::find_instability(double speed_limit_m_s) 
 
 namespace {
 constexpr std::uint64_t state_format = 1;
+
+// The particle arrays, in one order for writing (const store) and reading.
+template <typename Archive, typename Store>
+void transfer_particles(Archive& archive, Store& p) {
+  archive.array(p.id); archive.array(p.radius); archive.array(p.mass); archive.array(p.inverse_mass);
+  archive.array(p.inverse_inertia); archive.array(p.position); archive.array(p.velocity);
+  archive.array(p.angular_velocity); archive.array(p.force); archive.array(p.torque);
 }
+}  // namespace
 
 void Simulation::save_state(BinaryWriter& out) const {
-  const auto& p = particles_;
   out.value(state_format);
   out.value(time_step_);
   out.value(time_);
   out.value(steps_);
   out.value(removed_);
-  out.array(p.id); out.array(p.radius); out.array(p.mass); out.array(p.inverse_mass);
-  out.array(p.inverse_inertia); out.array(p.position); out.array(p.velocity);
-  out.array(p.angular_velocity); out.array(p.force); out.array(p.torque);
+  transfer_particles(out, particles_);
   neighbours_.save(out);
   out.value(static_cast<std::uint64_t>(wall_history_.size()));
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
@@ -328,9 +337,7 @@ void Simulation::restore_state(BinaryReader& in) {
   in.value(time_);
   in.value(steps_);
   in.value(removed_);
-  in.array(p.id); in.array(p.radius); in.array(p.mass); in.array(p.inverse_mass);
-  in.array(p.inverse_inertia); in.array(p.position); in.array(p.velocity);
-  in.array(p.angular_velocity); in.array(p.force); in.array(p.torque);
+  transfer_particles(in, p);
   const std::size_t n = p.size();
   for (const std::size_t size : {p.radius.size(), p.mass.size(), p.inverse_mass.size(), p.inverse_inertia.size(),
                                  p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(),

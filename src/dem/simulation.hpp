@@ -22,9 +22,9 @@ struct SimulationSettings {
   double time_step = 0.0;  // <= 0: the default step from the smallest particle
   bool allow_unstable_time_step = false;
   NeighbourSettings neighbours;
-  // Particles whose centre leaves this box are removed at the next neighbour rebuild (powder
-  // falling off the end of the bed, or lost through a gap).
-  Bounds keep_region;
+  // Particles whose centre lies in none of these boxes are removed at the next neighbour
+  // rebuild (powder falling off the end of the bed). Empty: keep every particle.
+  std::vector<Bounds> keep_regions;
 };
 
 struct StepCounters {

@@ -39,6 +39,7 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
     return total;
   };
   while (count_cells() > max_cells) cell_size_ *= 1.25;
+  inverse_cell_size_ = 1.0 / cell_size_;
   normals_.reserve(mesh_.size());
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
 
@@ -70,7 +71,7 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
 long MeshIndex::cell_index(const Vec3& p) const {
   long index = 0, stride = 1;
   for (int a = 0; a < 3; ++a) {
-    const double offset = (p[a] - box_.min[a]) / cell_size_;
+    const double offset = (p[a] - box_.min[a]) * inverse_cell_size_;
     if (offset < 0.0 || offset >= static_cast<double>(cells_[a])) return -1;
     index += stride * static_cast<long>(offset);
     stride *= cells_[a];

@@ -35,7 +35,7 @@ class MeshIndex {
   TriangleMesh mesh_;
   std::vector<Vec3> normals_;  // unit, per triangle
   Box3 box_;
-  double cell_size_ = 0.0;
+  double cell_size_ = 0.0, inverse_cell_size_ = 0.0;
   std::array<long, 3> cells_{1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_triangles_;
   Vec3 centre_;

@@ -191,18 +191,23 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));             // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, piston_end - floor_z}));                                  // back wall
+  // The frame ends where the piston's top begins, so that the two do not overlap when level.
   frame.append(geometry::make_rectangle({frame_begin, y0, piston_end},
-                                        {-bed.reservoir_length_m - frame_begin, 0, 0}, {0, wide, 0}));  // frame
+                                        {-bed.reservoir_length_m - d_max - frame_begin, 0, 0}, {0, wide, 0}));  // frame
   frame.name = "bed";
   setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, bed));
 
   // The piston is a solid block: its top lifts the powder and, once above the substrate, its
   // front face is the step of one gap down onto the bed (the bed is a layer below the supply).
+  // It reaches one largest diameter under the reservoir walls on either side, so that powder
+  // stuck to a wall is scraped upwards by the top face instead of being found inside the block
+  // nearer to a side face, which would push it out through the wall.
   const double block = depth + piston_end + 4.0 * d_max;
+  const double back = -bed.reservoir_length_m - d_max, front = d_max;
   geometry::TriangleMesh block_mesh;
-  block_mesh.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, -depth}, {bed.reservoir_length_m, 0, 0}, {0, wide, 0}));
-  block_mesh.append(geometry::make_rectangle({0, y0, -depth - block}, {0, wide, 0}, {0, 0, block}));                  // front, +x
-  block_mesh.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, -depth - block}, {0, 0, block}, {0, wide, 0}));  // back, -x
+  block_mesh.append(geometry::make_rectangle({back, y0, -depth}, {front - back, 0, 0}, {0, wide, 0}));         // top, +z
+  block_mesh.append(geometry::make_rectangle({front, y0, -depth - block}, {0, wide, 0}, {0, 0, block}));      // front, +x
+  block_mesh.append(geometry::make_rectangle({back, y0, -depth - block}, {0, 0, block}, {0, wide, 0}));       // back, -x
   block_mesh.name = "piston";
   dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, bed);
   piston.motion.translations.push_back(motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
@@ -210,7 +215,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction, sc.tool.surface_energy_factor});
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
-  // falling below the reservoir is removed.
+  // falling below the substrate's level is removed.
   dem::SimulationSettings& sim = setup.simulation;
   sim.domain.min = {frame_begin, 0.0, floor_z - d_max};
   sim.domain.max = {bed.bed_length_m + 4.0 * d_max, bed.width_m, std::max(pile_top, piston_end) + 2e-3};
@@ -221,8 +226,9 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   sim.allow_unstable_time_step = sc.numerics.allow_unstable_time_step;
   sim.neighbours.skin = *sc.numerics.neighbour_skin_m;
   sim.neighbours.resort_every_builds = sc.numerics.resort_every_builds;
-  sim.keep_region.min = {-dem::Bounds::huge, -dem::Bounds::huge, floor_z};
-  sim.keep_region.max = {bed.bed_length_m + 2.0 * d_max, dem::Bounds::huge, dem::Bounds::huge};
+  constexpr double huge = dem::Bounds::huge;
+  sim.keep_regions = {dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},                           // reservoir, frame
+                      dem::Bounds{{0.0, -huge, -d_max}, {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
   const double needed = 3.0 * dem::cell_size_for(0.5 * d_max, dem::with_reach_of(sim.material, sim.neighbours));
   if (bed.width_m < needed)
     throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) + " mm) must be at least three interaction ranges (" +
