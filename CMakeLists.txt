@@ -48,6 +48,7 @@ add_subdirectory(src/geometry)
 add_subdirectory(src/dem)
 add_subdirectory(src/io)
 add_subdirectory(src/process)
+add_subdirectory(src/study)
 add_subdirectory(apps/spreadsim)
 
 if(SPREADSIM_TESTS)

@@ -11,6 +11,7 @@ void add_xray_command(CLI::App& app);
 void add_actuator_command(CLI::App& app);
 void add_powder_command(CLI::App& app);
 void add_kinematics_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 // Applies --threads (0: OpenMP's default).
 void use_threads(int threads);
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   spreadsim::cli::add_actuator_command(app);
   spreadsim::cli::add_powder_command(app);
   spreadsim::cli::add_kinematics_command(app);
+  spreadsim::cli::add_study_command(app);
   spreadsim::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -177,6 +178,19 @@ const toml::node* ConfigSection::lookup(const std::string& key) const {
 }
 
 bool ConfigSection::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+void ConfigSection::mark_all_used() const {
+  if (!table_) return;
+  const std::function<void(const toml::table&, const std::string&)> mark = [&](const toml::table& t, const std::string& prefix) {
+    for (const auto& [key, node] : t) {
+      const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+      doc_->used_keys_->insert(path);
+      if (const auto* sub = node.as_table()) mark(*sub, path);
+    }
+  };
+  doc_->used_keys_->insert(prefix_);
+  mark(*table_, prefix_);
+}
 
 double ConfigSection::as_number(const std::string& key, const toml::node& node) const {
   if (!node.is_number()) fail(key, std::string("expected a number, got ") + type_name(node));

@@ -70,6 +70,11 @@ class ConfigSection {
   ConfigSection section(const std::string& key) const;
   std::vector<ConfigSection> table_array(const std::string& key) const;
 
+  // The table itself (null for an absent section), for readers of free-form tables.
+  const toml::table* raw_table() const { return table_; }
+  // Marks every key below this section as read (its reader checks them itself).
+  void mark_all_used() const;
+
   // Throws ConfigError at this key's line.
   [[noreturn]] void fail(const std::string& key, const std::string& why) const;
   std::string full_key(const std::string& key) const;

@@ -1,0 +1,71 @@
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "core/config.hpp"
+#include "study/local_runner.hpp"
+#include "study/summary.hpp"
+
+namespace spreadsim::cli {
+namespace {
+
+struct StudyArguments {
+  std::string study;
+  std::string out;
+  int workers = 1;
+  int threads_per_case = 1;
+  bool status = false;
+  bool retry_failed = false;
+  bool quiet = false;
+};
+
+void print_status(const std::vector<study::StudyCase>& cases, const study::CaseStore& store) {
+  std::map<std::string, int> counts;
+  for (const auto& c : cases) {
+    const std::string state = to_string(store.state(c));
+    ++counts[state];
+    std::cout << c.name << " " << state;
+    for (const auto& [key, value] : c.overrides) std::cout << " " << key << "=" << value;
+    std::cout << "\n";
+  }
+  for (const char* state : {"done", "running", "partial", "failed", "pending"})
+    std::cout << state << ": " << counts[state] << "\n";
+}
+
+void run_study(const StudyArguments& args) {
+  ConfigDocument document = ConfigDocument::from_file(args.study);
+  const study::StudyPlan plan = study::read_study(document);
+  const auto cases = study::expand(plan);
+  const std::filesystem::path out = args.out.empty() ? "runs/" + plan.name : args.out;
+  const study::CaseStore store(out);
+  if (args.status) return print_status(cases, store);
+  if (!args.quiet)
+    std::cerr << "spreadsim study: " << args.study << " (" << cases.size() << " cases, " << args.workers << " workers x "
+              << args.threads_per_case << " threads) -> " << out.string() << "\n";
+  const auto report = study::run_cases(plan, cases, store,
+                                       {std::filesystem::read_symlink("/proc/self/exe"), args.workers, args.threads_per_case,
+                                        args.retry_failed, args.quiet ? nullptr : &std::cerr});
+  study::write_summary(study::summarise(plan, cases, store), store);
+  std::cout << "study folder: " << out.string() << "\n"
+            << "cases: " << cases.size() << ", ran: " << report.ran << ", failed: " << report.failed
+            << ", skipped (done, running or failed before): " << report.skipped << "\n"
+            << "summary: " << (out / "summary.csv").string() << "\n";
+}
+
+}  // namespace
+
+void add_study_command(CLI::App& app) {
+  auto args = std::make_shared<StudyArguments>();
+  CLI::App* cmd = app.add_subcommand("study", "Run a parameter study: a base scenario swept over axes, resumable");
+  cmd->add_option("study", args->study, "Study TOML file")->required();
+  cmd->add_option("--out", args->out, "Study folder (default: runs/<study name>)");
+  cmd->add_option("--workers", args->workers, "Cases run at once (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads-per-case", args->threads_per_case, "OpenMP threads of each case (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--status", args->status, "Print each case's state (done, running, partial, failed, pending) and stop");
+  cmd->add_flag("--retry-failed", args->retry_failed, "Run failed cases again");
+  cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  cmd->callback([args] { run_study(*args); });
+}
+
+}  // namespace spreadsim::cli

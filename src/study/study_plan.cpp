@@ -1,0 +1,135 @@
+#include "study/study_plan.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace spreadsim::study {
+namespace {
+
+// The shortest text that reads back to `value`, always with a point or exponent (a TOML float).
+std::string float_text(double value) {
+  char number[32];
+  const auto end = std::to_chars(number, number + sizeof number, value).ptr;
+  std::string text(number, end);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+// A TOML value as the text `--set` parses back to the same value.
+std::string toml_text(const toml::node& node) {
+  std::ostringstream text;
+  if (const auto* s = node.as_string()) {
+    text << toml::value<std::string>(s->get());
+  } else if (const auto* a = node.as_array()) {
+    text << *a;
+  } else if (const auto* f = node.as_floating_point()) {
+    text << float_text(f->get());
+  } else if (const auto* i = node.as_integer()) {
+    text << i->get();
+  } else if (const auto* b = node.as_boolean()) {
+    text << (b->get() ? "true" : "false");
+  } else {
+    throw Error("unsupported value type in a study");
+  }
+  return text.str();
+}
+
+std::vector<std::string> axis_values(const ConfigSection& axis, const toml::table& table) {
+  std::vector<std::string> values;
+  const bool listed = table.contains("values"), ranged = table.contains("range");
+  if (listed == ranged) axis.fail("values", "an axis has either values = [...] or range = {start, stop, count}");
+  if (listed) {
+    const auto* array = table.get("values")->as_array();
+    if (!array || array->empty()) axis.fail("values", "expected a non-empty array");
+    for (const auto& v : *array) values.push_back(toml_text(v));
+    return values;
+  }
+  const ConfigSection range = axis.section("range");
+  const double start = range.required_number("start"), stop = range.required_number("stop");
+  const long count = range.integer("count", 0);
+  if (count < 2) range.fail("count", "a range needs at least 2 values");
+  for (long k = 0; k < count; ++k)
+    values.push_back(float_text(start + (stop - start) * static_cast<double>(k) / (count - 1)));
+  return values;
+}
+
+std::vector<Assignment> assignments_of(const ConfigSection& section, const toml::table* table) {
+  std::vector<Assignment> out;
+  if (!table) return out;
+  for (const auto& [key, node] : *table) {
+    if (node.is_table()) section.fail(std::string(key.str()), "write scenario keys dotted and quoted: \"kinematics.rpm\" = 500");
+    out.emplace_back(std::string(key.str()), toml_text(node));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> StudyCase::assignments() const {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : overrides) out.push_back(key + "=" + value);
+  return out;
+}
+
+StudyPlan read_study(ConfigDocument& document) {
+  ConfigSection root = document.root();
+  StudyPlan plan;
+  plan.name = root.string("name", std::filesystem::path(document.source_name()).stem().string());
+  plan.base_scenario = root.existing_file("base");
+  // [set] and [[exclude]] hold scenario keys, which are checked when the cases run.
+  const ConfigSection set = root.section("set");
+  plan.fixed = assignments_of(set, set.raw_table());
+  for (const ConfigSection& axis : root.table_array("axis")) {
+    Axis a;
+    a.key = axis.string("key", "");
+    if (a.key.empty()) axis.fail("key", "an axis needs the scenario key it varies, e.g. key = \"kinematics.rpm\"");
+    a.values = axis_values(axis, *axis.raw_table());
+    axis.mark_all_used();
+    plan.axes.push_back(std::move(a));
+  }
+  for (const ConfigSection& exclude : root.table_array("exclude")) {
+    plan.excludes.push_back(assignments_of(exclude, exclude.raw_table()));
+    exclude.mark_all_used();
+  }
+  set.mark_all_used();
+  document.reject_unknown_keys();
+  return plan;
+}
+
+std::vector<StudyCase> expand(const StudyPlan& plan) {
+  std::size_t total = 1;
+  for (const auto& axis : plan.axes) total *= axis.values.size();
+  std::vector<StudyCase> cases;
+  for (std::size_t index = 0; index < total; ++index) {
+    StudyCase c;
+    c.index = index;
+    c.overrides = plan.fixed;
+    std::size_t rest = index, stride = total;
+    for (const auto& axis : plan.axes) {
+      stride /= axis.values.size();
+      c.overrides.emplace_back(axis.key, axis.values[rest / stride]);
+      rest %= stride;
+    }
+    const auto matches = [&](const std::vector<Assignment>& rule) {
+      for (const auto& [key, value] : rule) {
+        bool hit = false;
+        for (const auto& [k, v] : c.overrides) hit |= k == key && v == value;
+        if (!hit) return false;
+      }
+      return !rule.empty();
+    };
+    bool excluded = false;
+    for (const auto& rule : plan.excludes) excluded |= matches(rule);
+    if (excluded) continue;
+    char name[32];
+    std::snprintf(name, sizeof name, "case_%04zu", index);
+    c.name = name;
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+}  // namespace spreadsim::study

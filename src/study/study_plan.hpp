@@ -1,0 +1,44 @@
+#pragma once
+// A parameter study: a base scenario, keys set for every case, axes whose values multiply into
+// cases, and exclusions. Values are kept as TOML text so that any scenario key can be swept and
+// each case is the base scenario with `--set key=value` overrides.
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace spreadsim::study {
+
+using Assignment = std::pair<std::string, std::string>;  // dotted key, TOML value
+
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;  // TOML values
+};
+
+struct StudyPlan {
+  std::string name;
+  std::filesystem::path base_scenario;
+  std::vector<Assignment> fixed;                   // [set]
+  std::vector<Axis> axes;                          // [[axis]], the first varies slowest
+  std::vector<std::vector<Assignment>> excludes;   // [[exclude]]: a case matching all of one is dropped
+};
+
+struct StudyCase {
+  std::size_t index = 0;             // position in the full product, stable when exclusions change
+  std::string name;                  // case_0007
+  std::vector<Assignment> overrides;  // fixed keys, then one value per axis
+  // `key=value` strings for ConfigDocument::apply_override.
+  std::vector<std::string> assignments() const;
+};
+
+// Reads study.toml; errors name file, line and key. Axes give `values = [...]` or
+// `range = {start, stop, count}` (count evenly spaced numbers, both ends included).
+StudyPlan read_study(ConfigDocument& document);
+
+// The cases of the plan in axis order, exclusions dropped.
+std::vector<StudyCase> expand(const StudyPlan& plan);
+
+}  // namespace spreadsim::study

@@ -1,0 +1,84 @@
+#include "study/summary.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "io/report_files.hpp"
+
+namespace spreadsim::study {
+namespace {
+
+// Equivalent rpm of a spreading case's kinematic (DESIGN.md section 4): peak surface speed / R.
+nlohmann::json equivalent_rpm(const nlohmann::json& scenario) {
+  if (!scenario.contains("kinematics") || !scenario.contains("tool")) return nullptr;
+  const auto& k = scenario["kinematics"];
+  const double radius_mm = 0.5 * scenario["tool"].value("diameter_mm", 10.0);
+  const std::string type = k.value("type", "none");
+  const double to_rpm = 60.0 / (2.0 * std::numbers::pi);
+  if (type == "counter_rotation") return k.value("rpm", 0.0);
+  if (type == "angular_oscillation")
+    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_deg", 0.0) * std::numbers::pi / 180.0 * to_rpm;
+  if (type == "transverse_oscillation")
+    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_mm", 0.0) / radius_mm * to_rpm;
+  return 0.0;
+}
+
+// A TOML value for reading: strings without their quotes.
+std::string plain(const std::string& toml_value) {
+  const bool quoted = toml_value.size() >= 2 && (toml_value.front() == '"' || toml_value.front() == '\'') &&
+                      toml_value.back() == toml_value.front();
+  return quoted ? toml_value.substr(1, toml_value.size() - 2) : toml_value;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const StudyCase& c : cases) {
+    nlohmann::json row{{"case", c.name}, {"index", c.index}, {"state", to_string(store.state(c))}};
+    nlohmann::json parameters = nlohmann::json::object();
+    for (const auto& [key, value] : c.overrides) parameters[key] = plain(value);
+    row["parameters"] = parameters;
+    if (row["state"] == "done") {
+      const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
+      for (const char* key : summary_metrics) row[key] = metrics.value(key, nlohmann::json());
+      row["equivalent_rpm"] = equivalent_rpm(metrics.value("scenario", nlohmann::json::object()));
+    }
+    rows.push_back(row);
+  }
+  return {{"study", plan.name}, {"base", plan.base_scenario.string()}, {"cases", rows}};
+}
+
+void write_summary(const nlohmann::json& summary, const CaseStore& store) {
+  io::write_json_file(store.folder() / "summary.json", summary);
+  const auto& rows = summary["cases"];
+  std::ofstream out(store.folder() / "summary.csv");
+  out << "case,state";
+  const auto& first = rows.empty() ? nlohmann::json::object() : rows[0]["parameters"];
+  for (const auto& [key, value] : first.items()) out << "," << csv_field(key);
+  out << ",equivalent_rpm";
+  for (const char* key : summary_metrics) out << "," << key;
+  out << "\n";
+  const auto number = [](const nlohmann::json& value) {
+    return value.is_number() ? value.dump() : std::string();
+  };
+  for (const auto& row : rows) {
+    out << row["case"].get<std::string>() << "," << row["state"].get<std::string>();
+    for (const auto& [key, value] : row["parameters"].items()) out << "," << csv_field(value.get<std::string>());
+    out << "," << number(row.value("equivalent_rpm", nlohmann::json()));
+    for (const char* key : summary_metrics) out << "," << number(row.value(key, nlohmann::json()));
+    out << "\n";
+  }
+  if (!out) throw Error((store.folder() / "summary.csv").string() + ": write failed");
+}
+
+}  // namespace spreadsim::study

@@ -1,0 +1,125 @@
+// Parameter studies: axes and exclusions expand into cases, the case store reads each case's
+// state from the folder, and a study run is resumable: done cases are never run again, a failing
+// case is recorded and does not stop the others.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "scratch_folder.hpp"
+#include "study/local_runner.hpp"
+#include "study/summary.hpp"
+
+namespace spreadsim::study {
+namespace {
+
+class Study : public test::ScratchFolderTest {
+ protected:
+  // A tiny explicit scenario (two particles, 200 steps) so that cases take milliseconds.
+  std::filesystem::path tiny_base() const {
+    write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
+    return write("tiny/base.toml",
+                 "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
+                 "[simulation]\nduration_s = 2e-4\n[particles]\nfile = \"particles.csv\"\n"
+                 "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
+  }
+  StudyPlan plan_of(const std::string& text) const {
+    const auto file = write("study.toml", text);
+    ConfigDocument document = ConfigDocument::from_file(file);
+    return read_study(document);
+  }
+};
+
+TEST_F(Study, AxesMultiplyInOrderAndExclusionsDropCases) {
+  tiny_base();
+  const StudyPlan plan = plan_of(
+      "base = \"tiny/base.toml\"\n[set]\n\"material.friction\" = 0.5\n"
+      "[[axis]]\nkey = \"kinematics.type\"\nvalues = [\"none\", \"transverse_oscillation\"]\n"
+      "[[axis]]\nkey = \"kinematics.rpm\"\nrange = {start = 250.0, stop = 750.0, count = 3}\n"
+      "[[exclude]]\n\"kinematics.type\" = \"none\"\n\"kinematics.rpm\" = 500.0\n");
+  EXPECT_EQ(plan.name, "study");
+  const auto cases = expand(plan);
+  ASSERT_EQ(cases.size(), 5u);  // 2 x 3, one excluded
+  EXPECT_EQ(cases[0].name, "case_0000");
+  EXPECT_EQ(cases[1].name, "case_0002");  // case_0001 (none, 500 rpm) is excluded; names stay put
+  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'", "kinematics.rpm=250.0"};
+  EXPECT_EQ(cases[0].assignments(), first);
+  EXPECT_EQ(cases[4].assignments()[1], "kinematics.type='transverse_oscillation'");
+  EXPECT_EQ(cases[4].assignments()[2], "kinematics.rpm=750.0");
+}
+
+TEST_F(Study, ErrorsNameTheKey) {
+  tiny_base();
+  const auto error_of = [&](const std::string& text) {
+    try {
+      plan_of(text);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nvalues = [1]\n").find("axis[0].key"), std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\n").find("values"), std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nrange = {start = 1.0, stop = 2.0, count = 1}\n")
+                .find("axis[0].range.count"),
+            std::string::npos);
+  EXPECT_NE(error_of("base = \"nowhere.toml\"\n").find("base"), std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nworkers = 3\n").find("workers"), std::string::npos);
+}
+
+TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {
+  const CaseStore store(dir_ / "s");
+  StudyCase c;
+  c.name = "case_0000";
+  EXPECT_EQ(store.state(c), CaseState::pending);
+  std::filesystem::create_directories(store.partial_folder(c));
+  std::ofstream(store.partial_folder(c) / "checkpoint.bin") << "x";
+  EXPECT_EQ(store.state(c), CaseState::partial);
+  std::ofstream(store.lock_file(c)) << ::getpid() << "\n";  // a live process works on it
+  EXPECT_EQ(store.state(c), CaseState::running);
+  std::ofstream(store.lock_file(c)) << 999999999 << "\n";  // a dead one: the lock is stale
+  EXPECT_EQ(store.state(c), CaseState::partial);
+  std::ofstream(store.failure_file(c)) << "exit status 1\n";
+  EXPECT_EQ(store.state(c), CaseState::failed);
+  std::filesystem::create_directories(store.run_folder(c));
+  std::ofstream(store.run_folder(c) / "metrics.json") << "{}";
+  EXPECT_EQ(store.state(c), CaseState::done);
+}
+
+TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
+  tiny_base();
+  const StudyPlan plan = plan_of("base = \"tiny/base.toml\"\n"
+                                 "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.2, 0.5, 1.5, 0.8]\n");
+  const auto cases = expand(plan);
+  const CaseStore store(dir_ / "out");
+  const RunnerReport first = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr});
+  EXPECT_EQ(first.ran, 3u);
+  EXPECT_EQ(first.failed, 1u);  // restitution 1.5 is rejected by the scenario reader
+  EXPECT_EQ(store.state(cases[2]), CaseState::failed);
+  std::ifstream failure(store.failure_file(cases[2]));
+  const std::string why((std::istreambuf_iterator<char>(failure)), std::istreambuf_iterator<char>());
+  EXPECT_NE(why.find("material.restitution"), std::string::npos) << why;
+
+  // A crash took case 1 with it: its folder is gone. The rerun runs it alone.
+  const auto stamp = std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json");
+  std::filesystem::remove_all(store.run_folder(cases[1]));
+  const RunnerReport second = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr});
+  EXPECT_EQ(second.ran, 1u);
+  EXPECT_EQ(second.skipped, 3u);
+  EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json"), stamp);
+
+  write_summary(summarise(plan, cases, store), store);
+  const auto summary = nlohmann::json::parse(std::ifstream(dir_ / "out" / "summary.json"));
+  ASSERT_EQ(summary["cases"].size(), 4u);
+  EXPECT_EQ(summary["cases"][1]["state"], "done");
+  EXPECT_EQ(summary["cases"][2]["state"], "failed");
+  EXPECT_EQ(summary["cases"][3]["parameters"]["material.restitution"], "0.8");
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "summary.csv"));
+}
+
+}  // namespace
+}  // namespace spreadsim::study
