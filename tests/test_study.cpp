@@ -3,7 +3,11 @@
 // case is recorded and does not stop the others.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <fstream>
 
@@ -119,6 +123,54 @@ TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
   EXPECT_EQ(summary["cases"][2]["state"], "failed");
   EXPECT_EQ(summary["cases"][3]["parameters"]["material.restitution"], "0.8");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "summary.csv"));
+}
+
+TEST_F(Study, KilledRunnerResumesToCompletionWithoutRepeatingAFinishedCase) {
+  // Cases of about 0.3 s each; the runner is killed with SIGKILL once some are done.
+  write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
+  write("tiny/base.toml",
+        "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
+        "[simulation]\nduration_s = 0.2\n[particles]\nfile = \"particles.csv\"\n");
+  const auto study = write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.friction\"\n"
+                                         "values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n");
+  const std::string out = (dir_ / "out").string();
+  const std::string command = std::string(SPREADSIM_BINARY) + " study " + study.string() + " --quiet --out " + out;
+  const pid_t runner = ::fork();
+  ASSERT_GE(runner, 0);
+  if (runner == 0) {
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ConfigDocument document = ConfigDocument::from_file(study);
+  const auto cases = expand(read_study(document));
+  const CaseStore store(dir_ / "out");
+  const auto done = [&] {
+    std::size_t n = 0;
+    for (const auto& c : cases) n += store.state(c) == CaseState::done;
+    return n;
+  };
+  for (int wait = 0; wait < 600 && done() < 2; ++wait) ::usleep(50'000);
+  ::kill(runner, SIGKILL);
+  ::waitpid(runner, nullptr, 0);
+  // Its child goes with it (SIGTERM on the parent's death); wait until no case is running.
+  const auto running = [&] {
+    for (const auto& c : cases)
+      if (store.state(c) == CaseState::running) return true;
+    return false;
+  };
+  for (int wait = 0; wait < 200 && running(); ++wait) ::usleep(50'000);
+  ASSERT_FALSE(running());
+  const std::size_t finished = done();
+  ASSERT_GE(finished, 2u);
+  ASSERT_LT(finished, cases.size()) << "the study ended before it could be killed";
+  std::vector<std::filesystem::file_time_type> stamps;
+  for (const auto& c : cases)
+    if (store.state(c) == CaseState::done) stamps.push_back(std::filesystem::last_write_time(store.run_folder(c) / "metrics.json"));
+
+  EXPECT_EQ(std::system((command + " >/dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(done(), cases.size());
+  for (std::size_t k = 0; k < stamps.size(); ++k)
+    EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[k]) / "metrics.json"), stamps[k]) << cases[k].name;
 }
 
 }  // namespace

@@ -6,6 +6,19 @@
 
 namespace spreadsim::study {
 namespace fs = std::filesystem;
+namespace {
+
+// Alive and not a zombie: a killed runner's child may linger unreaped where nothing reaps
+// orphans (containers).
+bool process_alive(long pid) {
+  if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) != 0) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto paren = text.rfind(')');
+  return paren == std::string::npos || paren + 2 >= text.size() || text[paren + 2] != 'Z';
+}
+
+}  // namespace
 
 std::string to_string(CaseState state) {
   switch (state) {
@@ -25,7 +38,7 @@ CaseState CaseStore::state(const StudyCase& c) const {
   if (fs::exists(run_folder(c) / "metrics.json")) return CaseState::done;
   if (std::ifstream lock(lock_file(c)); lock) {
     long pid = 0;
-    if (lock >> pid && pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0) return CaseState::running;
+    if (lock >> pid && process_alive(pid)) return CaseState::running;
   }
   if (fs::exists(failure_file(c))) return CaseState::failed;
   if (fs::exists(partial_folder(c) / "checkpoint.bin")) return CaseState::partial;
