@@ -53,16 +53,21 @@ double Simulation::stable_time_step() const {
   return default_time_step(particles_.smallest_mass(), settings_.material.normal_stiffness_n_m);
 }
 
-void Simulation::rebuild_neighbours() {
+std::vector<std::uint32_t> Simulation::particles_to_keep() const {
   const auto& regions = settings_.keep_regions;
   std::vector<std::uint32_t> keep;
+  if (regions.empty()) return keep;
   for (std::uint32_t i = 0; i < particles_.size(); ++i) {
     const Vec3 x = settings_.domain.wrapped(particles_.position[i]);
-    if (regions.empty() || std::any_of(regions.begin(), regions.end(), [&](const Bounds& b) { return b.contains(x); }))
-      keep.push_back(i);
+    if (std::any_of(regions.begin(), regions.end(), [&](const Bounds& b) { return b.contains(x); })) keep.push_back(i);
   }
-  const bool removing = keep.size() < particles_.size();
-  removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
+  return keep;
+}
+
+void Simulation::rebuild_neighbours() {
+  const std::vector<std::uint32_t> keep = particles_to_keep();
+  const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
+  if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
   if (order.empty()) return;
   for (std::size_t w = 0; w < wall_history_.size(); ++w) {

@@ -80,6 +80,8 @@ class Simulation {
   std::size_t touching_pairs() const;
 
  private:
+  // Indices of the particles inside the keep regions (empty when there are none: keep all).
+  std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
   void compute_forces();
   template <typename Law> void pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end);

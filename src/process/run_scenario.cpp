@@ -1,4 +1,5 @@
 #include "process/run_scenario.hpp"
+#include "process/scenario_sections.hpp"
 
 #include <omp.h>
 
@@ -10,24 +11,12 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "io/report_files.hpp"
 #include "io/run_folder.hpp"
 #include "io/vtk_writer.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
-namespace {
-
-nlohmann::json to_json(const toml::table& table) {
-  std::stringstream text;
-  text << toml::json_formatter{table};
-  return nlohmann::json::parse(text.str());
-}
-
-std::int64_t steps_for(double duration, double time_step) {
-  return static_cast<std::int64_t>(std::ceil(duration / time_step - 1e-9));
-}
-
-}  // namespace
 
 nlohmann::json state_metrics(const dem::Simulation& sim) {
   const auto& p = sim.particles();
@@ -81,11 +70,7 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
 
   io::write_particle_csv(folder.file(scenario.output.final_state_csv), sim.particles());
   const toml::table resolved = scenario.resolved();
-  {
-    std::ofstream out(folder.file("scenario.toml"));
-    out << "# Resolved scenario: every value spreadsim used, defaults filled in.\n" << resolved << "\n";
-    if (!out) throw Error(folder.file("scenario.toml").string() + ": write failed");
-  }
+  write_resolved_scenario(folder.file("scenario.toml"), resolved);
   nlohmann::json metrics = state_metrics(sim);
   metrics["wall_time_s"] = wall_time;
   metrics["threads"] = omp_get_max_threads();
@@ -93,11 +78,7 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   metrics["frames"] = frames ? frames->count() : 0;
   metrics["spreadsim_version"] = build_info::version;
   metrics["scenario"] = to_json(resolved);
-  {
-    std::ofstream out(folder.file("metrics.json"));
-    out << metrics.dump(2) << "\n";
-    if (!out) throw Error(folder.file("metrics.json").string() + ": write failed");
-  }
+  io::write_json_file(folder.file("metrics.json"), metrics);
   folder.commit();
   return metrics;
 }

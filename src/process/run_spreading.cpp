@@ -14,10 +14,12 @@
 #include "io/checkpoint.hpp"
 #include "io/layer_report.hpp"
 #include "io/particle_table.hpp"
+#include "io/report_files.hpp"
 #include "io/run_folder.hpp"
 #include "io/vtk_writer.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/run_scenario.hpp"
+#include "process/scenario_sections.hpp"
 #include "process/spreading_setup.hpp"
 #include "spreadsim/build_info.hpp"
 
@@ -28,25 +30,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr std::int64_t guard_every_steps = 200;
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw Error(file.string() + ": write failed");
-}
-
-void write_scenario(const fs::path& file, const SpreadingScenario& scenario) {
-  std::ostringstream text;
-  text << "# Resolved spreading scenario: every value spreadsim used, defaults filled in.\n"
-       << scenario_table(scenario) << "\n";
-  write_text(file, text.str());
-}
-
-nlohmann::json to_json(const toml::table& table) {
-  std::stringstream text;
-  text << toml::json_formatter{table};
-  return nlohmann::json::parse(text.str());
-}
 
 // The set-up is built from the written scenario.toml, for a fresh run as for a restart, so both
 // use the very same numbers.
@@ -71,7 +54,7 @@ class SpreadingRun {
       : setup_(std::move(setup)), folder_(std::move(folder)), options_(options),
         sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
-        total_steps_(static_cast<std::int64_t>(std::ceil(setup_.stages.relax_end_s / sim_.time_step() - 1e-9))) {
+        total_steps_(steps_for(setup_.stages.relax_end_s, sim_.time_step())) {
     if (setup_.resolved.output.frames_every_s) {
       frames_.emplace(folder_.path());
       frame_every_ = std::max<std::int64_t>(1, std::llround(*setup_.resolved.output.frames_every_s / sim_.time_step()));
@@ -144,7 +127,7 @@ class SpreadingRun {
     metrics["particles_above_layer"] = sim_.particles().size() - layer.size();
     add_process_metrics(metrics);
     io::write_layer_report(folder_.path(), quality, setup_.analysis, {{"particles", sim_.particles().size()}});
-    write_text(folder_.file("metrics.json"), metrics.dump(2) + "\n");
+    io::write_json_file(folder_.file("metrics.json"), metrics);
     std::error_code ec;
     fs::remove(checkpoint_file(), ec);
     folder_.commit();
@@ -223,7 +206,7 @@ SpreadingScenario scenario_of_work_folder(const fs::path& partial_folder) {
 SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const SpreadingRunOptions& options) {
   io::RunFolder folder = io::RunFolder::resumable(options.out_dir, options.restart);
   const std::string name = options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
-  if (!options.restart) write_scenario(folder.file("scenario.toml"), build_spreading_setup(scenario).resolved);
+  if (!options.restart) write_resolved_scenario(folder.file("scenario.toml"), scenario_table(resolve_spreading_scenario(scenario)));
   SpreadingSetup setup = setup_from_folder(folder.path(), name);
   SpreadingRun run(std::move(setup), std::move(folder), options);
   if (options.restart) run.restore(); else run.start_fresh();

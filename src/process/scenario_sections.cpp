@@ -1,6 +1,28 @@
 #include "process/scenario_sections.hpp"
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
 namespace spreadsim::process {
+
+void write_resolved_scenario(const std::filesystem::path& file, const toml::table& resolved) {
+  std::ofstream out(file);
+  out << "# Resolved scenario: every value spreadsim used, defaults filled in.\n" << resolved << "\n";
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
+nlohmann::json to_json(const toml::table& table) {
+  std::stringstream text;
+  text << toml::json_formatter{table};
+  return nlohmann::json::parse(text.str());
+}
+
+std::int64_t steps_for(double duration, double time_step) {
+  return static_cast<std::int64_t>(std::ceil(duration / time_step - 1e-9));
+}
 
 dem::Material read_material(const ConfigSection& s) {
   dem::Material m;

@@ -19,6 +19,12 @@ double positive(const ConfigSection& s, const std::string& key, double fallback,
   return value;
 }
 
+double required_positive(const ConfigSection& s, const std::string& key, double unit) {
+  const double value = s.required_number(key) * unit;
+  require(value > 0.0, s, key, "must be positive");
+  return value;
+}
+
 std::optional<double> optional_positive(const ConfigSection& s, const std::string& key, double unit) {
   const auto value = s.optional_number(key);
   if (!value) return std::nullopt;
@@ -104,24 +110,20 @@ KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
   const std::string type =
       s.choice("type", "none", {"none", "counter_rotation", "angular_oscillation", "transverse_oscillation"});
   const double radius = 0.5 * tool.diameter_m;
+  const double speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
   if (type == "counter_rotation") {
     k.type = Kinematic::counter_rotation;
     k.rpm = s.required_number("rpm");
     require(k.rpm > 0.0, s, "rpm", "must be positive (the sense is fixed: the lower surface moves with the traverse)");
   } else if (type == "angular_oscillation") {
     k.type = Kinematic::angular_oscillation;
-    k.amplitude_rad = s.required_number("amplitude_deg") * degree;
-    require(k.amplitude_rad > 0.0, s, "amplitude_deg", "must be positive");
-    const double surface_speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
+    k.amplitude_rad = required_positive(s, "amplitude_deg", degree);
     k.frequency_hz = oscillation_frequency(
-        s, motion::angular_oscillation_frequency_for_surface_speed(surface_speed_per_rpm, k.amplitude_rad, radius));
+        s, motion::angular_oscillation_frequency_for_surface_speed(speed_per_rpm, k.amplitude_rad, radius));
   } else if (type == "transverse_oscillation") {
     k.type = Kinematic::transverse_oscillation;
-    k.amplitude_m = s.required_number("amplitude_mm") * mm;
-    require(k.amplitude_m > 0.0, s, "amplitude_mm", "must be positive");
-    const double surface_speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
-    k.frequency_hz = oscillation_frequency(
-        s, motion::transverse_frequency_for_surface_speed(surface_speed_per_rpm, k.amplitude_m));
+    k.amplitude_m = required_positive(s, "amplitude_mm", mm);
+    k.frequency_hz = oscillation_frequency(s, motion::transverse_frequency_for_surface_speed(speed_per_rpm, k.amplitude_m));
   }
   // Keys of the other kinematics may stay in the file (a study switches type with --set).
   for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg"}) (void)s.optional_number(key);

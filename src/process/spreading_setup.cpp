@@ -72,17 +72,22 @@ std::vector<double> sample_diameters(const PowderSpec& p) {
   return sampler.sample(static_cast<std::size_t>(p.particles));
 }
 
-// The tool's surface in its body frame; the rotation axis (rollers) is the body's y axis.
-dem::BodySurface tool_surface(const ToolSpec& t, double y_begin, double y_end, double query_radius) {
-  const auto indexed = [&](geometry::TriangleMesh mesh) -> dem::BodySurface {
-    return std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius);
-  };
+// The tool's shape in its body frame, not yet indexed; the rotation axis (rollers) is the
+// body's y axis.
+using ToolGeometry = std::variant<geometry::TriangleMesh, geometry::Cylinder>;
+
+ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
   switch (t.shape) {
     case ToolShape::cylinder: return geometry::Cylinder{0.5 * t.diameter_m};
-    case ToolShape::blade: return indexed(geometry::make_blade(t.blade_thickness_m, t.blade_height_m, y_begin, y_end));
-    case ToolShape::stl: return indexed(geometry::read_stl(t.stl_file, t.stl_unit_m));
-    default: return indexed(geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end));
+    case ToolShape::blade: return geometry::make_blade(t.blade_thickness_m, t.blade_height_m, y_begin, y_end);
+    case ToolShape::stl: return geometry::read_stl(t.stl_file, t.stl_unit_m);
+    default: return geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end);
   }
+}
+
+dem::BodySurface indexed(ToolGeometry tool, double query_radius) {
+  if (const auto* c = std::get_if<geometry::Cylinder>(&tool)) return *c;
+  return std::make_shared<const geometry::MeshIndex>(std::get<geometry::TriangleMesh>(std::move(tool)), query_radius);
 }
 
 // Lowest point and the foremost point below `height` above the lowest, in the body frame.
@@ -91,12 +96,12 @@ struct ToolExtent {
   double front_x_below = 0.0;
 };
 
-ToolExtent tool_extent(const dem::BodySurface& surface, double height) {
-  if (const auto* c = std::get_if<geometry::Cylinder>(&surface)) {
+ToolExtent tool_extent(const ToolGeometry& tool, double height) {
+  if (const auto* c = std::get_if<geometry::Cylinder>(&tool)) {
     const double r = c->radius, h = std::min(height, r);
     return {-r, std::sqrt(std::max(0.0, r * r - (r - h) * (r - h)))};
   }
-  const auto& mesh = std::get<std::shared_ptr<const geometry::MeshIndex>>(surface)->mesh();
+  const auto& mesh = std::get<geometry::TriangleMesh>(tool);
   const geometry::Box3 box = geometry::bounding_box(mesh);
   ToolExtent e{box.min.z, -1e300};
   for (const auto& v : mesh.vertices)
@@ -109,32 +114,37 @@ dem::MeshWall static_body(std::string name, geometry::TriangleMesh mesh, double 
           bed.substrate_friction, bed.substrate_surface_energy_factor};
 }
 
-}  // namespace
+// Everything derived from the scenario before the world is built: the drawn powder, the fill
+// grid, the tool's shape and every default that depends on them.
+struct Resolution {
+  SpreadingScenario sc;
+  std::vector<double> diameters;
+  FillGrid grid;
+  double d_max = 0.0, solid_volume = 0.0, margin = 0.0;
+  double pile_top = 0.0;  // estimated top of the lifted pile above the substrate
+  ToolGeometry tool;
+  ToolExtent extent;
+};
 
-std::string stage_at(const StageTimes& s, double t) {
-  if (t < s.settle_end_s) return "settle";
-  if (t < s.lift_end_s) return "lift";
-  if (t < s.spread_end_s) return "spread";
-  if (t < s.relax_end_s) return "relax";
-  return "analyse";
-}
-
-SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
-  SpreadingSetup setup;
-  SpreadingScenario& sc = setup.resolved = scenario;
+Resolution resolve(const SpreadingScenario& scenario) {
+  Resolution r{scenario, sample_diameters(scenario.powder), {}, 0.0, 0.0, 0.0, 0.0, geometry::Cylinder{}, {}};
+  SpreadingScenario& sc = r.sc;
   const BedSpec& bed = sc.bed;
   const double g = norm(sc.numerics.gravity);
+  const double d_max = r.d_max = *std::max_element(r.diameters.begin(), r.diameters.end());
+  double d_min = d_max;
+  for (const double d : r.diameters) {
+    r.solid_volume += pi / 6.0 * d * d * d;
+    d_min = std::min(d_min, d);
+  }
+  r.grid = fill_grid(bed, r.diameters.size(), d_max);
+  const double depth = r.grid.depth();
 
-  const std::vector<double> diameters = sample_diameters(sc.powder);
-  const double d_max = *std::max_element(diameters.begin(), diameters.end());
-  setup.largest_diameter_m = d_max;
-  for (const double d : diameters) setup.powder_solid_volume_m3 += pi / 6.0 * d * d * d;
-  const FillGrid grid = fill_grid(bed, diameters.size(), d_max);
-  const double depth = setup.reservoir_depth_m = grid.depth();
-  setup.particles = fill_reservoir(diameters, grid, bed, sc.material.density_kg_m3, sc.powder.seed);
-
-  // Numerics.
-  const double stable = dem::default_time_step(setup.particles.smallest_mass(), sc.material.normal_stiffness_n_m);
+  // Numerics. The smallest mass as the particle store computes it, so the step matches the
+  // engine's own check to the last bit.
+  dem::ParticleStore smallest;
+  smallest.add(0, {}, 0.5 * d_min, sc.material.density_kg_m3);
+  const double stable = dem::default_time_step(smallest.smallest_mass(), sc.material.normal_stiffness_n_m);
   if (!sc.numerics.time_step_s) sc.numerics.time_step_s = stable;
   if (*sc.numerics.time_step_s > stable && !sc.numerics.allow_unstable_time_step)
     throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) + " s exceeds the stable step " +
@@ -149,20 +159,48 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   // cohesion (about 100 times its weight) holds on the piston.
   const double g_safe = std::max(g, 1e-9);
   if (!sc.stages.settle_s) sc.stages.settle_s = std::sqrt(2.0 * depth / g_safe) + 5e-3;
-  const double lift = depth + piston_end;
-  if (!sc.stages.lift_s) sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * lift / (4.0 * g_safe)));
+  if (!sc.stages.lift_s) sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * (depth + piston_end) / (4.0 * g_safe)));
 
   // The tool: its lowest point at the gap, starting behind the pile (estimated at its loosest).
-  const double margin = sc.kinematics.amplitude_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
-  const double query_radius = d_max;
-  const dem::BodySurface tool = tool_surface(sc.tool, -margin, bed.width_m + margin, query_radius);
-  const double pile_top = piston_end + setup.powder_solid_volume_m3 /
-                                           (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
-  const ToolExtent extent = tool_extent(tool, pile_top - bed.gap_m);
-  if (!sc.stages.tool_start_x_m) sc.stages.tool_start_x_m = -bed.reservoir_length_m - extent.front_x_below - d_max;
+  r.margin = sc.kinematics.amplitude_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
+  r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
+  r.pile_top = piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  r.extent = tool_extent(r.tool, r.pile_top - bed.gap_m);
+  if (!sc.stages.tool_start_x_m) sc.stages.tool_start_x_m = -bed.reservoir_length_m - r.extent.front_x_below - d_max;
   if (!sc.stages.tool_stop_x_m) sc.stages.tool_stop_x_m = bed.bed_length_m + d_max;
   if (*sc.stages.tool_stop_x_m <= *sc.stages.tool_start_x_m)
     throw Error("spreading.tool_stop_x_mm must lie ahead of spreading.tool_start_x_mm");
+  return r;
+}
+
+}  // namespace
+
+std::string stage_at(const StageTimes& s, double t) {
+  if (t < s.settle_end_s) return "settle";
+  if (t < s.lift_end_s) return "lift";
+  if (t < s.spread_end_s) return "spread";
+  if (t < s.relax_end_s) return "relax";
+  return "analyse";
+}
+
+SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario) { return resolve(scenario).sc; }
+
+SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
+  Resolution r = resolve(scenario);
+  SpreadingSetup setup;
+  SpreadingScenario& sc = setup.resolved = r.sc;
+  const BedSpec& bed = sc.bed;
+  const double d_max = setup.largest_diameter_m = r.d_max;
+  setup.powder_solid_volume_m3 = r.solid_volume;
+  const double depth = setup.reservoir_depth_m = r.grid.depth();
+  setup.particles = fill_reservoir(r.diameters, r.grid, bed, sc.material.density_kg_m3, sc.powder.seed);
+  const double piston_end = *sc.bed.piston_end_height_m;
+  const double lift = depth + piston_end;
+  const double margin = r.margin;
+  const double query_radius = d_max;
+  const ToolExtent& extent = r.extent;
+  const dem::BodySurface tool = indexed(std::move(r.tool), query_radius);
+  const double pile_top = r.pile_top;
   StageTimes& st = setup.stages;
   st.settle_end_s = *sc.stages.settle_s;
   st.lift_end_s = st.settle_end_s + *sc.stages.lift_s;

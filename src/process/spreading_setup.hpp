@@ -33,6 +33,10 @@ struct SpreadingSetup {
   analysis::LayerAnalysisSettings analysis;
 };
 
+// The scenario with every derived default filled in (time step, stage durations, tool start
+// and stop), without building the world: what a run folder's scenario.toml records.
+SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario);
+
 // Throws spreadsim::Error naming the scenario keys when the set-up cannot be built (a reservoir
 // narrower than the largest particle, a time step above the stable one).
 SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario);
