@@ -12,6 +12,8 @@ endif()
 option(SPREADSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPREADSIM_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(SPREADSIM_TESTS "Build the test suite" ON)
+option(SPREADSIM_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" ON)
+option(SPREADSIM_MPI "Use MPI, when found, to run studies across machines" ON)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)

@@ -8,6 +8,9 @@ target_compile_definitions(spreadsim_tests PRIVATE
   SPREADSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SPREADSIM_BINARY="$<TARGET_FILE:spreadsim>")
 add_dependencies(spreadsim_tests spreadsim)
+if(SPREADSIM_MPIEXEC)
+  target_compile_definitions(spreadsim_tests PRIVATE SPREADSIM_MPIEXEC="${SPREADSIM_MPIEXEC}")
+endif()
 
 # Every test runs at one and at two threads (DESIGN: same results for any thread count).
 foreach(threads 1 2)

@@ -15,7 +15,7 @@
 
 #include "core/error.hpp"
 #include "scratch_folder.hpp"
-#include "study/local_runner.hpp"
+#include "study/runner.hpp"
 #include "study/summary.hpp"
 
 namespace spreadsim::study {
@@ -87,6 +87,19 @@ TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {
   EXPECT_EQ(store.state(c), CaseState::running);
   std::ofstream(store.lock_file(c)) << 999999999 << "\n";  // a dead one: the lock is stale
   EXPECT_EQ(store.state(c), CaseState::partial);
+  // A runner on another host (an MPI run sharing the folder) is judged by its heartbeat.
+  std::ofstream(store.lock_file(c)) << 12 << " another-host.example\n";
+  EXPECT_EQ(store.state(c), CaseState::running);
+  std::filesystem::last_write_time(store.lock_file(c), std::filesystem::file_time_type::clock::now() - lock_expiry -
+                                                           std::chrono::seconds(1));
+  EXPECT_EQ(store.state(c), CaseState::partial);
+  store.refresh(c);
+  EXPECT_EQ(store.state(c), CaseState::running);
+  store.release(c);
+  EXPECT_EQ(store.state(c), CaseState::partial);
+  store.claim(c);  // this process, on this host
+  EXPECT_EQ(store.state(c), CaseState::running);
+  store.release(c);
   std::ofstream(store.failure_file(c)) << "exit status 1\n";
   EXPECT_EQ(store.state(c), CaseState::failed);
   std::filesystem::create_directories(store.run_folder(c));

@@ -1,9 +1,10 @@
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "core/config.hpp"
-#include "study/local_runner.hpp"
+#include "study/mpi_session.hpp"
 #include "study/summary.hpp"
 
 namespace spreadsim::cli {
@@ -39,12 +40,17 @@ void run_study(const StudyArguments& args) {
   const std::filesystem::path out = args.out.empty() ? "runs/" + plan.name : args.out;
   const study::CaseStore store(out);
   if (args.status) return print_status(cases, store);
+  const study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
+                                       args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr};
+  std::optional<study::MpiSession> mpi;
+  if (study::MpiSession::launched()) mpi.emplace();
+  if (mpi && mpi->rank() > 0) return mpi->serve(plan, cases, store, settings);
+  const auto remote = mpi ? mpi->other_ranks() : nullptr;
   if (!args.quiet)
     std::cerr << "spreadsim study: " << args.study << " (" << cases.size() << " cases, " << args.workers << " workers x "
-              << args.threads_per_case << " threads) -> " << out.string() << "\n";
-  const auto report = study::run_cases(plan, cases, store,
-                                       {std::filesystem::read_symlink("/proc/self/exe"), args.workers, args.threads_per_case,
-                                        args.retry_failed, args.quiet ? nullptr : &std::cerr});
+              << args.threads_per_case << " threads" << (mpi ? " on each of " + std::to_string(mpi->size()) + " MPI ranks" : "")
+              << ") -> " << out.string() << "\n";
+  const auto report = study::run_cases(plan, cases, store, settings, remote.get());
   study::write_summary(study::summarise(plan, cases, store), store);
   std::cout << "study folder: " << out.string() << "\n"
             << "cases: " << cases.size() << ", ran: " << report.ran << ", failed: " << report.failed
@@ -56,10 +62,10 @@ void run_study(const StudyArguments& args) {
 
 void add_study_command(CLI::App& app) {
   auto args = std::make_shared<StudyArguments>();
-  CLI::App* cmd = app.add_subcommand("study", "Run a parameter study: a base scenario swept over axes, resumable");
+  CLI::App* cmd = app.add_subcommand("study", "Run a parameter study: a base scenario swept over axes, resumable; under mpirun across the ranks");
   cmd->add_option("study", args->study, "Study TOML file")->required();
   cmd->add_option("--out", args->out, "Study folder (default: runs/<study name>)");
-  cmd->add_option("--workers", args->workers, "Cases run at once (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--workers", args->workers, "Cases run at once (on each MPI rank; default 1)")->check(CLI::PositiveNumber);
   cmd->add_option("--threads-per-case", args->threads_per_case, "OpenMP threads of each case (default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--status", args->status, "Print each case's state (done, running, partial, failed, pending) and stop");

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 namespace spreadsim {
-namespace {
+
 std::string format_duration(double seconds) {
   char text[32];
   if (seconds < 120) std::snprintf(text, sizeof text, "%.0f s", seconds);
@@ -11,7 +11,6 @@ std::string format_duration(double seconds) {
   else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
   return text;
 }
-}  // namespace
 
 Progress::Progress(std::string label, std::int64_t total, std::ostream* stream, double interval_s,
                    std::int64_t first)

@@ -7,6 +7,9 @@
 
 namespace spreadsim {
 
+// "45 s", "3.2 min", "2.5 h".
+std::string format_duration(double seconds);
+
 class Progress {
  public:
   // A null stream silences the reporter. `first`: the count already done when the clock starts

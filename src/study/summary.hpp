@@ -9,7 +9,7 @@ namespace spreadsim::study {
 
 // Layer metrics a summary carries for each finished case.
 inline constexpr const char* summary_metrics[] = {"packing_fraction_mean", "packing_fraction_std", "mean_layer_height_um",
-                                                  "coverage", "particles", "wall_time_s", "particle_steps_per_s"};
+                                                  "coverage", "particles", "kinetic_energy_j", "wall_time_s", "particle_steps_per_s"};
 
 nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store);
 void write_summary(const nlohmann::json& summary, const CaseStore& store);

@@ -1,4 +1,4 @@
-#include "study/local_runner.hpp"
+#include "study/case_pool.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -7,7 +7,7 @@
 
 #include <csignal>
 #include <fstream>
-#include <map>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -56,49 +56,45 @@ std::string tail_of(const fs::path& file) {
   return text.size() > 2000 ? text.substr(text.size() - 2000) : text;
 }
 
+std::string describe(int status) {
+  return WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                             : "exit status " + std::to_string(WEXITSTATUS(status));
+}
+
 }  // namespace
 
-RunnerReport run_cases(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-                       const RunnerSettings& settings) {
-  RunnerReport report;
-  std::map<pid_t, const StudyCase*> running;
-  const auto finish_one = [&] {
+CasePool::CasePool(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
+                   const RunnerSettings& settings, int slots)
+    : plan_(plan), cases_(cases), store_(store), settings_(settings), slots_(slots) {}
+
+CasePool::~CasePool() {
+  for (const auto& [pid, position] : running_) ::kill(pid, SIGTERM);
+  for (const auto& [pid, position] : running_) ::waitpid(pid, nullptr, 0);
+}
+
+void CasePool::start(std::size_t position, bool resume) {
+  const StudyCase& c = cases_.at(position);
+  fs::remove(store_.failure_file(c));
+  running_[spawn(case_command(plan_, c, store_, settings_, resume), store_.log_file(c))] = position;
+}
+
+std::optional<FinishedCase> CasePool::reap(bool wait) {
+  while (!running_.empty()) {
     int status = 0;
-    const pid_t pid = ::wait(&status);
-    if (pid <= 0) return;
-    const StudyCase& c = *running.at(pid);
-    running.erase(pid);
-    fs::remove(store.lock_file(c));
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (ok) {
-      ++report.ran;
-    } else {
-      ++report.failed;
-      std::ofstream(store.failure_file(c)) << (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                                                   : "exit status " + std::to_string(WEXITSTATUS(status)))
-                                           << "\n" << tail_of(store.log_file(c));
+    const pid_t pid = ::waitpid(-1, &status, wait ? 0 : WNOHANG);
+    if (pid == 0) return std::nullopt;
+    if (pid < 0) throw Error("waiting for the study's cases failed");
+    const auto it = running_.find(pid);
+    if (it == running_.end()) continue;  // not one of ours
+    const FinishedCase finished{it->second, WIFEXITED(status) && WEXITSTATUS(status) == 0};
+    running_.erase(it);
+    if (!finished.ok) {
+      const StudyCase& c = cases_[finished.position];
+      std::ofstream(store_.failure_file(c)) << describe(status) << "\n" << tail_of(store_.log_file(c));
     }
-    if (settings.progress)
-      *settings.progress << "study " << plan.name << ": " << c.name << (ok ? " done" : " FAILED (see " + store.failure_file(c).string() + ")")
-                         << "\n" << std::flush;
-  };
-  for (const StudyCase& c : cases) {
-    const CaseState state = store.state(c);
-    if (state == CaseState::done || state == CaseState::running || (state == CaseState::failed && !settings.retry_failed)) {
-      ++report.skipped;
-      continue;
-    }
-    while (static_cast<int>(running.size()) >= settings.workers) finish_one();
-    fs::remove(store.failure_file(c));
-    const pid_t pid = spawn(case_command(plan, c, store, settings, state == CaseState::partial), store.log_file(c));
-    std::ofstream(store.lock_file(c)) << pid << "\n";
-    running[pid] = &c;
-    if (settings.progress)
-      *settings.progress << "study " << plan.name << ": " << c.name << (state == CaseState::partial ? " resumed" : " started") << "\n"
-                         << std::flush;
+    return finished;
   }
-  while (!running.empty()) finish_one();
-  return report;
+  return std::nullopt;
 }
 
 }  // namespace spreadsim::study

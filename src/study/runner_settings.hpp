@@ -1,0 +1,16 @@
+#pragma once
+// How a study runs its cases.
+#include <filesystem>
+#include <ostream>
+
+namespace spreadsim::study {
+
+struct RunnerSettings {
+  std::filesystem::path program;  // the spreadsim executable that runs each case
+  int workers = 1;                // cases this process runs at once
+  int threads_per_case = 1;
+  bool retry_failed = false;
+  std::ostream* progress = nullptr;
+};
+
+}  // namespace spreadsim::study

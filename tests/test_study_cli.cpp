@@ -1,0 +1,84 @@
+// `spreadsim study` end to end: the same study run serially, with two workers and under mpirun
+// with two and three ranks gives the same summary (timings aside), and `--status` reads it back.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace spreadsim::test {
+namespace {
+
+class StudyCli : public CliTest {
+ protected:
+  // Four cases of a two-particle fall, milliseconds each; duration and restitution vary, so the
+  // cases' kinetic energies differ.
+  std::filesystem::path write_study() const {
+    write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
+    write("tiny/base.toml",
+          "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
+          "[simulation]\nduration_s = 2e-4\n[particles]\nfile = \"particles.csv\"\n"
+          "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
+    return write("study.toml", "base = \"tiny/base.toml\"\n"
+                               "[[axis]]\nkey = \"simulation.duration_s\"\nvalues = [1e-4, 3e-4]\n"
+                               "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 0.8]\n");
+  }
+
+  // summary.json without what differs between identical runs (wall time and rate).
+  nlohmann::json summary_of(const std::string& out) const {
+    auto summary = nlohmann::json::parse(std::ifstream(dir_ / out / "summary.json"));
+    for (auto& row : summary["cases"]) {
+      row.erase("wall_time_s");
+      row.erase("particle_steps_per_s");
+    }
+    return summary;
+  }
+
+  int run_study(const std::string& launcher, const std::string& out, const std::string& options = "") const {
+    const std::string command = launcher + " " + SPREADSIM_BINARY + " study " + (dir_ / "study.toml").string() +
+                                " --out " + (dir_ / out).string() + " " + options + " >" +
+                                (dir_ / (out + ".stdout")).string() + " 2>" + (dir_ / (out + ".stderr")).string();
+    return std::system(command.c_str());
+  }
+};
+
+TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
+  write_study();
+  ASSERT_EQ(run_study("", "serial"), 0) << text_of(dir_ / "serial.stderr");
+  ASSERT_EQ(run_study("", "workers", "--workers 2"), 0) << text_of(dir_ / "workers.stderr");
+  const auto serial = summary_of("serial");
+  ASSERT_EQ(serial["cases"].size(), 4u);
+  for (const auto& row : serial["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
+  // The cases differ: a longer fall ends with more kinetic energy.
+  EXPECT_GT(serial["cases"][2]["kinetic_energy_j"].get<double>(), serial["cases"][0]["kinetic_energy_j"].get<double>());
+  EXPECT_EQ(summary_of("workers"), serial);
+
+  ASSERT_EQ(run("study " + (dir_ / "study.toml").string() + " --out " + (dir_ / "serial").string() + " --status"), 0);
+  EXPECT_NE(stdout_text().find("done: 4"), std::string::npos) << stdout_text();
+  EXPECT_NE(stdout_text().find("pending: 0"), std::string::npos) << stdout_text();
+}
+
+TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {
+#ifndef SPREADSIM_MPIEXEC
+  GTEST_SKIP() << "built without MPI";
+#else
+  write_study();
+  ASSERT_EQ(run_study("", "serial"), 0) << text_of(dir_ / "serial.stderr");
+  // Root is allowed (containers); more ranks than cores is fine for cases this small. Under
+  // AddressSanitizer, leak checks stay with the serial runs: Open MPI's own start-up allocations
+  // are never freed, in dlopen'ed modules no suppression can name.
+  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 ") +
+                             SPREADSIM_MPIEXEC + " --oversubscribe -n ";
+  for (const char* ranks : {"2", "3"}) {
+    const std::string out = std::string("mpi") + ranks;
+    ASSERT_EQ(run_study(mpirun + ranks, out), 0) << text_of(dir_ / (out + ".stderr"));
+    EXPECT_EQ(summary_of(out), summary_of("serial")) << ranks << " ranks";
+    const std::string log = text_of(dir_ / (out + ".stderr"));
+    EXPECT_NE(log.find("on rank 1"), std::string::npos) << log;  // cases went out to the other ranks
+    EXPECT_NE(log.find(std::string("MPI ranks")), std::string::npos) << log;
+  }
+#endif
+}
+
+}  // namespace
+}  // namespace spreadsim::test
