@@ -53,6 +53,11 @@ add_subdirectory(src/process)
 add_subdirectory(src/study)
 add_subdirectory(apps/spreadsim)
 
+if(SPREADSIM_BENCHMARKS AND NOT SPREADSIM_SANITIZE)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench/micro)
+endif()
+
 if(SPREADSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -123,7 +123,7 @@ TEST(ContactLaw, ForcesAndTorquesOfAnObliqueContact) {
   const ContactParameters p = study_parameters();
   ContactHistory h{};
   const double r = 15e-6, overlap = 1e-7;
-  const ContactGeometry g{{1, 0, 0}, -overlap, r / 2, 1e-11, r - overlap / 2, r - overlap / 2};
+  const ContactGeometry g{{1, 0, 0}, -overlap, r / 2, std::sqrt(1e-11), r - overlap / 2, r - overlap / 2};
   const ContactMotion m{{0.01, 0.002, 0}, {}, {}, {}};
   const ContactResult res = Law::evaluate(g, m, h, p, 1e-7);
   // Normal: spring + dashpot + saturated adhesion along the line of centres.

@@ -18,7 +18,7 @@ struct ContactGeometry {
   Vec3 normal;              // unit vector from the centre of i towards body j
   double gap;               // surface separation; negative is overlap
   double effective_radius;  // R*
-  double effective_mass;    // m*
+  double root_effective_mass;  // sqrt(m*), m* the effective mass
   double lever_i;           // distance from the centre of i to the contact point
   double lever_j;           // the same for j (unused for walls)
 };
@@ -56,7 +56,7 @@ struct ContactLaw {
                                     cross(m.angular_velocity_i, g.lever_i * n) +
                                     cross(m.angular_velocity_j, g.lever_j * n);
       const double approach_speed = dot(contact_velocity, n);
-      const double damping = p.damping_factor * std::sqrt(g.effective_mass);
+      const double damping = p.damping_factor * g.root_effective_mass;
       const double normal_force = Normal::force(overlap, approach_speed, damping, p);
       const Vec3 tangential_velocity = contact_velocity - approach_speed * n;
       const Vec3 friction = Tangential::force(n, tangential_velocity, normal_force, damping,

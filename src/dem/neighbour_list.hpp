@@ -33,6 +33,14 @@ class NeighbourList {
   std::vector<std::uint8_t> image;       // index into image_shift(): the periodic image of partner
   std::vector<std::uint8_t> touching;    // 1 while the pair overlaps (its history is live)
   std::vector<ContactHistory> history;
+  // Constants of each pair, from the radii and masses at the build: R* = R_i R_j / (R_i + R_j) and
+  // sqrt(m*) (what the dashpot needs), so that the force loop spends no division or square root
+  // on them.
+  struct PairConstants {
+    double effective_radius;
+    double root_effective_mass;
+  };
+  std::vector<PairConstants> pair_constants;
 
   std::size_t pair_count() const { return partner.size(); }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
@@ -45,6 +53,8 @@ class NeighbourList {
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
                                    const NeighbourSettings& settings,
                                    const std::vector<std::uint32_t>* keep = nullptr);
+  // Recomputes `pair_constants` (done by build; needed after load).
+  void refresh_pair_constants(const ParticleStore& particles);
   // True when some particle moved more than half the skin since the last build.
   bool needs_rebuild(const ParticleStore& particles, double skin) const;
   std::int64_t builds() const { return builds_; }

@@ -120,38 +120,55 @@ void Simulation::pair_forces(int thread, std::uint32_t row_begin, std::uint32_t 
   // R* <= (R_i + R_j) / 4, so this bound rejects most out-of-reach pairs before any sqrt.
   const double reach_factor = Law::has_adhesion ? 1.0 + 0.25 * params.cutoff_relative : 1.0;
   const double reach_extra = Law::has_adhesion ? params.cutoff_absolute : 0.0;
+  // A row is taken in chunks, each in two passes: a branch-free pass that keeps the pairs within
+  // the bound (about half of a dense packing's list, in no predictable order), then the law for
+  // those alone, so that the in-or-out branch is never mispredicted inside the law's loop.
+  constexpr std::uint32_t chunk = 64;
+  std::uint32_t near[chunk];
+  Vec3 offset[chunk];
   for (std::uint32_t i = row_begin; i < row_end; ++i) {
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     Vec3 force_i{}, torque_i{};
-    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-      const std::uint32_t j = nl.partner[k];
-      const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - xi;
-      const double rj = p.radius[j];
-      const double radius_sum = ri + rj;
-      const double bound = radius_sum * reach_factor + reach_extra;
-      const double distance_squared = norm_squared(d);
-      if (distance_squared >= bound * bound) { nl.touching[k] = 0; continue; }
-      const double distance = std::sqrt(distance_squared);
-      const double gap = distance - radius_sum;
-      const double effective_radius = ri * rj / radius_sum;
-      if (gap > Law::reach(effective_radius, params)) { nl.touching[k] = 0; continue; }
-      if (gap >= 0.0) {
-        nl.touching[k] = 0;
-      } else if (!nl.touching[k]) {
-        nl.history[k] = {};
-        nl.touching[k] = 1;
+    for (std::uint32_t first = nl.row_start[i]; first < nl.row_start[i + 1]; first += chunk) {
+      const std::uint32_t last = std::min(first + chunk, nl.row_start[i + 1]);
+      std::uint32_t count = 0;
+      for (std::uint32_t k = first; k < last; ++k) {
+        const std::uint32_t j = nl.partner[k];
+        const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - xi;
+        const double bound = (ri + p.radius[j]) * reach_factor + reach_extra;
+        const bool within = norm_squared(d) < bound * bound;
+        near[count] = k;
+        offset[count] = d;
+        count += within;
+        nl.touching[k] &= static_cast<std::uint8_t>(within);
       }
-      const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius,
-                                     p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]),
-                                     ri + 0.5 * gap, rj + 0.5 * gap};
-      const ContactMotion motion{p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                                 p.angular_velocity[j]};
-      const ContactResult r = Law::evaluate(geometry, motion, nl.history[k], params, dt);
-      force_i += r.force_i;
-      torque_i += r.torque_i;
-      force[j] -= r.force_i;
-      torque[j] += r.torque_j;
+      for (std::uint32_t c = 0; c < count; ++c) {
+        const std::uint32_t k = near[c];
+        const std::uint32_t j = nl.partner[k];
+        const Vec3& d = offset[c];
+        const double rj = p.radius[j];
+        const double radius_sum = ri + rj;
+        const double distance = std::sqrt(norm_squared(d));
+        const double gap = distance - radius_sum;
+        const auto [effective_radius, root_effective_mass] = nl.pair_constants[k];
+        if (gap > Law::reach(effective_radius, params)) { nl.touching[k] = 0; continue; }
+        if (gap >= 0.0) {
+          nl.touching[k] = 0;
+        } else if (!nl.touching[k]) {
+          nl.history[k] = {};
+          nl.touching[k] = 1;
+        }
+        const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius, root_effective_mass,
+                                       ri + 0.5 * gap, rj + 0.5 * gap};
+        const ContactMotion motion{p.velocity[i], p.velocity[j], p.angular_velocity[i],
+                                   p.angular_velocity[j]};
+        const ContactResult r = Law::evaluate(geometry, motion, nl.history[k], params, dt);
+        force_i += r.force_i;
+        torque_i += r.torque_i;
+        force[j] -= r.force_i;
+        torque[j] += r.torque_j;
+      }
     }
     force[i] += force_i;
     torque[i] += torque_i;
@@ -192,7 +209,7 @@ void Simulation::wall_forces(long begin, long end) {
       }
       ContactResult r;
       wall_contact<Law>(static_cast<std::size_t>(i),
-                        {-wall.normal, gap, p.radius[i], p.mass[i], p.radius[i] + 0.5 * gap, 0.0},
+                        {-wall.normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0},
                         {p.velocity[i], wall.velocity, p.angular_velocity[i], {}}, w, params, r);
     }
   }
@@ -228,7 +245,7 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long
     const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
     ContactResult r;
     wall_contact<Law>(static_cast<std::size_t>(i),
-                      {to_world(hit->normal), gap, p.radius[i], p.mass[i],
+                      {to_world(hit->normal), gap, p.radius[i], std::sqrt(p.mass[i]),
                        p.radius[i] + 0.5 * gap, 0.0},
                       {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
                       boundary, params, r);
@@ -350,6 +367,7 @@ void Simulation::restore_state(BinaryReader& in) {
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
   if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
+  neighbours_.refresh_pair_constants(p);
   if (in.value<std::uint64_t>() != wall_history_.size())
     throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {

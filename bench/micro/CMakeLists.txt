@@ -1,0 +1,3 @@
+# Google Benchmark micro-benchmarks (not run by CI): spreadsim_micro --benchmark_filter=...
+add_executable(spreadsim_micro contact_law_benchmark.cpp neighbour_build_benchmark.cpp)
+target_link_libraries(spreadsim_micro PRIVATE spreadsim_process benchmark::benchmark)
