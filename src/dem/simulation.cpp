@@ -110,11 +110,17 @@ void Simulation::drift() {
 }
 
 template <typename Law>
-void Simulation::pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end) {
+void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end) {
   auto& p = particles_;
   auto& nl = neighbours_;
-  Vec3* force = thread == 0 ? p.force.data() : thread_force_[thread].data();
-  Vec3* torque = thread == 0 ? p.torque.data() : thread_torque_[thread].data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  // This range owns the forces of its rows; a partner outside them gets its share after the
+  // barrier (see apply_deferred_loads), so no two threads write the same particle.
+  std::vector<DeferredLoad>& deferred = deferred_loads_[range];
+  deferred.clear();
+  std::fill(p.force.begin() + row_begin, p.force.begin() + row_end, Vec3{});
+  std::fill(p.torque.begin() + row_begin, p.torque.begin() + row_end, Vec3{});
   const ContactParameters& params = pair_parameters_;
   const double dt = time_step_;
   // R* <= (R_i + R_j) / 4, so this bound rejects most out-of-reach pairs before any sqrt.
@@ -166,8 +172,12 @@ void Simulation::pair_forces(int thread, std::uint32_t row_begin, std::uint32_t 
         const ContactResult r = Law::evaluate(geometry, motion, nl.history[k], params, dt);
         force_i += r.force_i;
         torque_i += r.torque_i;
-        force[j] -= r.force_i;
-        torque[j] += r.torque_j;
+        if (j >= row_begin && j < row_end) {
+          force[j] -= r.force_i;
+          torque[j] += r.torque_j;
+        } else {
+          deferred.push_back({j, -r.force_i, r.torque_j});
+        }
       }
     }
     force[i] += force_i;
@@ -254,25 +264,21 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long
   }
 }
 
-void Simulation::reduce_thread_forces(long begin, long end) {
-  for (std::size_t t = 1; t < thread_force_.size(); ++t) {
-    const Vec3* f = thread_force_[t].data();
-    const Vec3* m = thread_torque_[t].data();
-    for (long i = begin; i < end; ++i) {
-      particles_.force[i] += f[i];
-      particles_.torque[i] += m[i];
-    }
-  }
+// In range order, so that the sums do not depend on which thread finished first.
+void Simulation::apply_deferred_loads(long begin, long end) {
+  for (const auto& loads : deferred_loads_)
+    for (const DeferredLoad& load : loads)
+      if (load.particle >= begin && load.particle < end) {
+        particles_.force[load.particle] += load.force;
+        particles_.torque[load.particle] += load.torque;
+      }
 }
 
 void Simulation::compute_forces() {
   const auto& bounds = neighbours_.thread_row_bounds();
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
-  if (thread_force_.size() != static_cast<std::size_t>(ranges)) {
-    thread_force_.assign(ranges, {});
-    thread_torque_.assign(ranges, {});
-  }
+  deferred_loads_.resize(ranges);
   thread_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
   std::visit(
       [&](auto law) {
@@ -282,17 +288,11 @@ void Simulation::compute_forces() {
         {
           const int thread = omp_get_thread_num();
           const int team = omp_get_num_threads();
-          for (int range = thread; range < ranges; range += team) {
-            auto& f = range == 0 ? particles_.force : thread_force_[range];
-            auto& m = range == 0 ? particles_.torque : thread_torque_[range];
-            f.assign(n, Vec3{});
-            m.assign(n, Vec3{});
-            pair_forces<Law>(range, bounds[range], bounds[range + 1]);
-          }
+          for (int range = thread; range < ranges; range += team) pair_forces<Law>(range, bounds[range], bounds[range + 1]);
 #pragma omp barrier
           const long count = static_cast<long>(n);
           const long begin = count * thread / team, end = count * (thread + 1) / team;
-          reduce_thread_forces(begin, end);
+          apply_deferred_loads(begin, end);
           wall_forces<Law>(begin, end);
           mesh_forces<Law>(begin, end, thread_mesh_loads_[thread]);
         }

@@ -84,7 +84,7 @@ class Simulation {
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
   void compute_forces();
-  template <typename Law> void pair_forces(int thread, std::uint32_t row_begin, std::uint32_t row_end);
+  template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
   template <typename Law> void mesh_forces(long begin, long end, std::vector<BodyLoad>& loads);
   template <typename Law, typename Shape>
@@ -92,7 +92,7 @@ class Simulation {
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
-  void reduce_thread_forces(long begin, long end);
+  void apply_deferred_loads(long begin, long end);
   void sum_mesh_loads();
   void kick(double half_step);
   void drift();
@@ -110,8 +110,12 @@ class Simulation {
   std::vector<std::vector<std::uint8_t>> wall_touching_;
   std::vector<BodyLoad> mesh_loads_;
   std::vector<std::vector<BodyLoad>> thread_mesh_loads_;
-  // Force and torque buffers of threads 1..T-1 (thread 0 writes the particle arrays).
-  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  // Pair loads on particles outside the row range that computed them, per range.
+  struct DeferredLoad {
+    std::uint32_t particle;
+    Vec3 force, torque;
+  };
+  std::vector<std::vector<DeferredLoad>> deferred_loads_;
   double time_ = 0.0;
   double time_step_ = 0.0;
   std::int64_t steps_ = 0;
