@@ -3,7 +3,9 @@
 #   scripts/test.sh              Release build in build/
 #   scripts/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/,
 #                                the one-thread tests (memory errors and undefined behaviour do not
-#                                depend on the thread count; this keeps CI under 30 minutes)
+#                                depend on the thread count) except the mini spread, whose pipeline
+#                                SpreadingCli.PauseAndRestartFromTheCommandLine also runs (it takes
+#                                4 min under ASan; both keep CI under 30 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build
@@ -12,7 +14,7 @@ select=()
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPREADSIM_SANITIZE=ON)
-  select=(-R '^threads1[.]')
+  select=(-R '^threads1[.]' -E 'SpreadingRun[.]MiniSpread')
 fi
 cmake -S . -B "$dir" "${flags[@]}" >/dev/null
 cmake --build "$dir" -j"$(nproc)"

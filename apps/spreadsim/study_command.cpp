@@ -33,29 +33,40 @@ void print_status(const std::vector<study::StudyCase>& cases, const study::CaseS
     std::cout << state << ": " << counts[state] << "\n";
 }
 
-void run_study(const StudyArguments& args) {
-  ConfigDocument document = ConfigDocument::from_file(args.study);
-  const study::StudyPlan plan = study::read_study(document);
-  const auto cases = study::expand(plan);
-  const std::filesystem::path out = args.out.empty() ? "runs/" + plan.name : args.out;
-  const study::CaseStore store(out);
-  if (args.status) return print_status(cases, store);
-  const study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
-                                       args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr};
-  std::optional<study::MpiSession> mpi;
-  if (study::MpiSession::launched()) mpi.emplace();
+// Rank 0 of an MPI run (or the only process) dispatches and writes the summary; other ranks serve.
+void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan& plan,
+                             const std::vector<study::StudyCase>& cases, const study::CaseStore& store,
+                             const study::RunnerSettings& settings, const study::MpiSession* mpi) {
   if (mpi && mpi->rank() > 0) return mpi->serve(plan, cases, store, settings);
   const auto remote = mpi ? mpi->other_ranks() : nullptr;
   if (!args.quiet)
     std::cerr << "spreadsim study: " << args.study << " (" << cases.size() << " cases, " << args.workers << " workers x "
               << args.threads_per_case << " threads" << (mpi ? " on each of " + std::to_string(mpi->size()) + " MPI ranks" : "")
-              << ") -> " << out.string() << "\n";
+              << ") -> " << store.folder().string() << "\n";
   const auto report = study::run_cases(plan, cases, store, settings, remote.get());
   study::write_summary(study::summarise(plan, cases, store), store);
-  std::cout << "study folder: " << out.string() << "\n"
+  std::cout << "study folder: " << store.folder().string() << "\n"
             << "cases: " << cases.size() << ", ran: " << report.ran << ", failed: " << report.failed
             << ", skipped (done, running or failed before): " << report.skipped << "\n"
-            << "summary: " << (out / "summary.csv").string() << "\n";
+            << "summary: " << (store.folder() / "summary.csv").string() << "\n";
+}
+
+void run_study(const StudyArguments& args) {
+  ConfigDocument document = ConfigDocument::from_file(args.study);
+  const study::StudyPlan plan = study::read_study(document);
+  const auto cases = study::expand(plan);
+  const study::CaseStore store(args.out.empty() ? "runs/" + plan.name : args.out);
+  if (args.status) return print_status(cases, store);
+  const study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
+                                       args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr};
+  std::optional<study::MpiSession> mpi;
+  if (study::MpiSession::launched()) mpi.emplace();
+  try {
+    run_cases_and_summarise(args, plan, cases, store, settings, mpi ? &*mpi : nullptr);
+  } catch (const std::exception& e) {
+    if (mpi) mpi->abort(e.what());
+    throw;
+  }
 }
 
 }  // namespace

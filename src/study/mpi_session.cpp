@@ -1,6 +1,7 @@
 #include "study/mpi_session.hpp"
 
 #include <cstdlib>
+#include <iostream>
 #include <string>
 
 #include "core/error.hpp"
@@ -75,6 +76,12 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() { MPI_Finalize(); }
 
+void MpiSession::abort(const std::string& why) const {
+  std::cerr << "spreadsim study, MPI rank " << rank_ << ": " << why << "\n" << std::flush;
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();
+}
+
 std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const { return std::make_unique<OtherRanks>(size_); }
 
 void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
@@ -107,6 +114,7 @@ bool MpiSession::launched() {
 }
 MpiSession::MpiSession() { throw Error("this spreadsim was built without MPI"); }
 MpiSession::~MpiSession() = default;
+void MpiSession::abort(const std::string&) const { std::abort(); }
 std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const { return nullptr; }
 void MpiSession::serve(const StudyPlan&, const std::vector<StudyCase>&, const CaseStore&, const RunnerSettings&) const {}
 

@@ -4,6 +4,7 @@
 // slot, runs it as a child process and reports its end. The study folder must be visible to all
 // ranks (a shared file system). Without MPI at build time, `launched()` is always false.
 #include <memory>
+#include <string>
 
 #include "study/runner.hpp"
 
@@ -16,6 +17,8 @@ class MpiSession {
 
   MpiSession();   // MPI_Init
   ~MpiSession();  // MPI_Finalize
+  // An error on one rank ends the whole job (the other ranks would wait for it forever).
+  [[noreturn]] void abort(const std::string& why) const;
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
 
