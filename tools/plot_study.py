@@ -4,6 +4,7 @@ equivalent rpm, one line per kinematic, one panel per cohesion case (surface ene
 substrate factor, where the study varies them). Writes FOLDER/study.png.
 Usage: python3 tools/plot_study.py FOLDER    (needs Debian's python3-matplotlib)"""
 import csv
+import json
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -29,6 +30,8 @@ def main():
         panel = tuple(f"{k.split('.')[-1]} = {r[k]}" for k in PANEL_KEYS if k in r)
         kinematic = r.get("kinematics.type", "case")
         panels[panel][kinematic].append((float(r["equivalent_rpm"] or 0.0), float(r["packing_fraction_mean"])))
+    summary_json = folder / "summary.json"
+    study_name = json.loads(summary_json.read_text()).get("study", folder.name) if summary_json.exists() else folder.name
     count = len(panels)
     columns = 2 if count > 1 else 1
     rows_n = (count + columns - 1) // columns
@@ -41,7 +44,7 @@ def main():
                 ax.axhline(points[0][1], color="0.4", linestyle="--", label="none")
             else:
                 ax.plot([p[0] for p in points], [p[1] for p in points], marker="o", label=kinematic.replace("_", " "))
-        ax.set_title(", ".join(panel) or folder.name, fontsize=9)
+        ax.set_title(", ".join(panel) or study_name, fontsize=9)
         ax.set_xlabel("equivalent rotational velocity [rpm]")
         ax.set_ylabel("mean packing fraction")
         ax.set_ylim(bottom=0.0)
