@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "scratch_folder.hpp"
+#include "tiny_study.hpp"
 #include "study/runner.hpp"
 #include "study/summary.hpp"
 
@@ -24,13 +25,7 @@ namespace {
 class Study : public test::ScratchFolderTest {
  protected:
   // A tiny explicit scenario (two particles, 200 steps) so that cases take milliseconds.
-  std::filesystem::path tiny_base() const {
-    write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
-    return write("tiny/base.toml",
-                 "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
-                 "[simulation]\nduration_s = 2e-4\n[particles]\nfile = \"particles.csv\"\n"
-                 "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
-  }
+  std::filesystem::path tiny_base() const { return test::write_tiny_base(dir_, "2e-4"); }
   StudyPlan plan_of(const std::string& text) const {
     const auto file = write("study.toml", text);
     ConfigDocument document = ConfigDocument::from_file(file);
@@ -140,10 +135,7 @@ TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
 
 TEST_F(Study, KilledRunnerResumesToCompletionWithoutRepeatingAFinishedCase) {
   // Cases of about 0.3 s each; the runner is killed with SIGKILL once some are done.
-  write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
-  write("tiny/base.toml",
-        "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
-        "[simulation]\nduration_s = 0.2\n[particles]\nfile = \"particles.csv\"\n");
+  test::write_tiny_base(dir_, "0.2", false);
   const auto study = write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.friction\"\n"
                                          "values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n");
   const std::string out = (dir_ / "out").string();

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "tiny_study.hpp"
 
 namespace spreadsim::test {
 namespace {
@@ -14,11 +15,7 @@ class StudyCli : public CliTest {
   // Four cases of a two-particle fall, milliseconds each; duration and restitution vary, so the
   // cases' kinetic energies differ.
   std::filesystem::path write_study() const {
-    write("tiny/particles.csv", "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n");
-    write("tiny/base.toml",
-          "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
-          "[simulation]\nduration_s = 2e-4\n[particles]\nfile = \"particles.csv\"\n"
-          "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
+    write_tiny_base(dir_, "2e-4");
     return write("study.toml", "base = \"tiny/base.toml\"\n"
                                "[[axis]]\nkey = \"simulation.duration_s\"\nvalues = [1e-4, 3e-4]\n"
                                "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 0.8]\n");

@@ -64,8 +64,8 @@ std::string describe(int status) {
 }  // namespace
 
 CasePool::CasePool(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-                   const RunnerSettings& settings, int slots)
-    : plan_(plan), cases_(cases), store_(store), settings_(settings), slots_(slots) {}
+                   const RunnerSettings& settings)
+    : plan_(plan), cases_(cases), store_(store), settings_(settings) {}
 
 CasePool::~CasePool() {
   for (const auto& [pid, position] : running_) ::kill(pid, SIGTERM);

@@ -21,12 +21,12 @@ struct FinishedCase {
 class CasePool {
  public:
   CasePool(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-           const RunnerSettings& settings, int slots);
+           const RunnerSettings& settings);
   ~CasePool();  // stops the cases still running (an error unwinding the runner)
   CasePool(const CasePool&) = delete;
   CasePool& operator=(const CasePool&) = delete;
 
-  bool full() const { return static_cast<int>(running_.size()) >= slots_; }
+  bool full() const { return static_cast<int>(running_.size()) >= settings_.workers; }
   bool empty() const { return running_.empty(); }
 
   // Starts the case at `position`: fresh, or (`resume`) from its checkpoint.
@@ -39,7 +39,6 @@ class CasePool {
   const std::vector<StudyCase>& cases_;
   const CaseStore& store_;
   const RunnerSettings& settings_;
-  int slots_;
   std::map<int, std::size_t> running_;  // child pid -> case position
 };
 

@@ -86,7 +86,7 @@ std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const { return std::mak
 
 void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
                        const RunnerSettings& settings) const {
-  CasePool pool(plan, cases, store, settings, settings.workers);
+  CasePool pool(plan, cases, store, settings);
   bool stopped = false;
   for (;;) {
     while (!stopped && !pool.full()) {

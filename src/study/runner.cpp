@@ -37,7 +37,7 @@ class Dispatcher {
   Dispatcher(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
              const RunnerSettings& settings, RemoteWorkers* remote)
       : plan_(plan), cases_(cases), store_(store), settings_(settings), remote_(remote),
-        local_(plan, cases, store, settings, settings.workers),
+        local_(plan, cases, store, settings),
         open_workers_(remote ? remote->count() : 0) {
     jobs_ = jobs_to_run(cases, store, settings.retry_failed, report_.skipped);
     total_ = jobs_.size();
