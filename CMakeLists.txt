@@ -25,6 +25,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Nothing reads errno after a math call; without this flag every sqrt keeps a branch for it, and
+# the contact law's batch loop (dem/pair_batch.hpp) cannot be vectorised.
+add_compile_options(-fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)  # GCC 12 false positives inside std::string
 endif()

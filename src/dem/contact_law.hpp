@@ -45,32 +45,34 @@ struct ContactLaw {
     return has_adhesion ? p.adhesion_cutoff(effective_radius) : 0.0;
   }
 
-  // Full evaluation for a pair within reach. Contact forces and history only when overlapping.
+  // Full evaluation for a pair within reach. Contact forces and history only when overlapping:
+  // both are computed either way and the overlap selects them, without a branch (see the roles).
   static ContactResult evaluate(const ContactGeometry& g, const ContactMotion& m,
                                 ContactHistory& history, const ContactParameters& p, double dt) {
     const Vec3& n = g.normal;
-    ContactResult r{};
-    if (g.gap < 0.0) {
-      const double overlap = -g.gap;
-      const Vec3 contact_velocity = m.velocity_i - m.velocity_j +
-                                    cross(m.angular_velocity_i, g.lever_i * n) +
-                                    cross(m.angular_velocity_j, g.lever_j * n);
-      const double approach_speed = dot(contact_velocity, n);
-      const double damping = p.damping_factor * g.root_effective_mass;
-      const double normal_force = Normal::force(overlap, approach_speed, damping, p);
-      const Vec3 tangential_velocity = contact_velocity - approach_speed * n;
-      const Vec3 friction = Tangential::force(n, tangential_velocity, normal_force, damping,
-                                              history.tangential_spring, p, dt);
-      const Vec3 rolling_velocity =
-          g.effective_radius * cross(n, m.angular_velocity_i - m.angular_velocity_j);
-      const Vec3 rolling =
-          Rolling::force(n, rolling_velocity, normal_force, history.rolling_spring, p, dt);
-      const Vec3 rolling_torque = g.effective_radius * cross(rolling, n);
-      r.force_i = friction - normal_force * n;
-      const Vec3 n_cross_friction = cross(n, friction);
-      r.torque_i = g.lever_i * n_cross_friction + rolling_torque;
-      r.torque_j = g.lever_j * n_cross_friction - rolling_torque;
-    }
+    const bool overlapping = g.gap < 0.0;
+    const double overlap = -g.gap;
+    const Vec3 contact_velocity = m.velocity_i - m.velocity_j +
+                                  cross(m.angular_velocity_i, g.lever_i * n) +
+                                  cross(m.angular_velocity_j, g.lever_j * n);
+    const double approach_speed = dot(contact_velocity, n);
+    const double damping = p.damping_factor * g.root_effective_mass;
+    const double spring_force = Normal::force(overlap, approach_speed, damping, p);
+    const double normal_force = overlapping ? spring_force : 0.0;
+    const Vec3 tangential_velocity = contact_velocity - approach_speed * n;
+    ContactHistory next = history;
+    const Vec3 friction = Tangential::force(n, tangential_velocity, normal_force, damping,
+                                            next.tangential_spring, p, dt);
+    const Vec3 rolling_velocity =
+        g.effective_radius * cross(n, m.angular_velocity_i - m.angular_velocity_j);
+    const Vec3 rolling = Rolling::force(n, rolling_velocity, normal_force, next.rolling_spring, p, dt);
+    const Vec3 rolling_torque = g.effective_radius * cross(rolling, n);
+    const Vec3 n_cross_friction = cross(n, friction);
+    ContactResult r{select(overlapping, friction - normal_force * n, Vec3{}),
+                    select(overlapping, g.lever_i * n_cross_friction + rolling_torque, Vec3{}),
+                    select(overlapping, g.lever_j * n_cross_friction - rolling_torque, Vec3{})};
+    history.tangential_spring = select(overlapping, next.tangential_spring, history.tangential_spring);
+    history.rolling_spring = select(overlapping, next.rolling_spring, history.rolling_spring);
     if constexpr (has_adhesion) r.force_i += Adhesion::force(g.gap, g.effective_radius, p) * n;
     return r;
   }

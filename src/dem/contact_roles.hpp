@@ -12,15 +12,34 @@
 
 namespace spreadsim::dem {
 
+// The roles are written without branches (a choice is a select of two computed values), so that
+// a loop over contacts vectorises: every lane computes both sides and keeps one.
+
 // Rotates a history spring into the tangent plane with normal n, keeping its length, so that a
 // spring accumulated in an older contact frame does not grow or shrink when the frame turns.
+// A spring along n (or none) has no in-plane part and becomes zero.
 inline Vec3 project_keeping_length(const Vec3& spring, const Vec3& n) {
   const double length_squared = norm_squared(spring);
-  if (length_squared == 0.0) return spring;
   const Vec3 in_plane = spring - dot(spring, n) * n;
   const double in_plane_squared = norm_squared(in_plane);
-  if (in_plane_squared == 0.0) return {};
-  return in_plane * std::sqrt(length_squared / in_plane_squared);
+  const bool has_plane_part = in_plane_squared > 0.0;
+  const double scale = std::sqrt(length_squared / (has_plane_part ? in_plane_squared : 1.0));
+  return in_plane * (has_plane_part ? scale : 0.0);
+}
+
+// f scaled down to length `limit` where it is longer; the spring that gives the capped force.
+struct CappedForce {
+  Vec3 force;
+  bool slipping;
+};
+inline CappedForce cap_length(const Vec3& f, double limit) {
+  const double f_squared = norm_squared(f);
+  const bool slipping = f_squared > limit * limit;
+  const double scale = limit / std::sqrt(slipping ? f_squared : 1.0);
+  return {f * (slipping ? scale : 1.0), slipping};
+}
+inline Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
+  return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
 }
 
 // ---- Normal: linear spring-dashpot, F_n = k_n delta + d_n v_n (v_n: approach speed). ----------
@@ -43,14 +62,10 @@ struct LinearSpringDashpot {
 struct CoulombTangential {
   static Vec3 force(const Vec3& n, const Vec3& tangential_velocity, double normal_force,
                     double damping, Vec3& spring, const ContactParameters& p, double dt) {
-    spring = project_keeping_length(spring, n) + dt * tangential_velocity;
-    Vec3 f = -p.tangential_stiffness * spring - damping * tangential_velocity;
-    const double limit = p.friction * std::max(normal_force, 0.0);
-    const double f_squared = norm_squared(f);
-    if (f_squared > limit * limit) {
-      f *= limit / std::sqrt(f_squared);
-      spring = (-1.0 / p.tangential_stiffness) * (f + damping * tangential_velocity);
-    }
+    const Vec3 stretched = project_keeping_length(spring, n) + dt * tangential_velocity;
+    const Vec3 trial = -p.tangential_stiffness * stretched - damping * tangential_velocity;
+    const auto [f, slipping] = cap_length(trial, p.friction * std::max(normal_force, 0.0));
+    spring = select(slipping, (-1.0 / p.tangential_stiffness) * (f + damping * tangential_velocity), stretched);
     return f;
   }
 };
@@ -61,14 +76,10 @@ struct CoulombRolling {  // elastic-plastic spring, moment limit mu_r F_n R*
   static constexpr bool has_history = true;
   static Vec3 force(const Vec3& n, const Vec3& rolling_velocity, double normal_force,
                     Vec3& spring, const ContactParameters& p, double dt) {
-    spring = project_keeping_length(spring, n) + dt * rolling_velocity;
-    Vec3 f = -p.rolling_stiffness * spring;
-    const double limit = p.rolling_friction * std::max(normal_force, 0.0);
-    const double f_squared = norm_squared(f);
-    if (f_squared > limit * limit) {
-      f *= limit / std::sqrt(f_squared);
-      spring = (-1.0 / p.rolling_stiffness) * f;
-    }
+    const Vec3 stretched = project_keeping_length(spring, n) + dt * rolling_velocity;
+    const auto [f, slipping] =
+        cap_length(-p.rolling_stiffness * stretched, p.rolling_friction * std::max(normal_force, 0.0));
+    spring = select(slipping, (-1.0 / p.rolling_stiffness) * f, stretched);
     return f;
   }
 };
@@ -98,9 +109,13 @@ struct NoRolling {
 struct DmtAdhesion {
   static constexpr bool enabled = true;
   static double force(double gap, double effective_radius, const ContactParameters& p) {
-    if (gap > p.adhesion_cutoff(effective_radius) || p.surface_energy <= 0.0) return 0.0;
-    if (gap <= p.saturation_gap) return 4.0 * std::numbers::pi * p.surface_energy * effective_radius;
-    return p.hamaker * effective_radius / (6.0 * gap * gap);
+    if (p.surface_energy <= 0.0) return 0.0;  // the same for every contact of a kind
+    const bool acts = gap <= p.adhesion_cutoff(effective_radius);
+    const bool saturated = gap <= p.saturation_gap;
+    const double free_gap = saturated ? 1.0 : gap;  // keeps the unused branch finite
+    const double van_der_waals = p.hamaker * effective_radius / (6.0 * free_gap * free_gap);
+    const double f = saturated ? 4.0 * std::numbers::pi * p.surface_energy * effective_radius : van_der_waals;
+    return acts ? f : 0.0;
   }
 };
 

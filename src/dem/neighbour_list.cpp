@@ -97,11 +97,13 @@ std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
 
 void NeighbourList::refresh_pair_constants(const ParticleStore& particles) {
   pair_constants.resize(partner.size());
+  owner.resize(partner.size());
   for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
       const double ri = particles.radius[i], rj = particles.radius[j];
       const double mi = particles.mass[i], mj = particles.mass[j];
+      owner[k] = i;
       pair_constants[k] = {ri * rj / (ri + rj), std::sqrt(mi * mj / (mi + mj))};
     }
 }

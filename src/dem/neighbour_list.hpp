@@ -41,6 +41,9 @@ class NeighbourList {
     double root_effective_mass;
   };
   std::vector<PairConstants> pair_constants;
+  // The row each pair belongs to, so that a loop can run over pairs without a loop over rows
+  // (whose few, varying pairs each would cost a mispredicted branch).
+  std::vector<std::uint32_t> owner;
 
   std::size_t pair_count() const { return partner.size(); }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
@@ -53,7 +56,7 @@ class NeighbourList {
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
                                    const NeighbourSettings& settings,
                                    const std::vector<std::uint32_t>* keep = nullptr);
-  // Recomputes `pair_constants` (done by build; needed after load).
+  // Recomputes `pair_constants` and `owner` (done by build; needed after load).
   void refresh_pair_constants(const ParticleStore& particles);
   // True when some particle moved more than half the skin since the last build.
   bool needs_rebuild(const ParticleStore& particles, double skin) const;

@@ -113,76 +113,69 @@ template <typename Law>
 void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end) {
   auto& p = particles_;
   auto& nl = neighbours_;
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
-  // This range owns the forces of its rows; a partner outside them gets its share after the
-  // barrier (see apply_deferred_loads), so no two threads write the same particle.
-  std::vector<DeferredLoad>& deferred = deferred_loads_[range];
-  deferred.clear();
   std::fill(p.force.begin() + row_begin, p.force.begin() + row_end, Vec3{});
   std::fill(p.torque.begin() + row_begin, p.torque.begin() + row_end, Vec3{});
   const ContactParameters& params = pair_parameters_;
-  const double dt = time_step_;
   // R* <= (R_i + R_j) / 4, so this bound rejects most out-of-reach pairs before any sqrt.
   const double reach_factor = Law::has_adhesion ? 1.0 + 0.25 * params.cutoff_relative : 1.0;
   const double reach_extra = Law::has_adhesion ? params.cutoff_absolute : 0.0;
-  // A row is taken in chunks, each in two passes: a branch-free pass that keeps the pairs within
-  // the bound (about half of a dense packing's list, in no predictable order), then the law for
-  // those alone, so that the in-or-out branch is never mispredicted inside the law's loop.
+  // The range's pairs are taken in chunks, each in two passes: a branch-free pass that keeps the
+  // pairs within the bound (about half of a dense packing's list, in no predictable order), then
+  // those pairs go into the batch, which runs the law on many rows' pairs at once.
   constexpr std::uint32_t chunk = 64;
   std::uint32_t near[chunk];
   Vec3 offset[chunk];
-  for (std::uint32_t i = row_begin; i < row_end; ++i) {
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    Vec3 force_i{}, torque_i{};
-    for (std::uint32_t first = nl.row_start[i]; first < nl.row_start[i + 1]; first += chunk) {
-      const std::uint32_t last = std::min(first + chunk, nl.row_start[i + 1]);
-      std::uint32_t count = 0;
-      for (std::uint32_t k = first; k < last; ++k) {
-        const std::uint32_t j = nl.partner[k];
-        const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - xi;
-        const double bound = (ri + p.radius[j]) * reach_factor + reach_extra;
-        const bool within = norm_squared(d) < bound * bound;
-        near[count] = k;
-        offset[count] = d;
-        count += within;
-        nl.touching[k] &= static_cast<std::uint8_t>(within);
-      }
-      for (std::uint32_t c = 0; c < count; ++c) {
-        const std::uint32_t k = near[c];
-        const std::uint32_t j = nl.partner[k];
-        const Vec3& d = offset[c];
-        const double rj = p.radius[j];
-        const double radius_sum = ri + rj;
-        const double distance = std::sqrt(norm_squared(d));
-        const double gap = distance - radius_sum;
-        const auto [effective_radius, root_effective_mass] = nl.pair_constants[k];
-        if (gap > Law::reach(effective_radius, params)) { nl.touching[k] = 0; continue; }
-        if (gap >= 0.0) {
-          nl.touching[k] = 0;
-        } else if (!nl.touching[k]) {
-          nl.history[k] = {};
-          nl.touching[k] = 1;
-        }
-        const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius, root_effective_mass,
-                                       ri + 0.5 * gap, rj + 0.5 * gap};
-        const ContactMotion motion{p.velocity[i], p.velocity[j], p.angular_velocity[i],
-                                   p.angular_velocity[j]};
-        const ContactResult r = Law::evaluate(geometry, motion, nl.history[k], params, dt);
-        force_i += r.force_i;
-        torque_i += r.torque_i;
-        if (j >= row_begin && j < row_end) {
-          force[j] -= r.force_i;
-          torque[j] += r.torque_j;
-        } else {
-          deferred.push_back({j, -r.force_i, r.torque_j});
-        }
-      }
+  PairBatch batch;
+  const std::uint32_t pairs_end = nl.row_start[row_end];
+  for (std::uint32_t first = nl.row_start[row_begin]; first < pairs_end; first += chunk) {
+    const std::uint32_t last = std::min(first + chunk, pairs_end);
+    std::uint32_t count = 0;
+    for (std::uint32_t k = first; k < last; ++k) {
+      const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+      const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+      const double bound = (p.radius[i] + p.radius[j]) * reach_factor + reach_extra;
+      const bool within = norm_squared(d) < bound * bound;
+      near[count] = k;
+      offset[count] = d;
+      count += within;
+      nl.touching[k] &= static_cast<std::uint8_t>(within);
     }
-    force[i] += force_i;
-    torque[i] += torque_i;
+    for (std::uint32_t c = 0; c < count; ++c) {
+      const std::uint32_t k = near[c];
+      const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+      const auto [effective_radius, root_effective_mass] = nl.pair_constants[k];
+      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], effective_radius, root_effective_mass,
+                            {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]},
+                            nl.touching[k] ? nl.history[k] : ContactHistory{}});
+      if (batch.full()) apply_batch<Law>(batch, range, row_begin, row_end);
+    }
   }
+  if (batch.size() > 0) apply_batch<Law>(batch, range, row_begin, row_end);
+}
+
+// Runs the law on a full batch and hands its loads out. This range owns the forces of its rows;
+// a partner outside them gets its share after the barrier (see apply_deferred_loads), so no two
+// threads write the same particle.
+template <typename Law>
+void Simulation::apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end) {
+  auto& p = particles_;
+  auto& nl = neighbours_;
+  batch.evaluate<Law>(pair_parameters_, time_step_);
+  for (std::uint32_t c = 0; c < batch.size(); ++c) {
+    const auto [k, i, j] = batch.pair(c);
+    const ContactResult r = batch.result(c);
+    nl.touching[k] = batch.overlapping(c);
+    nl.history[k] = batch.history(c);
+    p.force[i] += r.force_i;
+    p.torque[i] += r.torque_i;
+    if (j >= row_begin && j < row_end) {
+      p.force[j] -= r.force_i;
+      p.torque[j] += r.torque_j;
+    } else {
+      deferred_loads_[range].push_back({j, -r.force_i, r.torque_j});
+    }
+  }
+  batch.clear();
 }
 
 // History bookkeeping shared by every boundary: live while overlapping, fresh at a new contact.
@@ -288,7 +281,10 @@ void Simulation::compute_forces() {
         {
           const int thread = omp_get_thread_num();
           const int team = omp_get_num_threads();
-          for (int range = thread; range < ranges; range += team) pair_forces<Law>(range, bounds[range], bounds[range + 1]);
+          for (int range = thread; range < ranges; range += team) {
+            deferred_loads_[range].clear();
+            pair_forces<Law>(range, bounds[range], bounds[range + 1]);
+          }
 #pragma omp barrier
           const long count = static_cast<long>(n);
           const long begin = count * thread / team, end = count * (thread + 1) / team;

@@ -10,6 +10,7 @@
 #include "dem/material.hpp"
 #include "dem/mesh_wall.hpp"
 #include "dem/neighbour_list.hpp"
+#include "dem/pair_batch.hpp"
 #include "dem/particles.hpp"
 #include "dem/plane_wall.hpp"
 
@@ -85,6 +86,8 @@ class Simulation {
   void rebuild_neighbours();
   void compute_forces();
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  template <typename Law>
+  void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
   template <typename Law> void mesh_forces(long begin, long end, std::vector<BodyLoad>& loads);
   template <typename Law, typename Shape>
