@@ -6,7 +6,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 namespace {
@@ -257,17 +256,6 @@ void NeighbourList::load(BinaryReader& in) {
       touching.size() != partner.size() || history.size() != partner.size())
     throw Error(in.source() + ": inconsistent neighbour list");
   balance_threads();
-}
-
-bool NeighbourList::needs_rebuild(const ParticleStore& particles, double skin) const {
-  if (position_at_build_.size() != particles.size()) return true;
-  const double limit_squared = 0.25 * skin * skin;
-  const long n = static_cast<long>(particles.size());
-  int moved = 0;
-#pragma omp parallel for reduction(| : moved) schedule(static) if (worth_threading(particles.size()))
-  for (long i = 0; i < n; ++i)
-    moved |= norm_squared(particles.position[i] - position_at_build_[i]) > limit_squared;
-  return moved != 0;
 }
 
 }  // namespace spreadsim::dem

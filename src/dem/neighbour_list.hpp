@@ -58,8 +58,12 @@ class NeighbourList {
                                    const std::vector<std::uint32_t>* keep = nullptr);
   // Recomputes `pair_constants` and `owner` (done by build; needed after load).
   void refresh_pair_constants(const ParticleStore& particles);
-  // True when some particle moved more than half the skin since the last build.
-  bool needs_rebuild(const ParticleStore& particles, double skin) const;
+  // Whether the list was built for n particles, and whether particle i, now at x, has moved more
+  // than half the skin since then (either asks for a rebuild).
+  bool built_for(std::size_t n) const { return position_at_build_.size() == n; }
+  bool moved_too_far(std::uint32_t i, const Vec3& x, double skin) const {
+    return norm_squared(x - position_at_build_[i]) > 0.25 * skin * skin;
+  }
   std::int64_t builds() const { return builds_; }
   // The whole list, bit for bit (checkpoints); loading rebalances rows over this run's threads.
   void save(BinaryWriter& out) const;

@@ -81,10 +81,9 @@ void Simulation::run(std::int64_t steps) {
 }
 
 void Simulation::step() {
-  kick(0.5 * time_step_);
-  drift();
+  const bool moved_far = kick_and_drift(0.5 * time_step_);
   time_ += time_step_;
-  if (neighbours_.needs_rebuild(particles_, settings_.neighbours.skin)) rebuild_neighbours();
+  if (moved_far) rebuild_neighbours();
   compute_forces();
   kick(0.5 * time_step_);
   ++steps_;
@@ -93,20 +92,25 @@ void Simulation::step() {
 void Simulation::kick(double half_step) {
   auto& p = particles_;
   const long n = static_cast<long>(p.size());
-  const Vec3 g = settings_.gravity;
 #pragma omp parallel for schedule(static) if (worth_threading(p.size()))
-  for (long i = 0; i < n; ++i) {
-    p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + g);
-    p.angular_velocity[i] += (half_step * p.inverse_inertia[i]) * p.torque[i];
-  }
+  for (long i = 0; i < n; ++i) kick_particle(i, half_step);
 }
 
-void Simulation::drift() {
+// The first half kick, the drift and the test for a rebuild in one pass over the particles (the
+// step's other loops are each a pass through memory of their own, and a large system does not fit
+// in cache). True when some particle moved more than half the skin since the list was built.
+bool Simulation::kick_and_drift(double half_step) {
   auto& p = particles_;
   const long n = static_cast<long>(p.size());
-  const double dt = time_step_;
-#pragma omp parallel for schedule(static) if (worth_threading(p.size()))
-  for (long i = 0; i < n; ++i) p.position[i] += dt * p.velocity[i];
+  const double dt = time_step_, skin = settings_.neighbours.skin;
+  int moved = !neighbours_.built_for(p.size());
+#pragma omp parallel for schedule(static) reduction(| : moved) if (worth_threading(p.size()))
+  for (long i = 0; i < n; ++i) {
+    kick_particle(i, half_step);
+    p.position[i] += dt * p.velocity[i];
+    moved |= neighbours_.moved_too_far(static_cast<std::uint32_t>(i), p.position[i], skin);
+  }
+  return moved != 0;
 }
 
 template <typename Law>
@@ -127,10 +131,16 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   Vec3 offset[chunk];
   PairBatch batch;
   const std::uint32_t pairs_end = nl.row_start[row_end];
+  const std::uint32_t last_pair = static_cast<std::uint32_t>(nl.pair_count()) - 1;
   for (std::uint32_t first = nl.row_start[row_begin]; first < pairs_end; first += chunk) {
     const std::uint32_t last = std::min(first + chunk, pairs_end);
     std::uint32_t count = 0;
     for (std::uint32_t k = first; k < last; ++k) {
+      // A dense packing's list holds tens of MB of history and constants, read in pair order: asking
+      // for them two chunks ahead hides the wait for memory (a third faster on the pile).
+      const std::uint32_t ahead = std::min(k + 2 * chunk, last_pair);
+      __builtin_prefetch(&nl.history[ahead]);
+      __builtin_prefetch(&nl.pair_constants[ahead]);
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
       const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
       const double bound = (p.radius[i] + p.radius[j]) * reach_factor + reach_extra;

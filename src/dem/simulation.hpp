@@ -98,7 +98,12 @@ class Simulation {
   void apply_deferred_loads(long begin, long end);
   void sum_mesh_loads();
   void kick(double half_step);
-  void drift();
+  bool kick_and_drift(double half_step);
+  void kick_particle(long i, double half_step) {
+    auto& p = particles_;
+    p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + settings_.gravity);
+    p.angular_velocity[i] += (half_step * p.inverse_inertia[i]) * p.torque[i];
+  }
 
   SimulationSettings settings_;
   ParticleStore particles_;
