@@ -169,5 +169,55 @@ TEST(MeshContact, ParticleBouncesOffTheCylinderAsOffAPlane) {
   EXPECT_NEAR(on_cylinder.x, 0.0, 1e-15);
 }
 
+// A roller that traverses and spins through a gas of particles bouncing on a floor, run with and
+// without candidate lists: the lists must only skip particles that cannot touch it.
+struct RollerSweep {
+  ParticleStore particles;
+  BodyLoad load;
+  double load_seen = 0.0;  // sum of |force| over the sampled steps: it did touch particles
+  std::size_t candidates = 0;
+};
+
+RollerSweep sweep_roller(bool candidate_lists) {
+  Material m = test::plain_material(0.5);
+  m.friction = 0.5;
+  m.surface_energy_j_m2 = 0.64e-3;  // adhesion widens the reach
+  SimulationSettings s = test::box_settings(m, 1e-3, true, {0, 0, -9.81});
+  s.domain.periodic = {true, true, false};
+  s.body_candidate_lists = candidate_lists;
+  motion::BodyMotion sweep;
+  sweep.origin = {0.1e-3, 0.0, 0.25e-3};
+  sweep.translations.push_back(motion::Traverse{{0.2, 0, 0}, 0.0, 1.0});
+  sweep.rotations.push_back(motion::Rotation{-150.0, {}});
+  auto roller = std::make_shared<const geometry::MeshIndex>(geometry::make_roller(0.3e-3, 40, 0.0, 1e-3), 4 * radius);
+  Simulation sim(s, test::random_gas(300, 1e-3, 7, 0.2), {{{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0}},
+                 {{"roller", roller, sweep, m.friction, 1.0}});
+  RollerSweep out;
+  for (int chunk = 0; chunk < 30; ++chunk) {
+    sim.run(100);
+    out.load_seen += norm(sim.mesh_loads()[0].force);
+  }
+  out.particles = sim.particles();
+  out.load = sim.mesh_loads()[0];
+  out.candidates = sim.body_candidate_count(0);
+  return out;
+}
+
+TEST(MeshContact, CandidateListsChangeNothingButHowManyParticlesABodyChecks) {
+  const RollerSweep with = sweep_roller(true), without = sweep_roller(false);
+  ASSERT_GT(with.load_seen, 0.0);
+  EXPECT_EQ(with.load_seen, without.load_seen);
+  EXPECT_EQ(with.load.force, without.load.force);
+  EXPECT_EQ(with.load.torque, without.load.torque);
+  for (std::size_t i = 0; i < with.particles.size(); ++i) {
+    ASSERT_EQ(with.particles.position[i], without.particles.position[i]) << "particle " << i;
+    ASSERT_EQ(with.particles.velocity[i], without.particles.velocity[i]) << "particle " << i;
+    ASSERT_EQ(with.particles.angular_velocity[i], without.particles.angular_velocity[i]) << "particle " << i;
+  }
+  EXPECT_EQ(without.candidates, without.particles.size());
+  EXPECT_GT(with.candidates, 0u);
+  EXPECT_LT(with.candidates, with.particles.size() / 2);
+}
+
 }  // namespace
 }  // namespace spreadsim::dem

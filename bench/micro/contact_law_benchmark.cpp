@@ -1,11 +1,14 @@
 // ns per contact of the contact law (normal spring-dashpot, Coulomb tangential spring with
 // history, rolling spring, DMT adhesion) on the touching pairs of the cohesive pile, evaluated
-// from an array of contact geometries and motions (the law alone, no neighbour list, no scatter).
+// from an array of contact geometries and motions (the law alone, no neighbour list, no scatter):
+// one contact at a time (as walls use it), and in batches, one contact per SIMD lane (as pairs do).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "dem/contact_law.hpp"
+#include "dem/pair_batch.hpp"
 #include "pile_state.hpp"
 
 namespace spreadsim::bench {
@@ -14,6 +17,7 @@ namespace {
 using Law = dem::SpringDashpotLaw<true, dem::CoulombRolling, dem::DmtAdhesion>;
 
 struct PairSample {
+  std::vector<dem::PairBatch::Input> input;  // the same pairs, as the batch takes them
   std::vector<dem::ContactGeometry> geometry;
   std::vector<dem::ContactMotion> motion;
   std::vector<dem::ContactHistory> history;
@@ -40,6 +44,8 @@ PairSample pile_pairs() {
                             p.radius[i] + 0.5 * gap, p.radius[j] + 0.5 * gap});
       s.motion.push_back({p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]});
       s.history.push_back(nl.history[k]);
+      s.input.push_back({d, p.radius[i], p.radius[j], effective_radius, nl.pair_constants[k].root_effective_mass,
+                         s.motion.back(), nl.history[k]});
     }
   return s;
 }
@@ -61,6 +67,28 @@ void BM_ContactLaw(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactLaw)->Unit(benchmark::kMillisecond);
+
+// The same pairs through PairBatch: filling each batch of 64 and the vectorised law, no scatter.
+void BM_ContactLawBatch(benchmark::State& state) {
+  const PairSample s = pile_pairs();
+  const std::size_t n = s.input.size();
+  dem::PairBatch batch;
+  Vec3 sum{};
+  for (auto _ : state) {
+    for (std::size_t first = 0; first < n; first += dem::PairBatch::capacity) {
+      const std::size_t last = std::min(n, first + dem::PairBatch::capacity);
+      for (std::size_t k = first; k < last; ++k) batch.add({static_cast<std::uint32_t>(k), 0, 1}, s.input[k]);
+      batch.evaluate<Law>(s.params, s.dt);
+      sum += batch.result(0).force_i;
+      batch.clear();
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+  state.counters["ns_per_contact"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ContactLawBatch)->Unit(benchmark::kMillisecond);
 
 // One whole step of the pile (forces over the half list, floor, integration; a rebuild when due),
 // per particle: the figure the throughput benchmark reports, at one thread.

@@ -1,6 +1,7 @@
 #pragma once
 // The surface of a rigid body in its own frame, and the one contact a particle makes with it.
 // A triangle mesh (STL parts, segmented rollers, walls) or an analytic cylinder.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <variant>
@@ -23,6 +24,10 @@ struct SurfaceContact {
 // of all its triangles, so a sphere on a shared edge gets one contact, not two.
 std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, const Vec3& centre, double reach);
 std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder, const Vec3& centre, double reach);
+
+// The farthest `reach` that surface_contact answers for the shape.
+inline double reach_limit(const geometry::MeshIndex& mesh) { return mesh.query_radius(); }
+inline double reach_limit(const geometry::Cylinder&) { return std::numeric_limits<double>::infinity(); }
 
 // The shape a BodySurface alternative holds.
 inline const geometry::MeshIndex& shape_of(const std::shared_ptr<const geometry::MeshIndex>& mesh) { return *mesh; }

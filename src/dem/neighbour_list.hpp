@@ -61,6 +61,7 @@ class NeighbourList {
   // Whether the list was built for n particles, and whether particle i, now at x, has moved more
   // than half the skin since then (either asks for a rebuild).
   bool built_for(std::size_t n) const { return position_at_build_.size() == n; }
+  const std::vector<Vec3>& positions_at_build() const { return position_at_build_; }
   bool moved_too_far(std::uint32_t i, const Vec3& x, double skin) const {
     return norm_squared(x - position_at_build_[i]) > 0.25 * skin * skin;
   }

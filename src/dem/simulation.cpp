@@ -44,6 +44,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
     add_boundary(mesh.friction, mesh.surface_energy_factor);
   }
   mesh_loads_.assign(meshes_.size(), {});
+  for (const auto& mesh : meshes_) body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
   rebuild_neighbours();
   compute_forces();
@@ -229,14 +230,49 @@ void Simulation::wall_forces(long begin, long end) {
 }
 
 template <typename Law>
-void Simulation::mesh_forces(long begin, long end, std::vector<BodyLoad>& loads) {
+void Simulation::mesh_forces(int thread, long begin, long end) {
   for (std::size_t m = 0; m < meshes_.size(); ++m)
-    std::visit([&](const auto& surface) { body_forces<Law>(m, shape_of(surface), begin, end, loads[m]); },
-               meshes_[m].surface);
+    std::visit(
+        [&](const auto& surface) {
+          const auto& shape = shape_of(surface);
+          body_forces<Law>(m, shape, candidates<Law>(thread, m, shape, begin, end).particles,
+                           thread_mesh_loads_[thread][m]);
+        },
+        meshes_[m].surface);
+}
+
+// This thread's candidates for body m, found again when the neighbour list was rebuilt, the
+// thread's range changed or the body moved half the skin since they were found.
+template <typename Law, typename Shape>
+const BodyCandidates& Simulation::candidates(int thread, std::size_t m, const Shape& shape, long begin, long end) {
+  auto& p = particles_;
+  BodyCandidates& c = body_candidates_[thread][m];
+  const MeshWall& body = meshes_[m];
+  const motion::BodyState now = body.motion.at(time_);
+  const double skin = settings_.neighbours.skin;
+  if (c.still_valid(neighbours_.builds(), begin, end, now, body_levers_[m], skin)) return c;
+  const std::size_t boundary = walls_.size() + m;
+  const ContactParameters& params = wall_parameters_[boundary];
+  const motion::Rotor to_body = motion::Rotor(body.motion.axis, now.angle).inverse();
+  const std::vector<Vec3>& built = neighbours_.positions_at_build();
+  c.particles.clear();
+  for (long i = begin; i < end; ++i) {
+    const double margin = p.radius[i] + Law::reach(p.radius[i], params) + skin;
+    const bool near = !settings_.body_candidate_lists || margin > reach_limit(shape) ||
+                      surface_contact(shape, to_body(built[i] - now.position), margin).has_value();
+    if (near) c.particles.push_back(static_cast<std::uint32_t>(i));
+    else wall_touching_[boundary][i] = 0;
+  }
+  c.state = now;
+  c.neighbour_build = neighbours_.builds();
+  c.begin = begin;
+  c.end = end;
+  return c;
 }
 
 template <typename Law, typename Shape>
-void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long end, BodyLoad& load) {
+void Simulation::body_forces(std::size_t m, const Shape& shape, const std::vector<std::uint32_t>& particles,
+                             BodyLoad& load) {
   auto& p = particles_;
   const MeshWall& body = meshes_[m];
   const std::size_t boundary = walls_.size() + m;
@@ -245,7 +281,7 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long
   const Vec3& axis = body.motion.axis;
   const motion::Rotor to_world(axis, state.angle);
   const motion::Rotor to_body = to_world.inverse();
-  for (long i = begin; i < end; ++i) {
+  for (const std::uint32_t i : particles) {
     // Into the body frame: the surface stays put, the particle moves.
     const Vec3 local = to_body(p.position[i] - state.position);
     const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params));
@@ -257,7 +293,7 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, long begin, long
     const Vec3 lever = to_world(hit->point);  // contact point - reference
     const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
     ContactResult r;
-    wall_contact<Law>(static_cast<std::size_t>(i),
+    wall_contact<Law>(i,
                       {to_world(hit->normal), gap, p.radius[i], std::sqrt(p.mass[i]),
                        p.radius[i] + 0.5 * gap, 0.0},
                       {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
@@ -283,6 +319,7 @@ void Simulation::compute_forces() {
   const std::size_t n = particles_.size();
   deferred_loads_.resize(ranges);
   thread_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
+  body_candidates_.resize(ranges, std::vector<BodyCandidates>(meshes_.size()));
   std::visit(
       [&](auto law) {
         using Law = decltype(law);
@@ -300,7 +337,7 @@ void Simulation::compute_forces() {
           const long begin = count * thread / team, end = count * (thread + 1) / team;
           apply_deferred_loads(begin, end);
           wall_forces<Law>(begin, end);
-          mesh_forces<Law>(begin, end, thread_mesh_loads_[thread]);
+          mesh_forces<Law>(thread, begin, end);
         }
       },
       law_);
@@ -374,6 +411,7 @@ void Simulation::restore_state(BinaryReader& in) {
   neighbours_.load(in);
   if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_pair_constants(p);
+  body_candidates_.clear();  // found from the positions of another list
   if (in.value<std::uint64_t>() != wall_history_.size())
     throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
@@ -389,6 +427,12 @@ void Simulation::restore_state(BinaryReader& in) {
 std::size_t Simulation::touching_pairs() const {
   return static_cast<std::size_t>(
       std::count(neighbours_.touching.begin(), neighbours_.touching.end(), std::uint8_t{1}));
+}
+
+std::size_t Simulation::body_candidate_count(std::size_t m) const {
+  std::size_t count = 0;
+  for (const auto& thread : body_candidates_) count += thread[m].particles.size();
+  return count;
 }
 
 double Simulation::elastic_energy() const {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "dem/body_candidates.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/material.hpp"
@@ -26,6 +27,9 @@ struct SimulationSettings {
   // Particles whose centre lies in none of these boxes are removed at the next neighbour
   // rebuild (powder falling off the end of the bed). Empty: keep every particle.
   std::vector<Bounds> keep_regions;
+  // Bodies check only the particles that can reach them (dem/body_candidates.hpp). Off, every
+  // body checks every particle at every step: the same results, for comparison.
+  bool body_candidate_lists = true;
 };
 
 struct StepCounters {
@@ -79,6 +83,8 @@ class Simulation {
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
   double elastic_energy() const;
   std::size_t touching_pairs() const;
+  // How many particles body m checks at present (all of them without candidate lists).
+  std::size_t body_candidate_count(std::size_t m) const;
 
  private:
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
@@ -89,9 +95,11 @@ class Simulation {
   template <typename Law>
   void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
-  template <typename Law> void mesh_forces(long begin, long end, std::vector<BodyLoad>& loads);
+  template <typename Law> void mesh_forces(int thread, long begin, long end);
   template <typename Law, typename Shape>
-  void body_forces(std::size_t m, const Shape& shape, long begin, long end, BodyLoad& load);
+  void body_forces(std::size_t m, const Shape& shape, const std::vector<std::uint32_t>& particles, BodyLoad& load);
+  template <typename Law, typename Shape>
+  const BodyCandidates& candidates(int thread, std::size_t m, const Shape& shape, long begin, long end);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
@@ -118,6 +126,8 @@ class Simulation {
   std::vector<std::vector<std::uint8_t>> wall_touching_;
   std::vector<BodyLoad> mesh_loads_;
   std::vector<std::vector<BodyLoad>> thread_mesh_loads_;
+  std::vector<double> body_levers_;  // rotation_lever of each body
+  std::vector<std::vector<BodyCandidates>> body_candidates_;  // per thread, per body
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;

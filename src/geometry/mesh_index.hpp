@@ -29,6 +29,8 @@ class MeshIndex {
   // Centre and radius of a sphere enclosing the mesh, for a quick rejection.
   const Vec3& centre() const { return centre_; }
   double radius() const { return radius_; }
+  // The farthest distance closest() can answer.
+  double query_radius() const { return cell_size_; }
 
  private:
   long cell_index(const Vec3& p) const;  // -1 outside the grid
