@@ -85,16 +85,8 @@ void Simulation::step() {
   const bool moved_far = kick_and_drift(0.5 * time_step_);
   time_ += time_step_;
   if (moved_far) rebuild_neighbours();
-  compute_forces();
-  kick(0.5 * time_step_);
+  compute_forces(0.5 * time_step_);
   ++steps_;
-}
-
-void Simulation::kick(double half_step) {
-  auto& p = particles_;
-  const long n = static_cast<long>(p.size());
-#pragma omp parallel for schedule(static) if (worth_threading(p.size()))
-  for (long i = 0; i < n; ++i) kick_particle(i, half_step);
 }
 
 // The first half kick, the drift and the test for a rebuild in one pass over the particles (the
@@ -313,7 +305,7 @@ void Simulation::apply_deferred_loads(long begin, long end) {
       }
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double then_kick) {
   const auto& bounds = neighbours_.thread_row_bounds();
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
@@ -338,6 +330,9 @@ void Simulation::compute_forces() {
           apply_deferred_loads(begin, end);
           wall_forces<Law>(begin, end);
           mesh_forces<Law>(thread, begin, end);
+          // These particles' forces are complete: the step's closing half kick, in this region.
+          if (then_kick > 0.0)
+            for (long i = begin; i < end; ++i) kick_particle(i, then_kick);
         }
       },
       law_);

@@ -90,7 +90,9 @@ class Simulation {
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
-  void compute_forces();
+  // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
+  // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
+  void compute_forces(double then_kick = 0.0);
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law>
   void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
@@ -105,7 +107,6 @@ class Simulation {
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void apply_deferred_loads(long begin, long end);
   void sum_mesh_loads();
-  void kick(double half_step);
   bool kick_and_drift(double half_step);
   void kick_particle(long i, double half_step) {
     auto& p = particles_;
