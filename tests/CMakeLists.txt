@@ -19,3 +19,8 @@ foreach(threads 1 2)
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads}"
     DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The batched contact law must stay vectorised (see check_vectorised.sh); x86-64 release builds.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT SPREADSIM_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME ContactLawIsVectorised COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorised.sh $<TARGET_FILE:spreadsim>)
+endif()

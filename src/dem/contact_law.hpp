@@ -47,7 +47,7 @@ struct ContactLaw {
 
   // Full evaluation for a pair within reach. Contact forces and history only when overlapping:
   // both are computed either way and the overlap selects them, without a branch (see the roles).
-  static ContactResult evaluate(const ContactGeometry& g, const ContactMotion& m,
+  SPREADSIM_LAW_INLINE static ContactResult evaluate(const ContactGeometry& g, const ContactMotion& m,
                                 ContactHistory& history, const ContactParameters& p, double dt) {
     const Vec3& n = g.normal;
     const bool overlapping = g.gap < 0.0;

@@ -13,12 +13,19 @@
 namespace spreadsim::dem {
 
 // The roles are written without branches (a choice is a select of two computed values), so that
-// a loop over contacts vectorises: every lane computes both sides and keeps one.
+// a loop over contacts vectorises: every lane computes both sides and keeps one. They are forced
+// inline: one call left in PairBatch::evaluate stops its loop from vectorising, and the compiler's
+// own budget gives up on them as the translation unit grows (it did: the pile ran at half speed).
+#if defined(__GNUC__)
+#define SPREADSIM_LAW_INLINE [[gnu::always_inline]] inline
+#else
+#define SPREADSIM_LAW_INLINE inline
+#endif
 
 // Rotates a history spring into the tangent plane with normal n, keeping its length, so that a
 // spring accumulated in an older contact frame does not grow or shrink when the frame turns.
 // A spring along n (or none) has no in-plane part and becomes zero.
-inline Vec3 project_keeping_length(const Vec3& spring, const Vec3& n) {
+SPREADSIM_LAW_INLINE Vec3 project_keeping_length(const Vec3& spring, const Vec3& n) {
   const double length_squared = norm_squared(spring);
   const Vec3 in_plane = spring - dot(spring, n) * n;
   const double in_plane_squared = norm_squared(in_plane);
@@ -32,13 +39,13 @@ struct CappedForce {
   Vec3 force;
   bool slipping;
 };
-inline CappedForce cap_length(const Vec3& f, double limit) {
+SPREADSIM_LAW_INLINE CappedForce cap_length(const Vec3& f, double limit) {
   const double f_squared = norm_squared(f);
   const bool slipping = f_squared > limit * limit;
   const double scale = limit / std::sqrt(slipping ? f_squared : 1.0);
   return {f * (slipping ? scale : 1.0), slipping};
 }
-inline Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
+SPREADSIM_LAW_INLINE Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
   return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
 }
 
@@ -48,7 +55,7 @@ struct LinearSpringDashpot {
   static constexpr bool tension_cutoff = TensionCutoff;
   // Positive pushes the bodies apart. With the cut-off the contact force is never attractive;
   // attraction then comes only from the adhesion role.
-  static double force(double overlap, double approach_speed, double damping,
+  SPREADSIM_LAW_INLINE static double force(double overlap, double approach_speed, double damping,
                       const ContactParameters& p) {
     const double f = p.normal_stiffness * overlap + damping * approach_speed;
     return TensionCutoff ? std::max(f, 0.0) : f;
@@ -60,7 +67,7 @@ struct LinearSpringDashpot {
 // -k_t xi - d_t v_t is capped at mu F_n, and on slip the spring is reset to the length that
 // reproduces the capped force (Luding 2008, Granular Matter 10:235, eqs. 13-16).
 struct CoulombTangential {
-  static Vec3 force(const Vec3& n, const Vec3& tangential_velocity, double normal_force,
+  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3& n, const Vec3& tangential_velocity, double normal_force,
                     double damping, Vec3& spring, const ContactParameters& p, double dt) {
     const Vec3 stretched = project_keeping_length(spring, n) + dt * tangential_velocity;
     const Vec3 trial = -p.tangential_stiffness * stretched - damping * tangential_velocity;
@@ -74,7 +81,7 @@ struct CoulombTangential {
 // "rolling force" F_r, whose moment on body i is R* F_r x n (and the opposite on body j). --------
 struct CoulombRolling {  // elastic-plastic spring, moment limit mu_r F_n R*
   static constexpr bool has_history = true;
-  static Vec3 force(const Vec3& n, const Vec3& rolling_velocity, double normal_force,
+  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3& n, const Vec3& rolling_velocity, double normal_force,
                     Vec3& spring, const ContactParameters& p, double dt) {
     const Vec3 stretched = project_keeping_length(spring, n) + dt * rolling_velocity;
     const auto [f, slipping] =
@@ -88,7 +95,7 @@ struct CoulombRolling {  // elastic-plastic spring, moment limit mu_r F_n R*
 // v_r below the reference speed and the Coulomb value above it, so it never reverses a roll.
 struct ViscousRolling {
   static constexpr bool has_history = false;
-  static Vec3 force(const Vec3&, const Vec3& rolling_velocity, double normal_force, Vec3&,
+  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3&, const Vec3& rolling_velocity, double normal_force, Vec3&,
                     const ContactParameters& p, double) {
     const double limit = p.rolling_friction * std::max(normal_force, 0.0);
     const double v_ref = p.rolling_reference_speed;
@@ -98,7 +105,7 @@ struct ViscousRolling {
 
 struct NoRolling {
   static constexpr bool has_history = false;
-  static Vec3 force(const Vec3&, const Vec3&, double, Vec3&, const ContactParameters&, double) {
+  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3&, const Vec3&, double, Vec3&, const ContactParameters&, double) {
     return {};
   }
 };
@@ -108,7 +115,7 @@ struct NoRolling {
 // g0 = sqrt(A / (24 pi gamma)) makes the two branches meet (Meier et al. 2019, Powder Technol.).
 struct DmtAdhesion {
   static constexpr bool enabled = true;
-  static double force(double gap, double effective_radius, const ContactParameters& p) {
+  SPREADSIM_LAW_INLINE static double force(double gap, double effective_radius, const ContactParameters& p) {
     if (p.surface_energy <= 0.0) return 0.0;  // the same for every contact of a kind
     const bool acts = gap <= p.adhesion_cutoff(effective_radius);
     const bool saturated = gap <= p.saturation_gap;
@@ -121,7 +128,7 @@ struct DmtAdhesion {
 
 struct NoAdhesion {
   static constexpr bool enabled = false;
-  static double force(double, double, const ContactParameters&) { return 0.0; }
+  SPREADSIM_LAW_INLINE static double force(double, double, const ContactParameters&) { return 0.0; }
 };
 
 // ---- Concepts naming what each role must offer. -----------------------------------------------
