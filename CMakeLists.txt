@@ -25,9 +25,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Nothing reads errno after a math call; without this flag every sqrt keeps a branch for it, and
-# the contact law's batch loop (dem/pair_batch.hpp) cannot be vectorised.
-add_compile_options(-fno-math-errno)
+# The contact law's batch loop (dem/pair_batch.hpp) vectorises only with these two. Nothing
+# reads errno after a math call, or without the first every sqrt keeps a branch to set it. Nothing
+# enables floating-point traps, and without the second the compiler may not compute a division or
+# square root that only one side of a select needs; AVX-512 masks that, AVX2 and SSE2 cannot.
+# Neither changes a computed value.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)  # GCC 12 false positives inside std::string
 endif()

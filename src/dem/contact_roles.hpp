@@ -116,13 +116,15 @@ struct NoRolling {
 struct DmtAdhesion {
   static constexpr bool enabled = true;
   SPREADSIM_LAW_INLINE static double force(double gap, double effective_radius, const ContactParameters& p) {
-    if (p.surface_energy <= 0.0) return 0.0;  // the same for every contact of a kind
+    // No surface energy, no adhesion: a factor rather than a branch (the same for every contact
+    // of a kind, so the compiler hoists it; a branch would stop AVX2 vectorisation).
+    const double on = p.surface_energy > 0.0 ? 1.0 : 0.0;
     const bool acts = gap <= p.adhesion_cutoff(effective_radius);
     const bool saturated = gap <= p.saturation_gap;
     const double free_gap = saturated ? 1.0 : gap;  // keeps the unused branch finite
     const double van_der_waals = p.hamaker * effective_radius / (6.0 * free_gap * free_gap);
     const double f = saturated ? 4.0 * std::numbers::pi * p.surface_energy * effective_radius : van_der_waals;
-    return acts ? f : 0.0;
+    return (acts ? f : 0.0) * on;
   }
 };
 

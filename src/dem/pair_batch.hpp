@@ -2,8 +2,8 @@
 // Pairs within reach, gathered from the neighbour list into one array per component, so that the
 // contact law runs over a whole batch with one contact per SIMD lane. The law is the same one
 // walls use, written without branches (contact_roles.hpp); the loop in evaluate() is what the
-// compiler vectorises. That needs -O3 and -fno-math-errno (CMakeLists.txt), or each sqrt keeps a
-// branch to set errno. Batches span rows, since a row holds only a few pairs within reach.
+// compiler vectorises. That needs -O3, -fno-math-errno and -fno-trapping-math (CMakeLists.txt
+// says why). Batches span rows, since a row holds only a few pairs within reach.
 #include <cstdint>
 
 #include "dem/contact_law.hpp"
