@@ -22,7 +22,8 @@ PairBatch::Input sample_contact(int s) {
   const double gaps[] = {-2e-7, -1e-8, 1e-9, 2e-8, 5e-7};  // overlap ... beyond the 50 nm cut-off
   const double gap = gaps[s % 5];
   const double rj = radius * (1.0 + 0.1 * (s % 3));
-  const Vec3 direction = Vec3{1.0, 0.3 * (s % 4), -0.2 * (s % 7)} * (1.0 / std::sqrt(1.0 + 0.09 * (s % 4) * (s % 4) + 0.04 * (s % 7) * (s % 7)));
+  const Vec3 tilted{1.0, 0.3 * (s % 4), -0.2 * (s % 7)};
+  const Vec3 direction = (1.0 / norm(tilted)) * tilted;
   PairBatch::Input in{};
   in.offset = (radius + rj + gap) * direction;
   in.radius_i = radius;
@@ -44,6 +45,21 @@ void expect_near(const Vec3& batched, const Vec3& single, const char* what, int 
       << "), single (" << single.x << ", " << single.y << ", " << single.z << ")";
 }
 
+// The law for one sample contact, one contact at a time, as walls use it; `history` is advanced.
+struct SingleContact {
+  double gap;
+  Vec3 normal;
+  ContactResult result;
+};
+SingleContact single_contact(const PairBatch::Input& in, ContactHistory& history, const ContactParameters& p) {
+  const double distance = norm(in.offset), gap = distance - in.radius_i - in.radius_j;
+  const Vec3 n = (1.0 / distance) * in.offset;
+  return {gap, n,
+          Law::evaluate({n, gap, in.effective_radius, in.root_effective_mass, in.radius_i + 0.5 * gap,
+                         in.radius_j + 0.5 * gap},
+                        in.motion, history, p, dt)};
+}
+
 void check_batch(int first, int count) {
   const ContactParameters p = derive_contact_parameters(Material{});
   PairBatch batch;
@@ -53,13 +69,8 @@ void check_batch(int first, int count) {
   ASSERT_EQ(batch.size(), static_cast<std::uint32_t>(count));
   for (int c = 0; c < count; ++c) {
     const int s = first + c;
-    const PairBatch::Input in = sample_contact(s);
-    const double distance = norm(in.offset), gap = distance - in.radius_i - in.radius_j;
-    ContactHistory history = in.history;
-    const ContactResult single =
-        Law::evaluate({(1.0 / distance) * in.offset, gap, in.effective_radius, in.root_effective_mass,
-                       in.radius_i + 0.5 * gap, in.radius_j + 0.5 * gap},
-                      in.motion, history, p, dt);
+    ContactHistory history = sample_contact(s).history;
+    const auto [gap, normal, single] = single_contact(sample_contact(s), history, p);
     const ContactResult batched = batch.result(c);
     EXPECT_EQ(batch.pair(c).index, static_cast<std::uint32_t>(s));
     EXPECT_EQ(batch.overlapping(c), gap < 0.0);
@@ -82,12 +93,8 @@ TEST(PairBatch, SetCoversEveryRegimeOfTheLaw) {
   int sliding = 0, sticking = 0, adhesion_only = 0, out_of_reach = 0;
   for (int s = 0; s < static_cast<int>(PairBatch::capacity); ++s) {
     const PairBatch::Input in = sample_contact(s);
-    const double distance = norm(in.offset), gap = distance - in.radius_i - in.radius_j;
     ContactHistory history = in.history;
-    const Vec3 n = (1.0 / distance) * in.offset;
-    const ContactResult r = Law::evaluate({n, gap, in.effective_radius, in.root_effective_mass,
-                                           in.radius_i + 0.5 * gap, in.radius_j + 0.5 * gap},
-                                          in.motion, history, p, dt);
+    const auto [gap, n, r] = single_contact(in, history, p);
     const Vec3 tangential = r.force_i - dot(r.force_i, n) * n;
     if (gap >= 0.0) {
       (norm(r.force_i) > 0.0 ? adhesion_only : out_of_reach) += 1;

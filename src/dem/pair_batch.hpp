@@ -49,7 +49,7 @@ class PairBatch {
     Vec3 at(std::uint32_t c) const { return {x[c], y[c], z[c]}; }
     void set(std::uint32_t c, const Vec3& v) { x[c] = v.x; y[c] = v.y; z[c] = v.z; }
   };
-  void pad_to_lane_group();
+  std::uint32_t pad_to_lane_group();  // returns the padded size
 
   std::uint32_t count_ = 0;
   Pair pairs_[capacity];
@@ -78,7 +78,7 @@ inline void PairBatch::add(const Pair& pair, const Input& in) {
 }
 
 // Far apart, at rest, no history: the law gives zero and every step stays finite.
-inline void PairBatch::pad_to_lane_group() {
+inline std::uint32_t PairBatch::pad_to_lane_group() {
   const std::uint32_t padded = (count_ + lane_group - 1) / lane_group * lane_group;
   for (std::uint32_t c = count_; c < padded; ++c) {
     offset_.set(c, {1.0, 0.0, 0.0});
@@ -86,12 +86,12 @@ inline void PairBatch::pad_to_lane_group() {
     for (Lanes* zero : {&velocity_i_, &velocity_j_, &angular_velocity_i_, &angular_velocity_j_, &tangential_, &rolling_})
       zero->set(c, {});
   }
+  return padded;
 }
 
 template <typename Law>
 void PairBatch::evaluate(const ContactParameters& params, double dt) {
-  pad_to_lane_group();
-  const std::uint32_t padded = (count_ + lane_group - 1) / lane_group * lane_group;
+  const std::uint32_t padded = pad_to_lane_group();
   const ContactParameters p = params;  // a local copy, so that its loads leave the loop
 #pragma GCC ivdep
   for (std::uint32_t c = 0; c < padded; ++c) {

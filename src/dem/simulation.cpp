@@ -227,7 +227,8 @@ void Simulation::mesh_forces(int thread, long begin, long end) {
     std::visit(
         [&](const auto& surface) {
           const auto& shape = shape_of(surface);
-          body_forces<Law>(m, shape, candidates<Law>(thread, m, shape, begin, end).particles,
+          const motion::BodyState state = meshes_[m].motion.at(time_);
+          body_forces<Law>(m, shape, state, candidates<Law>(thread, m, shape, state, begin, end).particles,
                            thread_mesh_loads_[thread][m]);
         },
         meshes_[m].surface);
@@ -236,11 +237,11 @@ void Simulation::mesh_forces(int thread, long begin, long end) {
 // This thread's candidates for body m, found again when the neighbour list was rebuilt, the
 // thread's range changed or the body moved half the skin since they were found.
 template <typename Law, typename Shape>
-const BodyCandidates& Simulation::candidates(int thread, std::size_t m, const Shape& shape, long begin, long end) {
+const BodyCandidates& Simulation::candidates(int thread, std::size_t m, const Shape& shape,
+                                             const motion::BodyState& now, long begin, long end) {
   auto& p = particles_;
   BodyCandidates& c = body_candidates_[thread][m];
   const MeshWall& body = meshes_[m];
-  const motion::BodyState now = body.motion.at(time_);
   const double skin = settings_.neighbours.skin;
   if (c.still_valid(neighbours_.builds(), begin, end, now, body_levers_[m], skin)) return c;
   const std::size_t boundary = walls_.size() + m;
@@ -263,13 +264,12 @@ const BodyCandidates& Simulation::candidates(int thread, std::size_t m, const Sh
 }
 
 template <typename Law, typename Shape>
-void Simulation::body_forces(std::size_t m, const Shape& shape, const std::vector<std::uint32_t>& particles,
-                             BodyLoad& load) {
+void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
+                             const std::vector<std::uint32_t>& particles, BodyLoad& load) {
   auto& p = particles_;
   const MeshWall& body = meshes_[m];
   const std::size_t boundary = walls_.size() + m;
   const ContactParameters& params = wall_parameters_[boundary];
-  const motion::BodyState state = body.motion.at(time_);
   const Vec3& axis = body.motion.axis;
   const motion::Rotor to_world(axis, state.angle);
   const motion::Rotor to_body = to_world.inverse();

@@ -99,9 +99,11 @@ class Simulation {
   template <typename Law> void wall_forces(long begin, long end);
   template <typename Law> void mesh_forces(int thread, long begin, long end);
   template <typename Law, typename Shape>
-  void body_forces(std::size_t m, const Shape& shape, const std::vector<std::uint32_t>& particles, BodyLoad& load);
+  void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
+                   const std::vector<std::uint32_t>& particles, BodyLoad& load);
   template <typename Law, typename Shape>
-  const BodyCandidates& candidates(int thread, std::size_t m, const Shape& shape, long begin, long end);
+  const BodyCandidates& candidates(int thread, std::size_t m, const Shape& shape, const motion::BodyState& now,
+                                   long begin, long end);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
