@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <omp.h>
 #include <string>
 
 #include "core/error.hpp"
@@ -206,26 +205,8 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   }
   position_at_build_ = particles.position;
   refresh_pair_constants(particles);
-  balance_threads();
   ++builds_;
   return order;
-}
-
-void NeighbourList::balance_threads() {
-  const int threads = omp_get_max_threads();
-  const std::size_t rows = row_start.size() - 1;
-  thread_rows_.assign(threads + 1, static_cast<std::uint32_t>(rows));
-  thread_rows_[0] = 0;
-  for (int t = 1; t < threads; ++t) {
-    // Weight rows by pairs plus one, so that rows without pairs still spread across threads.
-    const double target = static_cast<double>(pair_count() + rows) * t / threads;
-    std::uint32_t lo = thread_rows_[t - 1], hi = static_cast<std::uint32_t>(rows);
-    while (lo < hi) {
-      const std::uint32_t mid = lo + (hi - lo) / 2;
-      if (row_start[mid] + mid < target) lo = mid + 1; else hi = mid;
-    }
-    thread_rows_[t] = lo;
-  }
 }
 
 void NeighbourList::save(BinaryWriter& out) const {
@@ -255,7 +236,6 @@ void NeighbourList::load(BinaryReader& in) {
   if (row_start.empty() || partner.size() != row_start.back() || image.size() != partner.size() ||
       touching.size() != partner.size() || history.size() != partner.size())
     throw Error(in.source() + ": inconsistent neighbour list");
-  balance_threads();
 }
 
 }  // namespace spreadsim::dem

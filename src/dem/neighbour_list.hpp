@@ -66,11 +66,9 @@ class NeighbourList {
     return norm_squared(x - position_at_build_[i]) > 0.25 * skin * skin;
   }
   std::int64_t builds() const { return builds_; }
-  // The whole list, bit for bit (checkpoints); loading rebalances rows over this run's threads.
+  // The whole list, bit for bit (checkpoints).
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);
-  // Rows per thread so that each thread gets about the same number of pairs.
-  const std::vector<std::uint32_t>& thread_row_bounds() const { return thread_rows_; }
 
  private:
   struct CarriedContact {
@@ -82,13 +80,11 @@ class NeighbourList {
   std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order, std::size_t old_count) const;
   void setup_grid(const Domain& domain, double cell_size);
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
-  void balance_threads();
 
   std::array<int, 3> cells_per_axis_{1, 1, 1};
   std::array<double, 3> inverse_cell_size_{1, 1, 1};
   std::array<Vec3, 27> shifts_{};
   std::vector<Vec3> position_at_build_;
-  std::vector<std::uint32_t> thread_rows_;
   std::int64_t builds_ = 0;
 };
 

@@ -8,8 +8,20 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "dem/threading.hpp"
+#include "dem/work_split.hpp"
 
 namespace spreadsim::dem {
+
+namespace {
+// The force loop's cheap bound on a pair's reach, R_i + R_j + cutoff_relative R* + cutoff_absolute
+// with R* <= (R_i + R_j) / 4: it rejects most out-of-reach pairs before any square root.
+struct ReachBound {
+  double factor, extra;
+  explicit ReachBound(const NeighbourSettings& reach)
+      : factor(1.0 + 0.25 * reach.cutoff_relative), extra(reach.cutoff_absolute) {}
+  double operator()(double radius_i, double radius_j) const { return (radius_i + radius_j) * factor + extra; }
+};
+}  // namespace
 
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
@@ -70,6 +82,7 @@ void Simulation::rebuild_neighbours() {
   const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
+  balance_ranges();
   if (order.empty()) return;
   for (std::size_t w = 0; w < wall_history_.size(); ++w) {
     apply_permutation(wall_history_[w], order);
@@ -112,10 +125,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   auto& nl = neighbours_;
   std::fill(p.force.begin() + row_begin, p.force.begin() + row_end, Vec3{});
   std::fill(p.torque.begin() + row_begin, p.torque.begin() + row_end, Vec3{});
-  const ContactParameters& params = pair_parameters_;
-  // R* <= (R_i + R_j) / 4, so this bound rejects most out-of-reach pairs before any sqrt.
-  const double reach_factor = Law::has_adhesion ? 1.0 + 0.25 * params.cutoff_relative : 1.0;
-  const double reach_extra = Law::has_adhesion ? params.cutoff_absolute : 0.0;
+  const ReachBound reach_bound(settings_.neighbours);
   // The range's pairs are taken in chunks, each in two passes: a branch-free pass that keeps the
   // pairs within the bound (about half of a dense packing's list, in no predictable order), then
   // those pairs go into the batch, which runs the law on many rows' pairs at once.
@@ -136,7 +146,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       __builtin_prefetch(&nl.pair_constants[ahead]);
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
       const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
-      const double bound = (p.radius[i] + p.radius[j]) * reach_factor + reach_extra;
+      const double bound = reach_bound(p.radius[i], p.radius[j]);
       const bool within = norm_squared(d) < bound * bound;
       near[count] = k;
       offset[count] = d;
@@ -222,25 +232,25 @@ void Simulation::wall_forces(long begin, long end) {
 }
 
 template <typename Law>
-void Simulation::mesh_forces(int thread, long begin, long end) {
+void Simulation::mesh_forces(int range, long begin, long end) {
   for (std::size_t m = 0; m < meshes_.size(); ++m)
     std::visit(
         [&](const auto& surface) {
           const auto& shape = shape_of(surface);
           const motion::BodyState state = meshes_[m].motion.at(time_);
-          body_forces<Law>(m, shape, state, candidates<Law>(thread, m, shape, state, begin, end).particles,
-                           thread_mesh_loads_[thread][m]);
+          body_forces<Law>(m, shape, state, candidates<Law>(range, m, shape, state, begin, end).particles,
+                           range_mesh_loads_[range][m]);
         },
         meshes_[m].surface);
 }
 
-// This thread's candidates for body m, found again when the neighbour list was rebuilt, the
-// thread's range changed or the body moved half the skin since they were found.
+// The range's candidates for body m, found again when the neighbour list was rebuilt, the
+// range's rows changed or the body moved half the skin since they were found.
 template <typename Law, typename Shape>
-const BodyCandidates& Simulation::candidates(int thread, std::size_t m, const Shape& shape,
+const BodyCandidates& Simulation::candidates(int range, std::size_t m, const Shape& shape,
                                              const motion::BodyState& now, long begin, long end) {
   auto& p = particles_;
-  BodyCandidates& c = body_candidates_[thread][m];
+  BodyCandidates& c = body_candidates_[range][m];
   const MeshWall& body = meshes_[m];
   const double skin = settings_.neighbours.skin;
   if (c.still_valid(neighbours_.builds(), begin, end, now, body_levers_[m], skin)) return c;
@@ -305,12 +315,39 @@ void Simulation::apply_deferred_loads(long begin, long end) {
       }
 }
 
+// An estimate of each row's force work for the list just built (see work_split.hpp).
+std::vector<double> Simulation::estimated_row_costs() const {
+  constexpr WorkCosts costs;
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const NeighbourSettings& reach = settings_.neighbours;
+  const ReachBound reach_bound(reach);
+  std::vector<double> cost(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    cost[i] = costs.row * static_cast<double>(1 + walls_.size()) +
+              costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+    const double bound = reach_bound(p.radius[i], p.radius[j]);
+    if (norm_squared(d) < bound * bound) cost[i] += costs.near_pair;
+  }
+  for (const PlaneWall& wall : walls_)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double gap = wall.height_of(p.position[i], time_) - p.radius[i];
+      if (gap < reach.cutoff_relative * p.radius[i] + reach.cutoff_absolute) cost[i] += costs.wall_contact;
+    }
+  return cost;
+}
+
+void Simulation::balance_ranges() { range_bounds_ = split_by_cost(estimated_row_costs(), omp_get_max_threads()); }
+
 void Simulation::compute_forces(double then_kick) {
-  const auto& bounds = neighbours_.thread_row_bounds();
+  const auto& bounds = range_bounds_;
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
   deferred_loads_.resize(ranges);
-  thread_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
+  range_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
   body_candidates_.resize(ranges, std::vector<BodyCandidates>(meshes_.size()));
   std::visit(
       [&](auto law) {
@@ -321,16 +358,18 @@ void Simulation::compute_forces(double then_kick) {
           const int thread = omp_get_thread_num();
           const int team = omp_get_num_threads();
           for (int range = thread; range < ranges; range += team) {
+            const std::uint32_t first = bounds[range], last = bounds[range + 1];
             deferred_loads_[range].clear();
-            pair_forces<Law>(range, bounds[range], bounds[range + 1]);
+            pair_forces<Law>(range, first, last);
+            wall_forces<Law>(first, last);
+            mesh_forces<Law>(range, first, last);
           }
 #pragma omp barrier
+          // The loads on particles of other ranges; then these particles' forces are complete,
+          // and they get the step's closing half kick in this region.
           const long count = static_cast<long>(n);
           const long begin = count * thread / team, end = count * (thread + 1) / team;
           apply_deferred_loads(begin, end);
-          wall_forces<Law>(begin, end);
-          mesh_forces<Law>(thread, begin, end);
-          // These particles' forces are complete: the step's closing half kick, in this region.
           if (then_kick > 0.0)
             for (long i = begin; i < end; ++i) kick_particle(i, then_kick);
         }
@@ -339,10 +378,10 @@ void Simulation::compute_forces(double then_kick) {
   sum_mesh_loads();
 }
 
-// In thread order, so the totals do not depend on which thread finished first.
+// In range order, so the totals do not depend on which thread finished first.
 void Simulation::sum_mesh_loads() {
   mesh_loads_.assign(meshes_.size(), BodyLoad{});
-  for (const auto& partial : thread_mesh_loads_)
+  for (const auto& partial : range_mesh_loads_)
     for (std::size_t m = 0; m < partial.size(); ++m) {
       mesh_loads_[m].force += partial[m].force;
       mesh_loads_[m].torque += partial[m].torque;
@@ -362,7 +401,7 @@ std::optional<Instability> Simulation::find_instability(double speed_limit_m_s) 
 }
 
 namespace {
-constexpr std::uint64_t state_format = 1;
+constexpr std::uint64_t state_format = 2;
 
 // The particle arrays, in one order for writing (const store) and reading.
 template <typename Archive, typename Store>
@@ -381,6 +420,7 @@ void Simulation::save_state(BinaryWriter& out) const {
   out.value(removed_);
   transfer_particles(out, particles_);
   neighbours_.save(out);
+  out.array(range_bounds_);
   out.value(static_cast<std::uint64_t>(wall_history_.size()));
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
     out.array(wall_history_[b]);
@@ -406,6 +446,12 @@ void Simulation::restore_state(BinaryReader& in) {
   neighbours_.load(in);
   if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_pair_constants(p);
+  in.array(range_bounds_);
+  if (range_bounds_.empty() || range_bounds_.front() != 0 || range_bounds_.back() != n ||
+      !std::is_sorted(range_bounds_.begin(), range_bounds_.end()))
+    throw Error(in.source() + ": inconsistent thread ranges");
+  // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
+  if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
   body_candidates_.clear();  // found from the positions of another list
   if (in.value<std::uint64_t>() != wall_history_.size())
     throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");

@@ -90,6 +90,9 @@ class Simulation {
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
+  std::vector<double> estimated_row_costs() const;
+  // Splits the rows over this run's threads by their estimated work (see work_split.hpp).
+  void balance_ranges();
   // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
   // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
   void compute_forces(double then_kick = 0.0);
@@ -97,12 +100,12 @@ class Simulation {
   template <typename Law>
   void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
-  template <typename Law> void mesh_forces(int thread, long begin, long end);
+  template <typename Law> void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
                    const std::vector<std::uint32_t>& particles, BodyLoad& load);
   template <typename Law, typename Shape>
-  const BodyCandidates& candidates(int thread, std::size_t m, const Shape& shape, const motion::BodyState& now,
+  const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape, const motion::BodyState& now,
                                    long begin, long end);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
@@ -124,13 +127,16 @@ class Simulation {
   ContactParameters pair_parameters_;
   std::vector<ContactParameters> wall_parameters_;  // plane walls, then mesh walls
   NeighbourList neighbours_;
+  // Rows [range_bounds_[r], range_bounds_[r + 1]) are range r's: one per thread, redone at each
+  // rebuild and saved with the state, so that a restart splits (and so sums) as the run did.
+  std::vector<std::uint32_t> range_bounds_;
   // Per boundary (plane walls, then mesh walls) and particle: contact history, and whether live.
   std::vector<std::vector<ContactHistory>> wall_history_;
   std::vector<std::vector<std::uint8_t>> wall_touching_;
   std::vector<BodyLoad> mesh_loads_;
-  std::vector<std::vector<BodyLoad>> thread_mesh_loads_;
+  std::vector<std::vector<BodyLoad>> range_mesh_loads_;
   std::vector<double> body_levers_;  // rotation_lever of each body
-  std::vector<std::vector<BodyCandidates>> body_candidates_;  // per thread, per body
+  std::vector<std::vector<BodyCandidates>> body_candidates_;  // per range, per body
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;

@@ -1,0 +1,26 @@
+#pragma once
+// How a step's force work is split over threads. Each thread takes a contiguous range of rows
+// (particles, in cell order): their pair forces, wall and body contacts. Ranges of equal pair
+// counts still differed by 12 % in time on the cohesive pile, because a listed pair outside the
+// contact reach costs a few comparisons while one within it runs the whole law, and because the
+// floor's contacts all fall in the first range. So each row is weighted by an estimate of its work.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace spreadsim::dem {
+
+// Relative costs of a row's parts, in units of one pair that the reach filter rejects. Rough
+// figures from the pile's profile: the split needs their proportions, not their values.
+struct WorkCosts {
+  double row = 1.0;           // the row itself and its particle's check against each plane wall
+  double listed_pair = 1.0;   // a listed pair: the reach filter
+  double near_pair = 6.0;     // a pair within reach: the contact law on a batch lane
+  double wall_contact = 8.0;  // a wall contact: the law on one contact, without lanes
+};
+
+// Boundaries b[0] = 0 <= b[1] <= ... <= b[parts] = cost.size() splitting the rows into `parts`
+// contiguous ranges of about equal summed cost.
+std::vector<std::uint32_t> split_by_cost(std::span<const double> cost, int parts);
+
+}  // namespace spreadsim::dem
