@@ -38,13 +38,13 @@ PairSample pile_pairs() {
       const std::uint32_t j = nl.partner[k];
       const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
       const double distance = norm(d), radius_sum = p.radius[i] + p.radius[j];
-      const double gap = distance - radius_sum, effective_radius = p.radius[i] * p.radius[j] / radius_sum;
-      if (gap > Law::reach(effective_radius, s.params)) continue;
-      s.geometry.push_back({(1.0 / distance) * d, gap, effective_radius, nl.pair_constants[k].root_effective_mass,
+      const double gap = distance - radius_sum, r_star = dem::effective_radius(p.radius[i], p.radius[j]);
+      if (gap > Law::reach(r_star, s.params)) continue;
+      s.geometry.push_back({(1.0 / distance) * d, gap, r_star, dem::root_effective_mass(p.mass[i], p.mass[j]),
                             p.radius[i] + 0.5 * gap, p.radius[j] + 0.5 * gap});
       s.motion.push_back({p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]});
       s.history.push_back(nl.history[k]);
-      s.input.push_back({d, p.radius[i], p.radius[j], effective_radius, nl.pair_constants[k].root_effective_mass,
+      s.input.push_back({d, p.radius[i], p.radius[j], p.mass[i], p.mass[j],
                          s.motion.back(), nl.history[k]});
     }
   return s;

@@ -1,6 +1,7 @@
 #pragma once
 // A contact law composed at compile time from its roles, and the few compositions a run can
 // choose from (a std::variant visited once per force loop, never per contact).
+#include <cmath>
 #include <variant>
 
 #include "dem/contact_roles.hpp"
@@ -22,6 +23,10 @@ struct ContactGeometry {
   double lever_i;           // distance from the centre of i to the contact point
   double lever_j;           // the same for j (unused for walls)
 };
+
+// R* = R_i R_j / (R_i + R_j) and sqrt(m*), m* = m_i m_j / (m_i + m_j): a pair's constants.
+inline double effective_radius(double radius_i, double radius_j) { return radius_i * radius_j / (radius_i + radius_j); }
+inline double root_effective_mass(double mass_i, double mass_j) { return std::sqrt(mass_i * mass_j / (mass_i + mass_j)); }
 
 struct ContactMotion {
   Vec3 velocity_i, velocity_j;  // centre velocities (j: the wall's surface velocity)

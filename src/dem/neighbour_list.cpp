@@ -93,17 +93,10 @@ std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
   return carried;
 }
 
-void NeighbourList::refresh_pair_constants(const ParticleStore& particles) {
-  pair_constants.resize(partner.size());
+void NeighbourList::refresh_owners() {
   owner.resize(partner.size());
   for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const double ri = particles.radius[i], rj = particles.radius[j];
-      const double mi = particles.mass[i], mj = particles.mass[j];
-      owner[k] = i;
-      pair_constants[k] = {ri * rj / (ri + rj), std::sqrt(mi * mj / (mi + mj))};
-    }
+    std::fill(owner.begin() + row_start[i], owner.begin() + row_start[i + 1], i);
 }
 
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
@@ -204,7 +197,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
   }
   position_at_build_ = particles.position;
-  refresh_pair_constants(particles);
+  refresh_owners();
   ++builds_;
   return order;
 }

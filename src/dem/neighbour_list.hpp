@@ -33,14 +33,6 @@ class NeighbourList {
   std::vector<std::uint8_t> image;       // index into image_shift(): the periodic image of partner
   std::vector<std::uint8_t> touching;    // 1 while the pair overlaps (its history is live)
   std::vector<ContactHistory> history;
-  // Constants of each pair, from the radii and masses at the build: R* = R_i R_j / (R_i + R_j) and
-  // sqrt(m*) (what the dashpot needs), so that the force loop spends no division or square root
-  // on them.
-  struct PairConstants {
-    double effective_radius;
-    double root_effective_mass;
-  };
-  std::vector<PairConstants> pair_constants;
   // The row each pair belongs to, so that a loop can run over pairs without a loop over rows
   // (whose few, varying pairs each would cost a mispredicted branch).
   std::vector<std::uint32_t> owner;
@@ -56,8 +48,8 @@ class NeighbourList {
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
                                    const NeighbourSettings& settings,
                                    const std::vector<std::uint32_t>* keep = nullptr);
-  // Recomputes `pair_constants` and `owner` (done by build; needed after load).
-  void refresh_pair_constants(const ParticleStore& particles);
+  // Recomputes `owner` from `row_start` (done by build; needed after load).
+  void refresh_owners();
   // Whether the list was built for n particles, and whether particle i, now at x, has moved more
   // than half the skin since then (either asks for a rebuild).
   bool built_for(std::size_t n) const { return position_at_build_.size() == n; }

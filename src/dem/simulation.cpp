@@ -139,11 +139,10 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     const std::uint32_t last = std::min(first + chunk, pairs_end);
     std::uint32_t count = 0;
     for (std::uint32_t k = first; k < last; ++k) {
-      // A dense packing's list holds tens of MB of history and constants, read in pair order: asking
-      // for them two chunks ahead hides the wait for memory (a third faster on the pile).
+      // A dense packing's list holds MBs of history, read in pair order: asking for it two chunks
+      // ahead hides the wait for memory (a third faster on the pile).
       const std::uint32_t ahead = std::min(k + 2 * chunk, last_pair);
       __builtin_prefetch(&nl.history[ahead]);
-      __builtin_prefetch(&nl.pair_constants[ahead]);
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
       const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
       const double bound = reach_bound(p.radius[i], p.radius[j]);
@@ -156,8 +155,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::uint32_t k = near[c];
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-      const auto [effective_radius, root_effective_mass] = nl.pair_constants[k];
-      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], effective_radius, root_effective_mass,
+      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], p.mass[i], p.mass[j],
                             {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]},
                             nl.touching[k] ? nl.history[k] : ContactHistory{}});
       if (batch.full()) apply_batch<Law>(batch, range, row_begin, row_end);
@@ -445,7 +443,7 @@ void Simulation::restore_state(BinaryReader& in) {
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
   if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
-  neighbours_.refresh_pair_constants(p);
+  neighbours_.refresh_owners();
   in.array(range_bounds_);
   if (range_bounds_.empty() || range_bounds_.front() != 0 || range_bounds_.back() != n ||
       !std::is_sorted(range_bounds_.begin(), range_bounds_.end()))
