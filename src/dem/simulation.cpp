@@ -58,6 +58,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   mesh_loads_.assign(meshes_.size(), {});
   for (const auto& mesh : meshes_) body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
+  if (settings_.close_pair_sets) close_pairs_.margin = kClosePairMarginOfSkin * settings_.neighbours.skin;
   rebuild_neighbours();
   compute_forces();
 }
@@ -83,6 +84,7 @@ void Simulation::rebuild_neighbours() {
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
   balance_ranges();
+  close_pairs_.stale = true;
   if (order.empty()) return;
   for (std::size_t w = 0; w < wall_history_.size(); ++w) {
     apply_permutation(wall_history_[w], order);
@@ -95,28 +97,34 @@ void Simulation::run(std::int64_t steps) {
 }
 
 void Simulation::step() {
-  const bool moved_far = kick_and_drift(0.5 * time_step_);
+  const Moved moved = kick_and_drift(0.5 * time_step_);
   time_ += time_step_;
-  if (moved_far) rebuild_neighbours();
+  if (moved.beyond_skin) rebuild_neighbours();
+  if (moved.beyond_margin) close_pairs_.stale = true;
   compute_forces(0.5 * time_step_);
   ++steps_;
 }
 
 // The first half kick, the drift and the test for a rebuild in one pass over the particles (the
 // step's other loops are each a pass through memory of their own, and a large system does not fit
-// in cache). True when some particle moved more than half the skin since the list was built.
-bool Simulation::kick_and_drift(double half_step) {
+// in cache), with the tests whether the neighbour list and the close pairs must be made again.
+Simulation::Moved Simulation::kick_and_drift(double half_step) {
   auto& p = particles_;
   const long n = static_cast<long>(p.size());
   const double dt = time_step_, skin = settings_.neighbours.skin;
-  int moved = !neighbours_.built_for(p.size());
-#pragma omp parallel for schedule(static) reduction(| : moved) if (worth_threading(p.size()))
+  int beyond_skin = !neighbours_.built_for(p.size());
+  // (A reduction's private copies start from zero, so the loop asks whether to check, not the flag.)
+  const bool check_margin = !close_pairs_.stale && close_pairs_.position_at_refresh.size() == p.size();
+  int beyond_margin = !check_margin;
+#pragma omp parallel for schedule(static) reduction(| : beyond_skin, beyond_margin) if (worth_threading(p.size()))
   for (long i = 0; i < n; ++i) {
     kick_particle(i, half_step);
     p.position[i] += dt * p.velocity[i];
-    moved |= neighbours_.moved_too_far(static_cast<std::uint32_t>(i), p.position[i], skin);
+    const auto particle = static_cast<std::uint32_t>(i);
+    beyond_skin |= neighbours_.moved_too_far(particle, p.position[i], skin);
+    if (check_margin) beyond_margin |= close_pairs_.moved_too_far(particle, p.position[i]);
   }
-  return moved != 0;
+  return {beyond_skin != 0, beyond_margin != 0};
 }
 
 template <typename Law>
@@ -133,16 +141,16 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   std::uint32_t near[chunk];
   Vec3 offset[chunk];
   PairBatch batch;
-  const std::uint32_t pairs_end = nl.row_start[row_end];
-  const std::uint32_t last_pair = static_cast<std::uint32_t>(nl.pair_count()) - 1;
-  for (std::uint32_t first = nl.row_start[row_begin]; first < pairs_end; first += chunk) {
-    const std::uint32_t last = std::min(first + chunk, pairs_end);
+  const std::vector<std::uint32_t>& close = close_pairs_.per_range[range];
+  const auto close_count = static_cast<std::uint32_t>(close.size());
+  for (std::uint32_t first = 0; first < close_count; first += chunk) {
+    const std::uint32_t last = std::min(first + chunk, close_count);
     std::uint32_t count = 0;
-    for (std::uint32_t k = first; k < last; ++k) {
+    for (std::uint32_t s = first; s < last; ++s) {
       // A dense packing's list holds MBs of history, read in pair order: asking for it two chunks
       // ahead hides the wait for memory (a third faster on the pile).
-      const std::uint32_t ahead = std::min(k + 2 * chunk, last_pair);
-      __builtin_prefetch(&nl.history[ahead]);
+      __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)]]);
+      const std::uint32_t k = close[s];
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
       const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
       const double bound = reach_bound(p.radius[i], p.radius[j]);
@@ -338,6 +346,26 @@ std::vector<double> Simulation::estimated_row_costs() const {
   return cost;
 }
 
+// This range's part of the close pairs, from its rows of the neighbour list. A pair left out is
+// beyond reach until the set is next made, so it is not touching.
+void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
+  const auto& p = particles_;
+  auto& nl = neighbours_;
+  const ReachBound reach_bound(settings_.neighbours);
+  const double margin = close_pairs_.margin;
+  std::vector<std::uint32_t>& close = close_pairs_.per_range[range];
+  close.clear();
+  for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
+    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+    const double bound = reach_bound(p.radius[i], p.radius[j]) + margin;
+    if (norm_squared(d) < bound * bound) close.push_back(k);
+    else nl.touching[k] = 0;
+  }
+  std::copy(p.position.begin() + row_begin, p.position.begin() + row_end,
+            close_pairs_.position_at_refresh.begin() + row_begin);
+}
+
 void Simulation::balance_ranges() { range_bounds_ = split_by_cost(estimated_row_costs(), omp_get_max_threads()); }
 
 void Simulation::compute_forces(double then_kick) {
@@ -345,6 +373,12 @@ void Simulation::compute_forces(double then_kick) {
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
   deferred_loads_.resize(ranges);
+  const bool refresh_close_pairs_now = close_pairs_.stale;
+  if (refresh_close_pairs_now) {
+    ++close_pair_refreshes_;
+    close_pairs_.per_range.resize(ranges);
+    close_pairs_.position_at_refresh.resize(n);
+  }
   range_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
   body_candidates_.resize(ranges, std::vector<BodyCandidates>(meshes_.size()));
   std::visit(
@@ -358,6 +392,7 @@ void Simulation::compute_forces(double then_kick) {
           for (int range = thread; range < ranges; range += team) {
             const std::uint32_t first = bounds[range], last = bounds[range + 1];
             deferred_loads_[range].clear();
+            if (refresh_close_pairs_now) refresh_close_pairs(range, first, last);
             pair_forces<Law>(range, first, last);
             wall_forces<Law>(first, last);
             mesh_forces<Law>(range, first, last);
@@ -373,6 +408,7 @@ void Simulation::compute_forces(double then_kick) {
         }
       },
       law_);
+  close_pairs_.stale = false;
   sum_mesh_loads();
 }
 
@@ -451,6 +487,7 @@ void Simulation::restore_state(BinaryReader& in) {
   // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
   if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
   body_candidates_.clear();  // found from the positions of another list
+  close_pairs_.stale = true;
   if (in.value<std::uint64_t>() != wall_history_.size())
     throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
@@ -466,6 +503,12 @@ void Simulation::restore_state(BinaryReader& in) {
 std::size_t Simulation::touching_pairs() const {
   return static_cast<std::size_t>(
       std::count(neighbours_.touching.begin(), neighbours_.touching.end(), std::uint8_t{1}));
+}
+
+std::size_t Simulation::close_pair_count() const {
+  std::size_t count = 0;
+  for (const auto& range : close_pairs_.per_range) count += range.size();
+  return count;
 }
 
 std::size_t Simulation::body_candidate_count(std::size_t m) const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem/body_candidates.hpp"
+#include "dem/close_pairs.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/material.hpp"
@@ -30,6 +31,9 @@ struct SimulationSettings {
   // Bodies check only the particles that can reach them (dem/body_candidates.hpp). Off, every
   // body checks every particle at every step: the same results, for comparison.
   bool body_candidate_lists = true;
+  // The force loop looks only at the pairs that can come within reach soon (dem/close_pairs.hpp).
+  // Off, it looks at every listed pair at every step: the same results, for comparison.
+  bool close_pair_sets = true;
 };
 
 struct StepCounters {
@@ -85,6 +89,9 @@ class Simulation {
   std::size_t touching_pairs() const;
   // How many particles body m checks at present (all of them without candidate lists).
   std::size_t body_candidate_count(std::size_t m) const;
+  // How many listed pairs the force loop reads at present, and how often that set was made.
+  std::size_t close_pair_count() const;
+  std::int64_t close_pair_refreshes() const { return close_pair_refreshes_; }
 
  private:
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
@@ -96,6 +103,7 @@ class Simulation {
   // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
   // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
   void compute_forces(double then_kick = 0.0);
+  void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law>
   void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
@@ -112,7 +120,10 @@ class Simulation {
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void apply_deferred_loads(long begin, long end);
   void sum_mesh_loads();
-  bool kick_and_drift(double half_step);
+  struct Moved {
+    bool beyond_skin, beyond_margin;  // some particle, since the last rebuild and the last set
+  };
+  Moved kick_and_drift(double half_step);
   void kick_particle(long i, double half_step) {
     auto& p = particles_;
     p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + settings_.gravity);
@@ -130,6 +141,7 @@ class Simulation {
   // Rows [range_bounds_[r], range_bounds_[r + 1]) are range r's: one per thread, redone at each
   // rebuild and saved with the state, so that a restart splits (and so sums) as the run did.
   std::vector<std::uint32_t> range_bounds_;
+  ClosePairs close_pairs_;
   // Per boundary (plane walls, then mesh walls) and particle: contact history, and whether live.
   std::vector<std::vector<ContactHistory>> wall_history_;
   std::vector<std::vector<std::uint8_t>> wall_touching_;
@@ -147,6 +159,7 @@ class Simulation {
   double time_step_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t removed_ = 0;
+  std::int64_t close_pair_refreshes_ = 0;
 };
 
 }  // namespace spreadsim::dem

@@ -1,0 +1,37 @@
+#pragma once
+// The pairs of the neighbour list that the force loop looks at: those that lay within the reach
+// bound plus a margin when the set was last made. A pair further apart cannot come within reach
+// before one of its particles has moved margin / 2 from where it was then, so the set is made
+// again (from the neighbour list, by each thread for its rows) only when some particle has, or
+// when the list is rebuilt. A list must hold every pair that could come within reach before the
+// next rebuild, so in a dense pile half its pairs lie beyond reach at any one time; the force
+// loop no longer reads them at every step. The set keeps the list's order, so the forces are
+// summed as over the whole list: the results are the same bit for bit.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace spreadsim::dem {
+
+// The margin as a share of the neighbour skin: a pile keeps its set for good, while a falling
+// particle (moving about a skin between rebuilds) has it made again a few times per rebuild.
+inline constexpr double kClosePairMarginOfSkin = 0.25;
+
+struct ClosePairs {
+  double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
+  std::vector<std::vector<std::uint32_t>> per_range;       // ascending pair indices of each range
+  std::vector<Vec3> position_at_refresh;
+  bool stale = true;
+
+  // Whether particle i, now at x, has moved so far since the set was made that it must be made
+  // again. The threshold is a little under margin / 2, so that rounding in the distances cannot
+  // let a pair in.
+  bool moved_too_far(std::uint32_t i, const Vec3& x) const {
+    const double limit = 0.49 * margin;
+    return norm_squared(x - position_at_refresh[i]) > limit * limit;
+  }
+};
+
+}  // namespace spreadsim::dem

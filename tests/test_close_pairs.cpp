@@ -1,0 +1,49 @@
+// The force loop's close pairs (dem/close_pairs.hpp) change which listed pairs it reads at each
+// step, and nothing else.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace spreadsim::dem {
+namespace {
+
+struct SettledPile {
+  ParticleStore particles;
+  std::size_t listed_pairs = 0, close_pairs = 0, touching_pairs = 0;
+  std::int64_t builds = 0, close_pair_refreshes = 0;
+};
+
+// A cohesive powder thrown onto a floor, so that pairs keep coming into reach from beyond the
+// margin: the set is made again many times between rebuilds.
+SettledPile settle(bool close_pair_sets) {
+  constexpr double size = 0.5e-3;
+  Material m;
+  auto settings = test::box_settings(m, size, false, {0, 0, -9.81});
+  settings.domain.periodic = {true, true, false};
+  settings.close_pair_sets = close_pair_sets;
+  const PlaneWall floor{{0, 0, 0}, {0, 0, 1}, {}, 0.8, 1.0};
+  Simulation sim(settings, test::random_gas(400, size, 11, 0.3), {floor});
+  sim.run(1500);
+  return {sim.particles(), sim.neighbours().pair_count(), sim.close_pair_count(), sim.touching_pairs(),
+          sim.counters().neighbour_builds, sim.close_pair_refreshes()};
+}
+
+TEST(ClosePairs, ChangeNothingButHowManyPairsTheForceLoopReads) {
+  const SettledPile with = settle(true), without = settle(false);
+  ASSERT_GT(with.touching_pairs, 0u);
+  EXPECT_EQ(with.touching_pairs, without.touching_pairs);
+  for (std::size_t i = 0; i < with.particles.size(); ++i) {
+    ASSERT_EQ(with.particles.position[i], without.particles.position[i]) << "particle " << i;
+    ASSERT_EQ(with.particles.velocity[i], without.particles.velocity[i]) << "particle " << i;
+    ASSERT_EQ(with.particles.angular_velocity[i], without.particles.angular_velocity[i]) << "particle " << i;
+  }
+  // Without sets the loop reads the whole list, made again only at rebuilds.
+  EXPECT_EQ(without.close_pairs, without.listed_pairs);
+  EXPECT_EQ(without.close_pair_refreshes, without.builds);
+  // With them it reads fewer, and the margin, not the rebuilds, decides when they are made.
+  EXPECT_LT(with.close_pairs, with.listed_pairs);
+  EXPECT_GT(with.close_pair_refreshes, 2 * with.builds);
+}
+
+}  // namespace
+}  // namespace spreadsim::dem
