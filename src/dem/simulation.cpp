@@ -366,7 +366,42 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
             close_pairs_.position_at_refresh.begin() + row_begin);
 }
 
-void Simulation::balance_ranges() { range_bounds_ = split_by_cost(estimated_row_costs(), omp_get_max_threads()); }
+void Simulation::balance_ranges() {
+  range_bounds_ = split_by_cost(estimated_row_costs(), omp_get_max_threads());
+  plan_closing_pass();
+}
+
+// The pass after the barrier (deferred loads, then the kick) may split the particles anywhere:
+// each particle's loads are added in range order whichever thread adds them. The loads deferred
+// into a range land on its first rows (partners lie ahead in cell order), so a split at the range
+// bounds would leave them all to one thread (on the pile, 2.4 times the other's work in this
+// pass); each split moves to the median of those partners instead.
+void Simulation::plan_closing_pass() {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const auto& ranges = range_bounds_;
+  const ReachBound reach_bound(settings_.neighbours);
+  const auto range_of = [&](std::uint32_t i) {
+    return static_cast<std::size_t>(std::upper_bound(ranges.begin(), ranges.end(), i) - ranges.begin() - 1);
+  };
+  std::vector<std::vector<std::uint32_t>> deferred_into(ranges.size() - 1);
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+    const std::size_t target = range_of(j);
+    if (target == range_of(i)) continue;
+    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+    const double bound = reach_bound(p.radius[i], p.radius[j]);
+    if (norm_squared(d) < bound * bound) deferred_into[target].push_back(j);
+  }
+  closing_bounds_ = ranges;
+  for (std::size_t r = 1; r + 1 < ranges.size(); ++r) {
+    auto& partners = deferred_into[r];
+    if (partners.empty()) continue;
+    const auto median = partners.begin() + static_cast<std::ptrdiff_t>(partners.size() / 2);
+    std::nth_element(partners.begin(), median, partners.end());
+    closing_bounds_[r] = std::clamp(*median, closing_bounds_[r - 1], ranges[r + 1]);
+  }
+}
 
 void Simulation::compute_forces(double then_kick) {
   const auto& bounds = range_bounds_;
@@ -400,8 +435,10 @@ void Simulation::compute_forces(double then_kick) {
 #pragma omp barrier
           // The loads on particles of other ranges; then these particles' forces are complete,
           // and they get the step's closing half kick in this region.
+          const bool planned = team == ranges;
           const long count = static_cast<long>(n);
-          const long begin = count * thread / team, end = count * (thread + 1) / team;
+          const long begin = planned ? closing_bounds_[thread] : count * thread / team;
+          const long end = planned ? closing_bounds_[thread + 1] : count * (thread + 1) / team;
           apply_deferred_loads(begin, end);
           if (then_kick > 0.0)
             for (long i = begin; i < end; ++i) kick_particle(i, then_kick);
@@ -486,6 +523,7 @@ void Simulation::restore_state(BinaryReader& in) {
     throw Error(in.source() + ": inconsistent thread ranges");
   // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
   if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
+  else plan_closing_pass();
   body_candidates_.clear();  // found from the positions of another list
   close_pairs_.stale = true;
   if (in.value<std::uint64_t>() != wall_history_.size())

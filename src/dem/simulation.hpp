@@ -100,6 +100,7 @@ class Simulation {
   std::vector<double> estimated_row_costs() const;
   // Splits the rows over this run's threads by their estimated work (see work_split.hpp).
   void balance_ranges();
+  void plan_closing_pass();
   // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
   // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
   void compute_forces(double then_kick = 0.0);
@@ -141,6 +142,8 @@ class Simulation {
   // Rows [range_bounds_[r], range_bounds_[r + 1]) are range r's: one per thread, redone at each
   // rebuild and saved with the state, so that a restart splits (and so sums) as the run did.
   std::vector<std::uint32_t> range_bounds_;
+  // Where each thread's part of the pass after the barrier begins (see plan_closing_pass).
+  std::vector<std::uint32_t> closing_bounds_;
   ClosePairs close_pairs_;
   // Per boundary (plane walls, then mesh walls) and particle: contact history, and whether live.
   std::vector<std::vector<ContactHistory>> wall_history_;
