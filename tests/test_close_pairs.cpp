@@ -15,15 +15,21 @@ struct SettledPile {
 
 // A cohesive powder thrown onto a floor, so that pairs keep coming into reach from beyond the
 // margin: the set is made again many times between rebuilds.
-SettledPile settle(bool close_pair_sets) {
+Simulation thrown_powder(bool close_pair_sets) {
   constexpr double size = 0.5e-3;
   Material m;
   auto settings = test::box_settings(m, size, false, {0, 0, -9.81});
   settings.domain.periodic = {true, true, false};
   settings.close_pair_sets = close_pair_sets;
   const PlaneWall floor{{0, 0, 0}, {0, 0, 1}, {}, 0.8, 1.0};
-  Simulation sim(settings, test::random_gas(400, size, 11, 0.3), {floor});
-  sim.run(1500);
+  return Simulation(settings, test::random_gas(400, size, 11, 0.3), {floor});
+}
+
+constexpr int kSteps = 1500;
+
+SettledPile settle(bool close_pair_sets) {
+  Simulation sim = thrown_powder(close_pair_sets);
+  sim.run(kSteps);
   return {sim.particles(), sim.neighbours().pair_count(), sim.close_pair_count(), sim.touching_pairs(),
           sim.counters().neighbour_builds, sim.close_pair_refreshes()};
 }
@@ -43,6 +49,30 @@ TEST(ClosePairs, ChangeNothingButHowManyPairsTheForceLoopReads) {
   // With them it reads fewer, and the margin, not the rebuilds, decides when they are made.
   EXPECT_LT(with.close_pairs, with.listed_pairs);
   EXPECT_GT(with.close_pair_refreshes, 2 * with.builds);
+}
+
+// At every step, every listed pair within the force loop's reach bound (R_i + R_j)(1 + c/4) + g
+// is in the set: the set may hold more, never less.
+TEST(ClosePairs, HoldEveryPairWithinReachAtEveryStep) {
+  Simulation sim = thrown_powder(true);
+  const auto& nl = sim.neighbours();
+  const auto& reach = sim.settings().neighbours;
+  std::size_t checked = 0;
+  for (int s = 0; s < kSteps; ++s) {
+    sim.step();
+    std::vector<std::uint8_t> in_set(nl.pair_count(), 0);
+    for (const auto& range : sim.close_pairs().per_range)
+      for (const std::uint32_t k : range) in_set[k] = 1;
+    const auto& p = sim.particles();
+    for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+      const double bound =
+          (p.radius[nl.owner[k]] + p.radius[nl.partner[k]]) * (1.0 + 0.25 * reach.cutoff_relative) + reach.cutoff_absolute;
+      if (norm(nl.offset(k, p.position)) >= bound) continue;
+      ++checked;
+      ASSERT_TRUE(in_set[k]) << "pair " << k << " within reach but not in the set at step " << s;
+    }
+  }
+  EXPECT_GT(checked, 20u * kSteps);  // about 40 pairs within reach per step
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Splitting rows over threads by their estimated cost (dem/work_split.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <vector>
 

@@ -25,7 +25,7 @@ inline double surface_displacement(const motion::BodyState& from, const motion::
   return norm(to.position - from.position) + (turn > 0.0 ? turn * lever : 0.0);
 }
 
-// One thread's candidates for one body: ascending indices within the thread's particle range.
+// One range's candidates for one body: ascending indices within the range's rows.
 struct BodyCandidates {
   std::vector<std::uint32_t> particles;
   motion::BodyState state;            // where the body was when they were found

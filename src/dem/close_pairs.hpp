@@ -2,10 +2,10 @@
 // The pairs of the neighbour list that the force loop looks at: those that lay within the reach
 // bound plus a margin when the set was last made. A pair further apart cannot come within reach
 // before one of its particles has moved margin / 2 from where it was then, so the set is made
-// again (from the neighbour list, by each thread for its rows) only when some particle has, or
-// when the list is rebuilt. A list must hold every pair that could come within reach before the
-// next rebuild, so in a dense pile half its pairs lie beyond reach at any one time; the force
-// loop no longer reads them at every step. The set keeps the list's order, so the forces are
+// again (from the neighbour list, by each thread for its rows) only when some particle has, when
+// the list is rebuilt or the state restored. A list must hold every pair that could come within
+// reach before the next rebuild, so even in a dense pile a third of its pairs lie beyond reach
+// plus the margin (on a falling packing nine in ten); the force loop no longer reads them. The set keeps the list's order, so the forces are
 // summed as over the whole list: the results are the same bit for bit.
 #include <cstdint>
 #include <limits>

@@ -9,7 +9,7 @@ enum class RollingModel { coulomb, viscous, none };
 const char* to_string(RollingModel model);
 RollingModel rolling_model_from_string(const std::string& name);  // throws std::invalid_argument
 
-// Defaults: the reference study's table (shared/reference/dem_parameters.csv), gamma = 0.64 mJ/m^2.
+// Defaults: the reference study's table (data/reference/dem_parameters.csv), gamma = 0.64 mJ/m^2.
 struct Material {
   double density_kg_m3 = 4430.0;
   double poisson_ratio = 0.342;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
@@ -99,6 +100,28 @@ void NeighbourList::refresh_owners() {
     std::fill(owner.begin() + row_start[i], owner.begin() + row_start[i + 1], i);
 }
 
+// Each live history goes back on its pair, once the rows are built: in the row of its owner, or of
+// the other particle where the pair changed owner. A row holds a few pairs, so a scan finds it.
+void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
+  const auto pair_in_row = [&](std::uint32_t row, std::uint32_t other) {
+    const auto first = partner.begin() + row_start[row], last = partner.begin() + row_start[row + 1];
+    const auto found = std::find(first, last, other);
+    return found == last ? std::optional<std::size_t>{} : static_cast<std::size_t>(found - partner.begin());
+  };
+  for (const CarriedContact& c : carried) {
+    if (const auto k = pair_in_row(c.owner, c.other)) {
+      touching[*k] = 1;
+      history[*k] = c.history;
+    } else if (const auto flipped = pair_in_row(c.other, c.owner)) {
+      // The pair changed owner. The sliding spring is a displacement of i relative to j and
+      // changes sign; the rolling spring follows v_r = R* n x (w_i - w_j), which is the same
+      // seen from either side, and is kept.
+      touching[*flipped] = 1;
+      history[*flipped] = {-c.history.tangential_spring, c.history.rolling_spring};
+    }
+  }
+}
+
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
                                                 const NeighbourSettings& settings,
                                                 const std::vector<std::uint32_t>* keep) {
@@ -128,23 +151,9 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     bucket_by_cell(cell, cell_count, start, members);
   }
 
-  // Live histories indexed by both of their particles, for lookup while building rows.
-  std::vector<std::uint32_t> carried_start(n + 1, 0), carried_at(2 * carried.size());
-  for (const auto& c : carried) { ++carried_start[c.owner + 1]; ++carried_start[c.other + 1]; }
-  for (std::size_t i = 0; i < n; ++i) carried_start[i + 1] += carried_start[i];
-  {
-    std::vector<std::uint32_t> fill(carried_start.begin(), carried_start.end() - 1);
-    for (std::uint32_t k = 0; k < carried.size(); ++k) {
-      carried_at[fill[carried[k].owner]++] = k;
-      carried_at[fill[carried[k].other]++] = k;
-    }
-  }
-
   row_start.assign(n + 1, 0);
   partner.clear();
   image.clear();
-  touching.clear();
-  history.clear();
   static constexpr auto stencil = forward_stencil();
   const auto& nc = cells_per_axis_;
   auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
@@ -153,24 +162,8 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     const double reach = ri + rj + settings.cutoff_relative * ri * rj / (ri + rj) +
                          settings.cutoff_absolute + settings.skin;
     if (norm_squared(d) >= reach * reach) return;
-    ContactHistory h{};
-    std::uint8_t live = 0;
-    for (std::uint32_t k = carried_start[i]; k < carried_start[i + 1]; ++k) {
-      const CarriedContact& c = carried[carried_at[k]];
-      if (c.owner == i && c.other == j) { h = c.history; live = 1; break; }
-      if (c.owner == j && c.other == i) {
-        // The pair changed owner. The sliding spring is a displacement of i relative to j and
-        // changes sign; the rolling spring follows v_r = R* n x (w_i - w_j), which is the same
-        // seen from either side, and is kept.
-        h = {-c.history.tangential_spring, c.history.rolling_spring};
-        live = 1;
-        break;
-      }
-    }
     partner.push_back(j);
     image.push_back(code);
-    touching.push_back(live);
-    history.push_back(h);
   };
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t c = cell[i];
@@ -196,10 +189,19 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     }
     row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
   }
+  touching.assign(partner.size(), 0);
+  history.assign(partner.size(), ContactHistory{});
+  put_back(carried);
   position_at_build_ = particles.position;
   refresh_owners();
   ++builds_;
   return order;
+}
+
+bool NeighbourList::indexes_valid_for(std::size_t n) const {
+  return row_start.size() == n + 1 && position_at_build_.size() == n &&
+         std::all_of(partner.begin(), partner.end(), [n](std::uint32_t j) { return j < n; }) &&
+         std::all_of(image.begin(), image.end(), [](std::uint8_t code) { return code < 27; });
 }
 
 void NeighbourList::save(BinaryWriter& out) const {

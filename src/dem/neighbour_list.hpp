@@ -39,6 +39,12 @@ class NeighbourList {
 
   std::size_t pair_count() const { return partner.size(); }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
+  // Centre of pair k's partner (its periodic image) minus centre of its owner.
+  Vec3 offset(std::size_t k, const std::vector<Vec3>& position) const {
+    return position[partner[k]] + shifts_[image[k]] - position[owner[k]];
+  }
+  // Whether every index the list holds is valid for n particles (a loaded list).
+  bool indexes_valid_for(std::size_t n) const;
 
   // Rebuilds the list for the particles' current positions. Wraps periodic positions, re-sorts
   // particles by cell when due (returning the order applied, else empty), and carries the
@@ -70,6 +76,7 @@ class NeighbourList {
   // Live contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
   // particles the order leaves out are dropped.
   std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order, std::size_t old_count) const;
+  void put_back(const std::vector<CarriedContact>& carried);
   void setup_grid(const Domain& domain, double cell_size);
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
 

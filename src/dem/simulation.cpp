@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -134,9 +135,9 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   std::fill(p.force.begin() + row_begin, p.force.begin() + row_end, Vec3{});
   std::fill(p.torque.begin() + row_begin, p.torque.begin() + row_end, Vec3{});
   const ReachBound reach_bound(settings_.neighbours);
-  // The range's pairs are taken in chunks, each in two passes: a branch-free pass that keeps the
-  // pairs within the bound (about half of a dense packing's list, in no predictable order), then
-  // those pairs go into the batch, which runs the law on many rows' pairs at once.
+  // The range's close pairs are taken in chunks, each in two passes: a branch-free pass that keeps
+  // the pairs within the bound (on the pile three in four, in no predictable order), then those
+  // pairs go into the batch, which runs the law on many rows' pairs at once.
   constexpr std::uint32_t chunk = 64;
   std::uint32_t near[chunk];
   Vec3 offset[chunk];
@@ -152,7 +153,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)]]);
       const std::uint32_t k = close[s];
       const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-      const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+      const Vec3 d = nl.offset(k, p.position);
       const double bound = reach_bound(p.radius[i], p.radius[j]);
       const bool within = norm_squared(d) < bound * bound;
       near[count] = k;
@@ -322,22 +323,17 @@ void Simulation::apply_deferred_loads(long begin, long end) {
 }
 
 // An estimate of each row's force work for the list just built (see work_split.hpp).
-std::vector<double> Simulation::estimated_row_costs() const {
+std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8_t>& within) const {
   constexpr WorkCosts costs;
   const auto& p = particles_;
   const auto& nl = neighbours_;
   const NeighbourSettings& reach = settings_.neighbours;
-  const ReachBound reach_bound(reach);
   std::vector<double> cost(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     cost[i] = costs.row * static_cast<double>(1 + walls_.size()) +
               costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
-  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
-    const double bound = reach_bound(p.radius[i], p.radius[j]);
-    if (norm_squared(d) < bound * bound) cost[i] += costs.near_pair;
-  }
+  for (std::size_t k = 0; k < nl.pair_count(); ++k)
+    if (within[k]) cost[nl.owner[k]] += costs.near_pair;
   for (const PlaneWall& wall : walls_)
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double gap = wall.height_of(p.position[i], time_) - p.radius[i];
@@ -349,38 +345,45 @@ std::vector<double> Simulation::estimated_row_costs() const {
 // This range's part of the close pairs, from its rows of the neighbour list. A pair left out is
 // beyond reach until the set is next made, so it is not touching.
 void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  const auto& p = particles_;
   auto& nl = neighbours_;
-  const ReachBound reach_bound(settings_.neighbours);
-  const double margin = close_pairs_.margin;
   std::vector<std::uint32_t>& close = close_pairs_.per_range[range];
   close.clear();
   for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
-    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
-    const double bound = reach_bound(p.radius[i], p.radius[j]) + margin;
-    if (norm_squared(d) < bound * bound) close.push_back(k);
+    if (within_reach(k, close_pairs_.margin)) close.push_back(k);
     else nl.touching[k] = 0;
   }
-  std::copy(p.position.begin() + row_begin, p.position.begin() + row_end,
+  std::copy(particles_.position.begin() + row_begin, particles_.position.begin() + row_end,
             close_pairs_.position_at_refresh.begin() + row_begin);
 }
 
+// Whether listed pair k lies within the force loop's reach bound plus `extra` now.
+bool Simulation::within_reach(std::size_t k, double extra) const {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const double bound = ReachBound(settings_.neighbours)(p.radius[nl.owner[k]], p.radius[nl.partner[k]]) + extra;
+  return norm_squared(nl.offset(k, p.position)) < bound * bound;
+}
+
+std::vector<std::uint8_t> Simulation::pairs_within_reach() const {
+  std::vector<std::uint8_t> within(neighbours_.pair_count());
+  for (std::size_t k = 0; k < within.size(); ++k) within[k] = within_reach(k, 0.0);
+  return within;
+}
+
 void Simulation::balance_ranges() {
-  range_bounds_ = split_by_cost(estimated_row_costs(), omp_get_max_threads());
-  plan_closing_pass();
+  const std::vector<std::uint8_t> within = pairs_within_reach();
+  range_bounds_ = split_by_cost(estimated_row_costs(within), omp_get_max_threads());
+  plan_closing_pass(within);
 }
 
 // The pass after the barrier (deferred loads, then the kick) may split the particles anywhere:
 // each particle's loads are added in range order whichever thread adds them. The loads deferred
-// into a range land on its first rows (partners lie ahead in cell order), so a split at the range
-// bounds would leave them all to one thread (on the pile, 2.4 times the other's work in this
-// pass); each split moves to the median of those partners instead.
-void Simulation::plan_closing_pass() {
-  const auto& p = particles_;
+// into a range land mostly on its first rows (partners lie ahead in cell order, after a re-sort),
+// so a split at the range bounds would leave them to one thread (on the pile, 2.4 times the
+// other's work in this pass); each split moves to the median of those partners instead.
+void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
   const auto& nl = neighbours_;
   const auto& ranges = range_bounds_;
-  const ReachBound reach_bound(settings_.neighbours);
   const auto range_of = [&](std::uint32_t i) {
     return static_cast<std::size_t>(std::upper_bound(ranges.begin(), ranges.end(), i) - ranges.begin() - 1);
   };
@@ -388,10 +391,7 @@ void Simulation::plan_closing_pass() {
   for (std::size_t k = 0; k < nl.pair_count(); ++k) {
     const std::uint32_t i = nl.owner[k], j = nl.partner[k];
     const std::size_t target = range_of(j);
-    if (target == range_of(i)) continue;
-    const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
-    const double bound = reach_bound(p.radius[i], p.radius[j]);
-    if (norm_squared(d) < bound * bound) deferred_into[target].push_back(j);
+    if (within[k] && target != range_of(i)) deferred_into[target].push_back(j);
   }
   closing_bounds_ = ranges;
   for (std::size_t r = 1; r + 1 < ranges.size(); ++r) {
@@ -501,7 +501,9 @@ void Simulation::save_state(BinaryWriter& out) const {
 }
 
 void Simulation::restore_state(BinaryReader& in) {
-  if (in.value<std::uint64_t>() != state_format) throw Error(in.source() + ": unknown checkpoint format");
+  if (const auto format = in.value<std::uint64_t>(); format != state_format)
+    throw Error(in.source() + ": checkpoint format " + std::to_string(format) + ", this spreadsim reads format " +
+                std::to_string(state_format) + " (a checkpoint of another version: run the case again)");
   if (in.value<double>() != time_step_)
     throw Error(in.source() + ": the checkpoint was made with another time step than this scenario gives");
   auto& p = particles_;
@@ -515,7 +517,7 @@ void Simulation::restore_state(BinaryReader& in) {
                                  p.torque.size()})
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
-  if (neighbours_.row_start.size() != n + 1) throw Error(in.source() + ": inconsistent neighbour list");
+  if (!neighbours_.indexes_valid_for(n)) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_owners();
   in.array(range_bounds_);
   if (range_bounds_.empty() || range_bounds_.front() != 0 || range_bounds_.back() != n ||
@@ -523,7 +525,7 @@ void Simulation::restore_state(BinaryReader& in) {
     throw Error(in.source() + ": inconsistent thread ranges");
   // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
   if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
-  else plan_closing_pass();
+  else plan_closing_pass(pairs_within_reach());
   body_candidates_.clear();  // found from the positions of another list
   close_pairs_.stale = true;
   if (in.value<std::uint64_t>() != wall_history_.size())
@@ -563,8 +565,7 @@ double Simulation::elastic_energy() const {
   for (std::uint32_t i = 0; i + 1 < nl.row_start.size(); ++i)
     for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
       const std::uint32_t j = nl.partner[q];
-      const double overlap = p.radius[i] + p.radius[j] -
-                             norm(p.position[j] + nl.image_shift(nl.image[q]) - p.position[i]);
+      const double overlap = p.radius[i] + p.radius[j] - norm(nl.offset(q, p.position));
       if (overlap > 0.0) energy += 0.5 * k * overlap * overlap;
     }
   for (const auto& wall : walls_)

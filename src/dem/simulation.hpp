@@ -91,16 +91,19 @@ class Simulation {
   std::size_t body_candidate_count(std::size_t m) const;
   // How many listed pairs the force loop reads at present, and how often that set was made.
   std::size_t close_pair_count() const;
+  const ClosePairs& close_pairs() const { return close_pairs_; }
   std::int64_t close_pair_refreshes() const { return close_pair_refreshes_; }
 
  private:
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
-  std::vector<double> estimated_row_costs() const;
+  bool within_reach(std::size_t k, double extra) const;
+  std::vector<std::uint8_t> pairs_within_reach() const;  // within_reach(k, 0) of every pair
+  std::vector<double> estimated_row_costs(const std::vector<std::uint8_t>& within) const;
   // Splits the rows over this run's threads by their estimated work (see work_split.hpp).
   void balance_ranges();
-  void plan_closing_pass();
+  void plan_closing_pass(const std::vector<std::uint8_t>& within);
   // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
   // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
   void compute_forces(double then_kick = 0.0);

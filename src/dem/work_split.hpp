@@ -1,9 +1,9 @@
 #pragma once
 // How a step's force work is split over threads. Each thread takes a contiguous range of rows
-// (particles, in cell order): their pair forces, wall and body contacts. Ranges of equal pair
-// counts still differed by 12 % in time on the cohesive pile, because a listed pair outside the
-// contact reach costs a few comparisons while one within it runs the whole law, and because the
-// floor's contacts all fall in the first range. So each row is weighted by an estimate of its work.
+// (particles, in cell order): their pair forces, wall and body contacts. A listed pair beyond
+// reach costs a few comparisons while one within it runs the whole law, and a floor's contacts
+// all fall to the rows of one range, so each row is weighted by an estimate of its work: its
+// pairs, its pairs within reach and its plane-wall contacts (body contacts are not counted).
 #include <cstdint>
 #include <span>
 #include <vector>
