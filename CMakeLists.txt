@@ -43,7 +43,9 @@ if(SPREADSIM_SANITIZE)
 endif()
 
 # Where the shared reference data and benchmark workloads live (beside the checkout).
-set(SPREADSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with reference/ and bench/")
+set(SPREADSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with bench/ (the shared workloads) and reference/")
+# The reference study's tables, shipped with the sources (data/reference/README.md).
+set(SPREADSIM_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/data/reference" CACHE PATH "Folder with the reference tables")
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/spreadsim/build_info.hpp @ONLY)
 
 add_subdirectory(src/core)

@@ -173,8 +173,7 @@ std::filesystem::path example_file() {
 
 // The value of `item` in reference/experiment_setup.csv.
 double experiment_setup(const std::string& item) {
-  const auto table = CsvTable::read(std::filesystem::path(build_info::shared_dir) /
-                                    "reference/experiment_setup.csv");
+  const auto table = CsvTable::read(std::filesystem::path(build_info::reference_dir) / "experiment_setup.csv");
   const auto items = table.texts("item"), values = table.texts("value");
   for (std::size_t r = 0; r < items.size(); ++r)
     if (items[r] == item) return std::stod(values[r]);
@@ -221,8 +220,8 @@ TEST(ActuatorSweep, BestSetHasTheLeastForceAndCoverageMergesBands) {
 
 TEST(ActuatorSweep, ReachAtTheCameraMeasurementsIsTheBestSetsReach) {
   const auto d = read_actuator_design(example_file());
-  const auto measured = read_measured_motion(std::filesystem::path(build_info::shared_dir) /
-                                             "reference/camera_validation.csv");
+  const auto measured = read_measured_motion(std::filesystem::path(build_info::reference_dir) /
+                                             "camera_validation.csv");
   ASSERT_EQ(measured.size(), 19u);
   EXPECT_DOUBLE_EQ(measured[0].measured_frequency_hz, 204.0);
   EXPECT_DOUBLE_EQ(measured[0].measured_amplitude_m, 72e-6);

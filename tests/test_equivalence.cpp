@@ -21,7 +21,7 @@ constexpr double kStudyTransverseAmplitude_m = 0.087e-3;  // paper.tex, "Computa
 constexpr double kTolerance = 0.005;                      // the table's rounding: 0.5 %
 
 std::filesystem::path reference(const std::string& name) {
-  return std::filesystem::path(build_info::shared_dir) / "reference" / name;
+  return std::filesystem::path(build_info::reference_dir) / name;
 }
 
 // The simulated roller's radius from reference/experiment_setup.csv (item,value,unit).

@@ -1,5 +1,5 @@
 // `spreadsim kinematics equivalent` reproduces the study's table of equivalent frequencies
-// (shared/reference/oscillation_equivalence.csv) to 0.5 %, from both amplitudes it names.
+// (data/reference/oscillation_equivalence.csv) to 0.5 %, from both amplitudes it names.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -29,8 +29,8 @@ double frequency_in(const std::string& out, const std::string& label) {
 }
 
 TEST(KinematicsCli, ReproducesTheStudysEquivalenceTable) {
-  std::ifstream table(std::string(spreadsim::build_info::shared_dir) + "/reference/oscillation_equivalence.csv");
-  ASSERT_TRUE(table) << "shared/reference/oscillation_equivalence.csv not found";
+  std::ifstream table(std::string(spreadsim::build_info::reference_dir) + "/oscillation_equivalence.csv");
+  ASSERT_TRUE(table) << "data/reference/oscillation_equivalence.csv not found";
   std::string line;
   int rows = 0;
   while (std::getline(table, line)) {

@@ -26,7 +26,7 @@ namespace powder = spreadsim::powder;
 constexpr double kZ90 = 1.2815515655446004;  // standard normal quantile of 0.9
 constexpr double kFractions[] = {0.1, 0.5, 0.9};
 
-// The study's simulated powder (../shared/reference/powders.csv, model_15_45).
+// The study's simulated powder (data/reference/powders.csv, model_15_45).
 powder::LogNormalFit study_fit(PercentileBasis basis = PercentileBasis::number) {
   return powder::fit_d10_d50_d90(23.4e-6, 31.5e-6, 43.4e-6, basis);
 }

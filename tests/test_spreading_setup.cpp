@@ -56,7 +56,7 @@ TEST(SpreadingScenario, DefaultsAreTheStudysSetUp) {
 }
 
 TEST(SpreadingScenario, OscillationFrequencyFollowsFromTheEquivalentRpm) {
-  // shared/reference/oscillation_equivalence.csv: 500 rpm is 477 Hz at 1 degree or 0.087 mm.
+  // data/reference/oscillation_equivalence.csv: 500 rpm is 477 Hz at 1 degree or 0.087 mm.
   const auto read = [](const std::string& kinematics) {
     ConfigDocument document = ConfigDocument::from_string("[spreading]\n[kinematics]\n" + kinematics, "k.toml");
     return read_spreading_scenario(document);

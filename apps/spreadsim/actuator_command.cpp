@@ -33,7 +33,7 @@ std::string default_spring_sets() {
   return std::string(build_info::source_dir) + "/scenarios/actuator/spring_sets.toml";
 }
 std::string default_measurements() {
-  return std::string(build_info::shared_dir) + "/reference/camera_validation.csv";
+  return std::string(build_info::reference_dir) + "/camera_validation.csv";
 }
 
 struct OutputOptions {
@@ -245,7 +245,7 @@ void add_reach(CLI::App* parent) {
   add_sweep_options(cmd, *a);
   cmd->add_option("--measured", *measurements,
                   "Measured amplitudes, columns f_target_hz,f_real_hz,a_target_um,a_real_um "
-                  "(default: shared/reference/camera_validation.csv; none: skip)");
+                  "(default: data/reference/camera_validation.csv; none: skip)");
   add_output_options(cmd, a->output, "reach.csv, reach.json, reach_vs_measured.csv, reach.png");
   cmd->callback([a, measurements] { reach(*a, *measurements); });
 }

@@ -71,11 +71,11 @@ void add_conversion_options(CLI::App* cmd, ConversionArguments& a) {
                   "Density of the fully dense alloy [kg/m^3] (default 4430, Ti-6Al-4V)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--attenuation-csv", a.attenuation_csv,
-                  "Element mu/rho table (default: shared/reference/xray_mass_attenuation.csv)")
+                  "Element mu/rho table (default: data/reference/xray_mass_attenuation.csv)")
       ->check(CLI::ExistingFile);
   cmd->add_option(
          "--composition-csv", a.composition_csv,
-         "Alloy composition element,wt_pct (default: shared/reference/ti64_composition.csv)")
+         "Alloy composition element,wt_pct (default: data/reference/ti64_composition.csv)")
       ->check(CLI::ExistingFile);
 }
 

@@ -9,7 +9,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 spreadsim="${1:-$here/../../build/spreadsim}"
 out="${2:-runs/actuator/traces}"
-camera="${3:-$here/../../../shared/reference/camera_validation.csv}"
+camera="${3:-$here/../../data/reference/camera_validation.csv}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"

@@ -31,12 +31,10 @@ void check_energies(const CsvTable& csv, const std::vector<double>& energy) {
 }  // namespace
 
 std::filesystem::path default_attenuation_csv() {
-  return (std::filesystem::path(build_info::shared_dir) / "reference" / "xray_mass_attenuation.csv")
-      .lexically_normal();
+  return (std::filesystem::path(build_info::reference_dir) / "xray_mass_attenuation.csv").lexically_normal();
 }
 std::filesystem::path default_composition_csv() {
-  return (std::filesystem::path(build_info::shared_dir) / "reference" / "ti64_composition.csv")
-      .lexically_normal();
+  return (std::filesystem::path(build_info::reference_dir) / "ti64_composition.csv").lexically_normal();
 }
 
 MassAttenuationTable read_mass_attenuation_table(const std::filesystem::path& file) {

@@ -10,7 +10,7 @@
 
 namespace spreadsim::xray {
 
-// The shared reference files, found beside the checkout (build_info::shared_dir).
+// The reference study's tables, shipped in data/reference (build_info::reference_dir).
 std::filesystem::path default_attenuation_csv();
 std::filesystem::path default_composition_csv();
 
