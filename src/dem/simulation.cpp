@@ -114,9 +114,10 @@ Simulation::Moved Simulation::kick_and_drift(double half_step) {
   const long n = static_cast<long>(p.size());
   const double dt = time_step_, skin = settings_.neighbours.skin;
   int beyond_skin = !neighbours_.built_for(p.size());
-  // (A reduction's private copies start from zero, so the loop asks whether to check, not the flag.)
-  const bool check_margin = !close_pairs_.stale && close_pairs_.position_at_refresh.size() == p.size();
-  int beyond_margin = !check_margin;
+  // A stale set is made again anyway (and its positions may be for other particles). A reduction's
+  // private copies start from zero, so the loop asks whether to check, not the flag.
+  const bool check_margin = !close_pairs_.stale;
+  int beyond_margin = close_pairs_.stale;
 #pragma omp parallel for schedule(static) reduction(| : beyond_skin, beyond_margin) if (worth_threading(p.size()))
   for (long i = 0; i < n; ++i) {
     kick_particle(i, half_step);
