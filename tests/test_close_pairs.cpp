@@ -62,7 +62,13 @@ TEST(ClosePairs, HoldEveryPairWithinReachAtEveryStep) {
     sim.step();
     std::vector<std::uint8_t> in_set(nl.pair_count(), 0);
     for (const auto& range : sim.close_pairs().per_range)
-      for (const std::uint32_t k : range) in_set[k] = 1;
+      for (const ClosePair& pair : range) {
+        // The entry's copy of the pair must be the list's pair as it is now.
+        ASSERT_EQ(pair.i, nl.owner[pair.index]) << "step " << s;
+        ASSERT_EQ(pair.j, nl.partner[pair.index]) << "step " << s;
+        ASSERT_EQ(pair.image, nl.image[pair.index]) << "step " << s;
+        in_set[pair.index] = 1;
+      }
     const auto& p = sim.particles();
     for (std::size_t k = 0; k < nl.pair_count(); ++k) {
       const double bound =

@@ -5,8 +5,11 @@
 // again (from the neighbour list, by each thread for its rows) only when some particle has, when
 // the list is rebuilt or the state restored. A list must hold every pair that could come within
 // reach before the next rebuild, so even in a dense pile a third of its pairs lie beyond reach
-// plus the margin (on a falling packing nine in ten); the force loop no longer reads them. The set keeps the list's order, so the forces are
-// summed as over the whole list: the results are the same bit for bit.
+// plus the margin (on a falling packing nine in ten); the force loop no longer reads them. The
+// set keeps the list's order, so the forces are summed as over the whole list: the results are
+// the same bit for bit. Each entry carries its pair's particles and periodic image, copied from
+// the list when the set is made, so that the force loop reads one stream in order instead of
+// three arrays at the pair's index (on the pile 6 to 9 % of a step).
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -19,9 +22,14 @@ namespace spreadsim::dem {
 // particle (moving about a skin between rebuilds) has it made again a few times per rebuild.
 inline constexpr double kClosePairMarginOfSkin = 0.25;
 
+// Pair `index` of the neighbour list: owner i, partner j and the partner's periodic image.
+struct ClosePair {
+  std::uint32_t index, i, j, image;
+};
+
 struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
-  std::vector<std::vector<std::uint32_t>> per_range;       // ascending pair indices of each range
+  std::vector<std::vector<ClosePair>> per_range;           // each range's, in ascending pair index
   std::vector<Vec3> position_at_refresh;
   bool stale = true;
 

@@ -140,10 +140,10 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   // the pairs within the bound (on the pile three in four, in no predictable order), then those
   // pairs go into the batch, which runs the law on many rows' pairs at once.
   constexpr std::uint32_t chunk = 64;
-  std::uint32_t near[chunk];
+  std::uint32_t near[chunk];  // positions in the set
   Vec3 offset[chunk];
   PairBatch batch;
-  const std::vector<std::uint32_t>& close = close_pairs_.per_range[range];
+  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
   const auto close_count = static_cast<std::uint32_t>(close.size());
   for (std::uint32_t first = 0; first < close_count; first += chunk) {
     const std::uint32_t last = std::min(first + chunk, close_count);
@@ -151,20 +151,18 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     for (std::uint32_t s = first; s < last; ++s) {
       // A dense packing's list holds MBs of history, read in pair order: asking for it two chunks
       // ahead hides the wait for memory (a third faster on the pile).
-      __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)]]);
-      const std::uint32_t k = close[s];
-      const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-      const Vec3 d = nl.offset(k, p.position);
-      const double bound = reach_bound(p.radius[i], p.radius[j]);
+      __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
+      const ClosePair pair = close[s];
+      const Vec3 d = p.position[pair.j] + nl.image_shift(static_cast<std::uint8_t>(pair.image)) - p.position[pair.i];
+      const double bound = reach_bound(p.radius[pair.i], p.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
-      near[count] = k;
+      near[count] = s;
       offset[count] = d;
       count += within;
-      nl.touching[k] &= static_cast<std::uint8_t>(within);
+      nl.touching[pair.index] &= static_cast<std::uint8_t>(within);
     }
     for (std::uint32_t c = 0; c < count; ++c) {
-      const std::uint32_t k = near[c];
-      const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+      const auto [k, i, j, image] = close[near[c]];
       batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], p.mass[i], p.mass[j],
                             {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]},
                             nl.touching[k] ? nl.history[k] : ContactHistory{}});
@@ -347,10 +345,10 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
 // beyond reach until the set is next made, so it is not touching.
 void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
   auto& nl = neighbours_;
-  std::vector<std::uint32_t>& close = close_pairs_.per_range[range];
+  std::vector<ClosePair>& close = close_pairs_.per_range[range];
   close.clear();
   for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
-    if (within_reach(k, close_pairs_.margin)) close.push_back(k);
+    if (within_reach(k, close_pairs_.margin)) close.push_back({k, nl.owner[k], nl.partner[k], nl.image[k]});
     else nl.touching[k] = 0;
   }
   std::copy(particles_.position.begin() + row_begin, particles_.position.begin() + row_end,
