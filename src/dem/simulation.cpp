@@ -153,6 +153,12 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       // ahead hides the wait for memory (a third faster on the pile).
       __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
       const ClosePair pair = close[s];
+      // The pass that fills the batch reads the partner's motion and mass, which this pass does
+      // not: asking for them now lets the misses on partners in other cell layers overlap
+      // (a tenth faster on the pile at one thread).
+      __builtin_prefetch(&p.velocity[pair.j]);
+      __builtin_prefetch(&p.angular_velocity[pair.j]);
+      __builtin_prefetch(&p.mass[pair.j]);
       const Vec3 d = p.position[pair.j] + nl.image_shift(static_cast<std::uint8_t>(pair.image)) - p.position[pair.i];
       const double bound = reach_bound(p.radius[pair.i], p.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
