@@ -28,8 +28,8 @@ PairBatch::Input sample_contact(int s) {
   in.offset = (radius + rj + gap) * direction;
   in.radius_i = radius;
   in.radius_j = rj;
-  in.mass_i = 2e-11;
-  in.mass_j = 2e-11 * (1.0 + 0.3 * (s % 3));
+  in.effective_radius = effective_radius(radius, rj);
+  in.root_effective_mass = root_effective_mass(2e-11, 2e-11 * (1.0 + 0.3 * (s % 3)));
   in.motion = {{1e-3 * (s % 6), -2e-3, 0.0}, {0.0, 1e-3 * (s % 5), 0.0}, {0.0, 0.0, 50.0 * (s % 3)}, {20.0, 0.0, 0.0}};
   if (s % 2 == 1) in.history = {{0.0, 3e-9 * s, 1e-9}, {1e-9, 0.0, -2e-9 * (s % 4)}};
   return in;
@@ -55,7 +55,7 @@ SingleContact single_contact(const PairBatch::Input& in, ContactHistory& history
   const double distance = norm(in.offset), gap = distance - in.radius_i - in.radius_j;
   const Vec3 n = (1.0 / distance) * in.offset;
   return {gap, n,
-          Law::evaluate({n, gap, effective_radius(in.radius_i, in.radius_j), root_effective_mass(in.mass_i, in.mass_j),
+          Law::evaluate({n, gap, in.effective_radius, in.root_effective_mass,
                          in.radius_i + 0.5 * gap, in.radius_j + 0.5 * gap},
                         in.motion, history, p, dt)};
 }
@@ -99,7 +99,7 @@ TEST(PairBatch, SetCoversEveryRegimeOfTheLaw) {
     if (gap >= 0.0) {
       (norm(r.force_i) > 0.0 ? adhesion_only : out_of_reach) += 1;
     } else {
-      const double normal = -dot(r.force_i, n) + DmtAdhesion::force(gap, effective_radius(in.radius_i, in.radius_j), p);
+      const double normal = -dot(r.force_i, n) + DmtAdhesion::force(gap, in.effective_radius, p);
       (norm(tangential) >= p.friction * normal * (1 - 1e-9) ? sliding : sticking) += 1;
     }
   }

@@ -44,7 +44,7 @@ PairSample pile_pairs() {
                             p.radius[i] + 0.5 * gap, p.radius[j] + 0.5 * gap});
       s.motion.push_back({p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]});
       s.history.push_back(nl.history[k]);
-      s.input.push_back({d, p.radius[i], p.radius[j], p.mass[i], p.mass[j],
+      s.input.push_back({d, p.radius[i], p.radius[j], r_star, dem::root_effective_mass(p.mass[i], p.mass[j]),
                          s.motion.back(), nl.history[k]});
     }
   return s;

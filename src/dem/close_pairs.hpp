@@ -22,9 +22,13 @@ namespace spreadsim::dem {
 // particle (moving about a skin between rebuilds) has it made again a few times per rebuild.
 inline constexpr double kClosePairMarginOfSkin = 0.25;
 
-// Pair `index` of the neighbour list: owner i, partner j and the partner's periodic image.
+// Pair `index` of the neighbour list: owner i, partner j and the partner's periodic image, with
+// the pair's constants R* and sqrt(m*), worked out when the set is made. On the force loop's
+// lanes their two divisions and a square root cost more than reading them here (4 % of a step
+// on the pile: the law's lanes are bound by divisions and square roots).
 struct ClosePair {
   std::uint32_t index, i, j, image;
+  double effective_radius, root_effective_mass;
 };
 
 struct ClosePairs {

@@ -24,7 +24,7 @@ class PairBatch {
   // What the law needs of one pair, before the geometry is worked out.
   struct Input {
     Vec3 offset;  // centre of j (its periodic image) minus centre of i
-    double radius_i, radius_j, mass_i, mass_j;
+    double radius_i, radius_j, effective_radius, root_effective_mass;
     ContactMotion motion;
     ContactHistory history;  // zero unless the pair touched at the last step
   };
@@ -57,7 +57,7 @@ class PairBatch {
   Lanes tangential_, rolling_;  // history in, history out
   Lanes force_, torque_i_, torque_j_;
   alignas(64) double radius_i_[capacity], radius_j_[capacity];
-  alignas(64) double mass_i_[capacity], mass_j_[capacity];
+  alignas(64) double effective_radius_[capacity], root_effective_mass_[capacity];
   alignas(64) double gap_[capacity];
 };
 
@@ -67,8 +67,8 @@ inline void PairBatch::add(const Pair& pair, const Input& in) {
   offset_.set(c, in.offset);
   radius_i_[c] = in.radius_i;
   radius_j_[c] = in.radius_j;
-  mass_i_[c] = in.mass_i;
-  mass_j_[c] = in.mass_j;
+  effective_radius_[c] = in.effective_radius;
+  root_effective_mass_[c] = in.root_effective_mass;
   velocity_i_.set(c, in.motion.velocity_i);
   velocity_j_.set(c, in.motion.velocity_j);
   angular_velocity_i_.set(c, in.motion.angular_velocity_i);
@@ -82,7 +82,7 @@ inline std::uint32_t PairBatch::pad_to_lane_group() {
   const std::uint32_t padded = (count_ + lane_group - 1) / lane_group * lane_group;
   for (std::uint32_t c = count_; c < padded; ++c) {
     offset_.set(c, {1.0, 0.0, 0.0});
-    radius_i_[c] = radius_j_[c] = mass_i_[c] = mass_j_[c] = 1e-6;
+    radius_i_[c] = radius_j_[c] = effective_radius_[c] = root_effective_mass_[c] = 1e-6;
     for (Lanes* zero : {&velocity_i_, &velocity_j_, &angular_velocity_i_, &angular_velocity_j_, &tangential_, &rolling_})
       zero->set(c, {});
   }
@@ -98,11 +98,8 @@ void PairBatch::evaluate(const ContactParameters& params, double dt) {
     const Vec3 d = offset_.at(c);
     const double distance = std::sqrt(norm_squared(d));
     const double gap = distance - (radius_i_[c] + radius_j_[c]);
-    // The pair's constants are worked out here, on the lanes: a division and a square root per
-    // contact cost less than reading them from a per-pair array (16 bytes of every listed pair).
-    const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius(radius_i_[c], radius_j_[c]),
-                                   root_effective_mass(mass_i_[c], mass_j_[c]), radius_i_[c] + 0.5 * gap,
-                                   radius_j_[c] + 0.5 * gap};
+    const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius_[c], root_effective_mass_[c],
+                                   radius_i_[c] + 0.5 * gap, radius_j_[c] + 0.5 * gap};
     const ContactMotion motion{velocity_i_.at(c), velocity_j_.at(c), angular_velocity_i_.at(c),
                                angular_velocity_j_.at(c)};
     ContactHistory history{tangential_.at(c), rolling_.at(c)};

@@ -153,12 +153,11 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       // ahead hides the wait for memory (a third faster on the pile).
       __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
       const ClosePair pair = close[s];
-      // The pass that fills the batch reads the partner's motion and mass, which this pass does
-      // not: asking for them now lets the misses on partners in other cell layers overlap
-      // (a tenth faster on the pile at one thread).
+      // The pass that fills the batch reads the partner's motion, which this pass does not:
+      // asking for it now lets the misses on partners in other cell layers overlap (a tenth
+      // faster on the pile at one thread).
       __builtin_prefetch(&p.velocity[pair.j]);
       __builtin_prefetch(&p.angular_velocity[pair.j]);
-      __builtin_prefetch(&p.mass[pair.j]);
       const Vec3 d = p.position[pair.j] + nl.image_shift(static_cast<std::uint8_t>(pair.image)) - p.position[pair.i];
       const double bound = reach_bound(p.radius[pair.i], p.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
@@ -168,8 +167,9 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       nl.touching[pair.index] &= static_cast<std::uint8_t>(within);
     }
     for (std::uint32_t c = 0; c < count; ++c) {
-      const auto [k, i, j, image] = close[near[c]];
-      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], p.mass[i], p.mass[j],
+      const ClosePair& pair = close[near[c]];
+      const std::uint32_t k = pair.index, i = pair.i, j = pair.j;
+      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], pair.effective_radius, pair.root_effective_mass,
                             {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]},
                             nl.touching[k] ? nl.history[k] : ContactHistory{}});
       if (batch.full()) apply_batch<Law>(batch, range, row_begin, row_end);
@@ -350,14 +350,20 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
 // This range's part of the close pairs, from its rows of the neighbour list. A pair left out is
 // beyond reach until the set is next made, so it is not touching.
 void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
+  const auto& p = particles_;
   auto& nl = neighbours_;
   std::vector<ClosePair>& close = close_pairs_.per_range[range];
   close.clear();
   for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
-    if (within_reach(k, close_pairs_.margin)) close.push_back({k, nl.owner[k], nl.partner[k], nl.image[k]});
-    else nl.touching[k] = 0;
+    if (!within_reach(k, close_pairs_.margin)) {
+      nl.touching[k] = 0;
+      continue;
+    }
+    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+    close.push_back({k, i, j, nl.image[k], effective_radius(p.radius[i], p.radius[j]),
+                     root_effective_mass(p.mass[i], p.mass[j])});
   }
-  std::copy(particles_.position.begin() + row_begin, particles_.position.begin() + row_end,
+  std::copy(p.position.begin() + row_begin, p.position.begin() + row_end,
             close_pairs_.position_at_refresh.begin() + row_begin);
 }
 
