@@ -36,7 +36,7 @@ PairSample pile_pairs() {
   for (std::uint32_t i = 0; i + 1 < nl.row_start.size(); ++i)
     for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
-      const Vec3 d = p.position[j] + nl.image_shift(nl.image[k]) - p.position[i];
+      const Vec3 d = nl.offset(k, p.position);
       const double distance = norm(d), radius_sum = p.radius[i] + p.radius[j];
       const double gap = distance - radius_sum, r_star = dem::effective_radius(p.radius[i], p.radius[j]);
       if (gap > Law::reach(r_star, s.params)) continue;

@@ -27,7 +27,8 @@ inline constexpr double kClosePairMarginOfSkin = 0.25;
 // lanes their two divisions and a square root cost more than reading them here (4 % of a step
 // on the pile: the law's lanes are bound by divisions and square roots).
 struct ClosePair {
-  std::uint32_t index, i, j, image;
+  std::uint32_t index, i, j;
+  std::uint8_t image;
   double effective_radius, root_effective_mass;
 };
 

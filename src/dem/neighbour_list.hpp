@@ -39,9 +39,12 @@ class NeighbourList {
 
   std::size_t pair_count() const { return partner.size(); }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
-  // Centre of pair k's partner (its periodic image) minus centre of its owner.
+  // Centre of partner j (its periodic image `code`) minus centre of owner i; of pair k's.
+  Vec3 offset(std::uint32_t i, std::uint32_t j, std::uint8_t code, const std::vector<Vec3>& position) const {
+    return position[j] + shifts_[code] - position[i];
+  }
   Vec3 offset(std::size_t k, const std::vector<Vec3>& position) const {
-    return position[partner[k]] + shifts_[image[k]] - position[owner[k]];
+    return offset(owner[k], partner[k], image[k], position);
   }
   // Whether every index the list holds is valid for n particles (a loaded list).
   bool indexes_valid_for(std::size_t n) const;

@@ -158,7 +158,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       // faster on the pile at one thread).
       __builtin_prefetch(&p.velocity[pair.j]);
       __builtin_prefetch(&p.angular_velocity[pair.j]);
-      const Vec3 d = p.position[pair.j] + nl.image_shift(static_cast<std::uint8_t>(pair.image)) - p.position[pair.i];
+      const Vec3 d = nl.offset(pair.i, pair.j, pair.image, p.position);
       const double bound = reach_bound(p.radius[pair.i], p.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
       near[count] = s;
