@@ -131,10 +131,9 @@ Simulation::Moved Simulation::kick_and_drift(double half_step) {
 
 template <typename Law>
 void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  auto& p = particles_;
-  auto& nl = neighbours_;
-  std::fill(p.force.begin() + row_begin, p.force.begin() + row_end, Vec3{});
-  std::fill(p.torque.begin() + row_begin, p.torque.begin() + row_end, Vec3{});
+  const PairLoopArrays a = pair_loop_arrays();
+  std::fill(a.force + row_begin, a.force + row_end, Vec3{});
+  std::fill(a.torque + row_begin, a.torque + row_end, Vec3{});
   const ReachBound reach_bound(settings_.neighbours);
   // The range's close pairs are taken in chunks, each in two passes: a branch-free pass that keeps
   // the pairs within the bound (on the pile three in four, in no predictable order), then those
@@ -143,61 +142,69 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   std::uint32_t near[chunk];  // positions in the set
   Vec3 offset[chunk];
   PairBatch batch;
-  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
-  const auto close_count = static_cast<std::uint32_t>(close.size());
+  const ClosePair* close = close_pairs_.per_range[range].data();
+  const auto close_count = static_cast<std::uint32_t>(close_pairs_.per_range[range].size());
   for (std::uint32_t first = 0; first < close_count; first += chunk) {
     const std::uint32_t last = std::min(first + chunk, close_count);
     std::uint32_t count = 0;
     for (std::uint32_t s = first; s < last; ++s) {
       // A dense packing's list holds MBs of history, read in pair order: asking for it two chunks
       // ahead hides the wait for memory (a third faster on the pile).
-      __builtin_prefetch(&nl.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
-      const ClosePair pair = close[s];
+      __builtin_prefetch(&a.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
+      const ClosePair& pair = close[s];
       // The pass that fills the batch reads the partner's motion, which this pass does not:
       // asking for it now lets the misses on partners in other cell layers overlap (a tenth
       // faster on the pile at one thread).
-      __builtin_prefetch(&p.velocity[pair.j]);
-      __builtin_prefetch(&p.angular_velocity[pair.j]);
-      const Vec3 d = nl.offset(pair.i, pair.j, pair.image, p.position);
-      const double bound = reach_bound(p.radius[pair.i], p.radius[pair.j]);
+      __builtin_prefetch(&a.velocity[pair.j]);
+      __builtin_prefetch(&a.angular_velocity[pair.j]);
+      const Vec3 d = a.position[pair.j] + a.image_shift[pair.image] - a.position[pair.i];
+      const double bound = reach_bound(a.radius[pair.i], a.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
       near[count] = s;
       offset[count] = d;
       count += within;
-      nl.touching[pair.index] &= static_cast<std::uint8_t>(within);
+      a.touching[pair.index] &= static_cast<std::uint8_t>(within);
     }
     for (std::uint32_t c = 0; c < count; ++c) {
       const ClosePair& pair = close[near[c]];
       const std::uint32_t k = pair.index, i = pair.i, j = pair.j;
-      batch.add({k, i, j}, {offset[c], p.radius[i], p.radius[j], pair.effective_radius, pair.root_effective_mass,
-                            {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]},
-                            nl.touching[k] ? nl.history[k] : ContactHistory{}});
-      if (batch.full()) apply_batch<Law>(batch, range, row_begin, row_end);
+      batch.add({k, i, j}, {offset[c], a.radius[i], a.radius[j], pair.effective_radius, pair.root_effective_mass,
+                            {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
+                            a.touching[k] ? a.history[k] : ContactHistory{}});
+      if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
     }
   }
-  if (batch.size() > 0) apply_batch<Law>(batch, range, row_begin, row_end);
+  if (batch.size() > 0) apply_batch<Law>(batch, a, range, row_begin, row_end);
+}
+
+Simulation::PairLoopArrays Simulation::pair_loop_arrays() {
+  auto& p = particles_;
+  auto& nl = neighbours_;
+  return {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.radius.data(),
+          p.force.data(),    p.torque.data(),   &nl.image_shift(0),         nl.history.data(),
+          nl.touching.data()};
 }
 
 // Runs the law on a full batch and hands its loads out. This range owns the forces of its rows;
 // a partner outside them gets its share after the barrier (see apply_deferred_loads), so no two
 // threads write the same particle.
 template <typename Law>
-void Simulation::apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  auto& p = particles_;
-  auto& nl = neighbours_;
+void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range, std::uint32_t row_begin,
+                             std::uint32_t row_end) {
   batch.evaluate<Law>(pair_parameters_, time_step_);
+  std::vector<DeferredLoad>& deferred = deferred_loads_[range];
   for (std::uint32_t c = 0; c < batch.size(); ++c) {
     const auto [k, i, j] = batch.pair(c);
     const ContactResult r = batch.result(c);
-    nl.touching[k] = batch.overlapping(c);
-    nl.history[k] = batch.history(c);
-    p.force[i] += r.force_i;
-    p.torque[i] += r.torque_i;
+    a.touching[k] = batch.overlapping(c);
+    a.history[k] = batch.history(c);
+    a.force[i] += r.force_i;
+    a.torque[i] += r.torque_i;
     if (j >= row_begin && j < row_end) {
-      p.force[j] -= r.force_i;
-      p.torque[j] += r.torque_j;
+      a.force[j] -= r.force_i;
+      a.torque[j] += r.torque_j;
     } else {
-      deferred_loads_[range].push_back({j, -r.force_i, r.torque_j});
+      deferred.push_back({j, -r.force_i, r.torque_j});
     }
   }
   batch.clear();

@@ -109,8 +109,25 @@ class Simulation {
   void compute_forces(double then_kick = 0.0);
   void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
+  // bytes (the touching flags), and a byte store may alias any object, so through the members
+  // every array's pointer would be loaded again at every pair (on the pile 7 to 10 % of a step).
+  struct PairLoopArrays {
+    const Vec3* position;
+    const Vec3* velocity;
+    const Vec3* angular_velocity;
+    const double* radius;
+    Vec3* force;
+    Vec3* torque;
+    const Vec3* image_shift;
+    ContactHistory* history;
+    std::uint8_t* touching;
+  };
+  PairLoopArrays pair_loop_arrays();
+  // Takes the arrays by value, so that they stay in registers here too.
   template <typename Law>
-  void apply_batch(PairBatch& batch, int range, std::uint32_t row_begin, std::uint32_t row_end);
+  void apply_batch(PairBatch& batch, PairLoopArrays arrays, int range, std::uint32_t row_begin,
+                   std::uint32_t row_end);
   template <typename Law> void wall_forces(long begin, long end);
   template <typename Law> void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
