@@ -38,11 +38,7 @@ TEST(ClosePairs, ChangeNothingButHowManyPairsTheForceLoopReads) {
   const SettledPile with = settle(true), without = settle(false);
   ASSERT_GT(with.touching_pairs, 0u);
   EXPECT_EQ(with.touching_pairs, without.touching_pairs);
-  for (std::size_t i = 0; i < with.particles.size(); ++i) {
-    ASSERT_EQ(with.particles.position[i], without.particles.position[i]) << "particle " << i;
-    ASSERT_EQ(with.particles.velocity[i], without.particles.velocity[i]) << "particle " << i;
-    ASSERT_EQ(with.particles.angular_velocity[i], without.particles.angular_velocity[i]) << "particle " << i;
-  }
+  test::expect_same_particles(with.particles, without.particles);
   // Without sets the loop reads the whole list, made again only at rebuilds.
   EXPECT_EQ(without.close_pairs, without.listed_pairs);
   EXPECT_EQ(without.close_pair_refreshes, without.builds);

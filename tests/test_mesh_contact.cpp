@@ -184,7 +184,7 @@ RollerSweep sweep_roller(bool candidate_lists) {
   m.surface_energy_j_m2 = 0.64e-3;  // adhesion widens the reach
   SimulationSettings s = test::box_settings(m, 1e-3, true, {0, 0, -9.81});
   s.domain.periodic = {true, true, false};
-  s.body_candidate_lists = candidate_lists;
+  s.candidate_lists = candidate_lists;
   motion::BodyMotion sweep;
   sweep.origin = {0.1e-3, 0.0, 0.25e-3};
   sweep.translations.push_back(motion::Traverse{{0.2, 0, 0}, 0.0, 1.0});
@@ -199,7 +199,7 @@ RollerSweep sweep_roller(bool candidate_lists) {
   }
   out.particles = sim.particles();
   out.load = sim.mesh_loads()[0];
-  out.candidates = sim.body_candidate_count(0);
+  out.candidates = sim.candidate_count(1);
   return out;
 }
 
@@ -209,11 +209,7 @@ TEST(MeshContact, CandidateListsChangeNothingButHowManyParticlesABodyChecks) {
   EXPECT_EQ(with.load_seen, without.load_seen);
   EXPECT_EQ(with.load.force, without.load.force);
   EXPECT_EQ(with.load.torque, without.load.torque);
-  for (std::size_t i = 0; i < with.particles.size(); ++i) {
-    ASSERT_EQ(with.particles.position[i], without.particles.position[i]) << "particle " << i;
-    ASSERT_EQ(with.particles.velocity[i], without.particles.velocity[i]) << "particle " << i;
-    ASSERT_EQ(with.particles.angular_velocity[i], without.particles.angular_velocity[i]) << "particle " << i;
-  }
+  test::expect_same_particles(with.particles, without.particles);
   EXPECT_EQ(without.candidates, without.particles.size());
   EXPECT_GT(with.candidates, 0u);
   EXPECT_LT(with.candidates, with.particles.size() / 2);

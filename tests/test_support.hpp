@@ -4,6 +4,8 @@
 #include <numbers>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "dem/simulation.hpp"
 
 namespace spreadsim::test {
@@ -52,6 +54,17 @@ inline dem::ParticleStore random_gas(int count, double size, unsigned seed, doub
     p.add(static_cast<std::int64_t>(p.size()) + 1, x, r, 4430.0, v);
   }
   return p;
+}
+
+// Two runs that must agree bit for bit: every particle where the other is, as fast and spinning
+// as fast.
+inline void expect_same_particles(const dem::ParticleStore& a, const dem::ParticleStore& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << "particle " << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << "particle " << i;
+    ASSERT_EQ(a.angular_velocity[i], b.angular_velocity[i]) << "particle " << i;
+  }
 }
 
 }  // namespace spreadsim::test

@@ -5,7 +5,8 @@
 // neighbour list is rebuilt, and the body list is redone whenever the body could have moved skin/2
 // (its translation plus its turn times the surface's distance from the axis), so no other particle
 // can come within reach. Bed, reservoir and piston are each near a small part of the powder; the
-// body loop visits these particles only.
+// body loop visits these particles only. Plane walls keep the same lists (a plane moves like a
+// body without a turn), so a floor no longer looks at every particle of a deep bed at every step.
 #include <cstdint>
 #include <limits>
 #include <vector>

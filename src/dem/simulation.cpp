@@ -229,13 +229,13 @@ void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
 }
 
 template <typename Law>
-void Simulation::wall_forces(long begin, long end) {
+void Simulation::wall_forces(int range, long begin, long end) {
   auto& p = particles_;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const PlaneWall& wall = walls_[w];
     const ContactParameters& params = wall_parameters_[w];
     const Vec3 wall_point = wall.point_at(time_);
-    for (long i = begin; i < end; ++i) {
+    for (const std::uint32_t i : plane_candidates<Law>(range, w, wall_point, begin, end).particles) {
       const double height = dot(p.position[i] - wall_point, wall.normal);
       const double gap = height - p.radius[i];
       if (height <= 0.0 || gap > Law::reach(p.radius[i], params)) {
@@ -243,8 +243,7 @@ void Simulation::wall_forces(long begin, long end) {
         continue;
       }
       ContactResult r;
-      wall_contact<Law>(static_cast<std::size_t>(i),
-                        {-wall.normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0},
+      wall_contact<Law>(i, {-wall.normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0},
                         {p.velocity[i], wall.velocity, p.angular_velocity[i], {}}, w, params, r);
     }
   }
@@ -263,26 +262,46 @@ void Simulation::mesh_forces(int range, long begin, long end) {
         meshes_[m].surface);
 }
 
-// The range's candidates for body m, found again when the neighbour list was rebuilt, the
-// range's rows changed or the body moved half the skin since they were found.
+// The range's candidates for plane wall w: the particles whose build position lay no further
+// than reach + skin in front of the plane (or behind it).
+template <typename Law>
+const BodyCandidates& Simulation::plane_candidates(int range, std::size_t w, const Vec3& wall_point, long begin,
+                                                   long end) {
+  const PlaneWall& wall = walls_[w];
+  const motion::BodyState now{wall_point, wall.velocity};
+  return candidates_near<Law>(range, w, now, 0.0, begin, end, [&](const Vec3& built, double margin) {
+    return dot(built - wall_point, wall.normal) <= margin;
+  });
+}
+
+// The range's candidates for body m.
 template <typename Law, typename Shape>
 const BodyCandidates& Simulation::candidates(int range, std::size_t m, const Shape& shape,
                                              const motion::BodyState& now, long begin, long end) {
-  auto& p = particles_;
-  BodyCandidates& c = body_candidates_[range][m];
-  const MeshWall& body = meshes_[m];
+  const motion::Rotor to_body = motion::Rotor(meshes_[m].motion.axis, now.angle).inverse();
+  return candidates_near<Law>(range, walls_.size() + m, now, body_levers_[m], begin, end,
+                              [&](const Vec3& built, double margin) {
+                                return margin > reach_limit(shape) ||
+                                       surface_contact(shape, to_body(built - now.position), margin).has_value();
+                              });
+}
+
+// The range's candidates for a boundary (dem/body_candidates.hpp), found again when the neighbour
+// list was rebuilt, the range's rows changed or the boundary moved half the skin since they were
+// found. `near(built, margin)` says whether a particle built there may come within `margin` of it.
+template <typename Law, typename Near>
+const BodyCandidates& Simulation::candidates_near(int range, std::size_t boundary, const motion::BodyState& now,
+                                                  double lever, long begin, long end, Near near) {
+  const auto& p = particles_;
+  BodyCandidates& c = boundary_candidates_[range][boundary];
   const double skin = settings_.neighbours.skin;
-  if (c.still_valid(neighbours_.builds(), begin, end, now, body_levers_[m], skin)) return c;
-  const std::size_t boundary = walls_.size() + m;
+  if (c.still_valid(neighbours_.builds(), begin, end, now, lever, skin)) return c;
   const ContactParameters& params = wall_parameters_[boundary];
-  const motion::Rotor to_body = motion::Rotor(body.motion.axis, now.angle).inverse();
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   c.particles.clear();
   for (long i = begin; i < end; ++i) {
     const double margin = p.radius[i] + Law::reach(p.radius[i], params) + skin;
-    const bool near = !settings_.body_candidate_lists || margin > reach_limit(shape) ||
-                      surface_contact(shape, to_body(built[i] - now.position), margin).has_value();
-    if (near) c.particles.push_back(static_cast<std::uint32_t>(i));
+    if (!settings_.candidate_lists || near(built[i], margin)) c.particles.push_back(static_cast<std::uint32_t>(i));
     else wall_touching_[boundary][i] = 0;
   }
   c.state = now;
@@ -342,8 +361,7 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
   const NeighbourSettings& reach = settings_.neighbours;
   std::vector<double> cost(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    cost[i] = costs.row * static_cast<double>(1 + walls_.size()) +
-              costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
+    cost[i] = costs.row + costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
   for (std::size_t k = 0; k < nl.pair_count(); ++k)
     if (within[k]) cost[nl.owner[k]] += costs.near_pair;
   for (const PlaneWall& wall : walls_)
@@ -433,7 +451,7 @@ void Simulation::compute_forces(double then_kick) {
     close_pairs_.position_at_refresh.resize(n);
   }
   range_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
-  body_candidates_.resize(ranges, std::vector<BodyCandidates>(meshes_.size()));
+  boundary_candidates_.resize(ranges, std::vector<BodyCandidates>(walls_.size() + meshes_.size()));
   std::visit(
       [&](auto law) {
         using Law = decltype(law);
@@ -447,7 +465,7 @@ void Simulation::compute_forces(double then_kick) {
             deferred_loads_[range].clear();
             if (refresh_close_pairs_now) refresh_close_pairs(range, first, last);
             pair_forces<Law>(range, first, last);
-            wall_forces<Law>(first, last);
+            wall_forces<Law>(range, first, last);
             mesh_forces<Law>(range, first, last);
           }
 #pragma omp barrier
@@ -544,7 +562,7 @@ void Simulation::restore_state(BinaryReader& in) {
   // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
   if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
   else plan_closing_pass(pairs_within_reach());
-  body_candidates_.clear();  // found from the positions of another list
+  boundary_candidates_.clear();  // found from the positions of another list
   close_pairs_.stale = true;
   if (in.value<std::uint64_t>() != wall_history_.size())
     throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
@@ -569,9 +587,9 @@ std::size_t Simulation::close_pair_count() const {
   return count;
 }
 
-std::size_t Simulation::body_candidate_count(std::size_t m) const {
+std::size_t Simulation::candidate_count(std::size_t boundary) const {
   std::size_t count = 0;
-  for (const auto& thread : body_candidates_) count += thread[m].particles.size();
+  for (const auto& range : boundary_candidates_) count += range[boundary].particles.size();
   return count;
 }
 

@@ -28,9 +28,9 @@ struct SimulationSettings {
   // Particles whose centre lies in none of these boxes are removed at the next neighbour
   // rebuild (powder falling off the end of the bed). Empty: keep every particle.
   std::vector<Bounds> keep_regions;
-  // Bodies check only the particles that can reach them (dem/body_candidates.hpp). Off, every
-  // body checks every particle at every step: the same results, for comparison.
-  bool body_candidate_lists = true;
+  // Plane walls and bodies check only the particles that can reach them (dem/body_candidates.hpp).
+  // Off, each checks every particle at every step: the same results, for comparison.
+  bool candidate_lists = true;
   // The force loop looks only at the pairs that can come within reach soon (dem/close_pairs.hpp).
   // Off, it looks at every listed pair at every step: the same results, for comparison.
   bool close_pair_sets = true;
@@ -87,8 +87,9 @@ class Simulation {
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
   double elastic_energy() const;
   std::size_t touching_pairs() const;
-  // How many particles body m checks at present (all of them without candidate lists).
-  std::size_t body_candidate_count(std::size_t m) const;
+  // How many particles a boundary (plane walls first, then bodies) checks at present (all of
+  // them without candidate lists).
+  std::size_t candidate_count(std::size_t boundary) const;
   // How many listed pairs the force loop reads at present, and how often that set was made.
   std::size_t close_pair_count() const;
   const ClosePairs& close_pairs() const { return close_pairs_; }
@@ -128,14 +129,19 @@ class Simulation {
   template <typename Law>
   void apply_batch(PairBatch& batch, PairLoopArrays arrays, int range, std::uint32_t row_begin,
                    std::uint32_t row_end);
-  template <typename Law> void wall_forces(long begin, long end);
+  template <typename Law> void wall_forces(int range, long begin, long end);
   template <typename Law> void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
                    const std::vector<std::uint32_t>& particles, BodyLoad& load);
+  template <typename Law>
+  const BodyCandidates& plane_candidates(int range, std::size_t w, const Vec3& wall_point, long begin, long end);
   template <typename Law, typename Shape>
   const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape, const motion::BodyState& now,
                                    long begin, long end);
+  template <typename Law, typename Near>
+  const BodyCandidates& candidates_near(int range, std::size_t boundary, const motion::BodyState& now, double lever,
+                                        long begin, long end, Near near);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
@@ -171,7 +177,7 @@ class Simulation {
   std::vector<BodyLoad> mesh_loads_;
   std::vector<std::vector<BodyLoad>> range_mesh_loads_;
   std::vector<double> body_levers_;  // rotation_lever of each body
-  std::vector<std::vector<BodyCandidates>> body_candidates_;  // per range, per body
+  std::vector<std::vector<BodyCandidates>> boundary_candidates_;  // per range, per plane wall then body
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;
