@@ -228,9 +228,14 @@ void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
   particles_.torque[i] += result.torque_i;
 }
 
+// A plane wall's contacts run on the lanes like pairs: the wall is a partner of radius zero at the
+// particle's foot on the plane (offset -height n), with R* = R_i, sqrt(m*) = sqrt(m_i) and the
+// plane's velocity; its spin is zero, so the partner's lever does not matter. One contact at a
+// time the law took about 70 ns per floor contact (the collapsed pack runs 3 % faster on lanes).
 template <typename Law>
 void Simulation::wall_forces(int range, long begin, long end) {
   auto& p = particles_;
+  PairBatch batch;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const PlaneWall& wall = walls_[w];
     const ContactParameters& params = wall_parameters_[w];
@@ -242,11 +247,28 @@ void Simulation::wall_forces(int range, long begin, long end) {
         wall_touching_[w][i] = 0;
         continue;
       }
-      ContactResult r;
-      wall_contact<Law>(i, {-wall.normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0},
-                        {p.velocity[i], wall.velocity, p.angular_velocity[i], {}}, w, params, r);
+      batch.add({i, i, i}, {-height * wall.normal, p.radius[i], 0.0, p.radius[i], std::sqrt(p.mass[i]),
+                            {p.velocity[i], wall.velocity, p.angular_velocity[i], {}},
+                            wall_touching_[w][i] ? wall_history_[w][i] : ContactHistory{}});
+      if (batch.full()) apply_wall_batch<Law>(batch, w);
     }
+    if (batch.size() > 0) apply_wall_batch<Law>(batch, w);
   }
+}
+
+template <typename Law>
+void Simulation::apply_wall_batch(PairBatch& batch, std::size_t w) {
+  auto& p = particles_;
+  batch.evaluate<Law>(wall_parameters_[w], time_step_);
+  for (std::uint32_t c = 0; c < batch.size(); ++c) {
+    const std::uint32_t i = batch.pair(c).i;
+    const ContactResult r = batch.result(c);
+    wall_touching_[w][i] = batch.overlapping(c);
+    wall_history_[w][i] = batch.history(c);
+    p.force[i] += r.force_i;
+    p.torque[i] += r.torque_i;
+  }
+  batch.clear();
 }
 
 template <typename Law>

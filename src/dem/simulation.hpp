@@ -130,6 +130,7 @@ class Simulation {
   void apply_batch(PairBatch& batch, PairLoopArrays arrays, int range, std::uint32_t row_begin,
                    std::uint32_t row_end);
   template <typename Law> void wall_forces(int range, long begin, long end);
+  template <typename Law> void apply_wall_batch(PairBatch& batch, std::size_t w);
   template <typename Law> void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
