@@ -111,20 +111,23 @@ void Simulation::step() {
 // in cache), with the tests whether the neighbour list and the close pairs must be made again.
 Simulation::Moved Simulation::kick_and_drift(double half_step) {
   auto& p = particles_;
-  const long n = static_cast<long>(p.size());
   const double dt = time_step_, skin = settings_.neighbours.skin;
   int beyond_skin = !neighbours_.built_for(p.size());
   // A stale set is made again anyway (and its positions may be for other particles). A reduction's
   // private copies start from zero, so the loop asks whether to check, not the flag.
   const bool check_margin = !close_pairs_.stale;
   int beyond_margin = close_pairs_.stale;
-#pragma omp parallel for schedule(static) reduction(| : beyond_skin, beyond_margin) if (worth_threading(p.size()))
-  for (long i = 0; i < n; ++i) {
-    kick_particle(i, half_step);
-    p.position[i] += dt * p.velocity[i];
-    const auto particle = static_cast<std::uint32_t>(i);
-    beyond_skin |= neighbours_.moved_too_far(particle, p.position[i], skin);
-    if (check_margin) beyond_margin |= close_pairs_.moved_too_far(particle, p.position[i]);
+#pragma omp parallel reduction(| : beyond_skin, beyond_margin) if (worth_threading(p.size()))
+  {
+    // Each thread takes the particles it kicked at the close of the last step.
+    const auto [begin, end] = particle_share(omp_get_thread_num(), omp_get_num_threads());
+    for (long i = begin; i < end; ++i) {
+      kick_particle(i, half_step);
+      p.position[i] += dt * p.velocity[i];
+      const auto particle = static_cast<std::uint32_t>(i);
+      beyond_skin |= neighbours_.moved_too_far(particle, p.position[i], skin);
+      if (check_margin) beyond_margin |= close_pairs_.moved_too_far(particle, p.position[i]);
+    }
   }
   return {beyond_skin != 0, beyond_margin != 0};
 }
@@ -461,6 +464,14 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
   }
 }
 
+// The particles a thread kicks: the same at the close of a step as at the start of the next, so
+// that their data stays in its core's caches (on the pile and the pack 1 to 2 % at 2 threads).
+std::pair<long, long> Simulation::particle_share(int thread, int team) const {
+  const long n = static_cast<long>(particles_.size());
+  if (team + 1 == static_cast<int>(closing_bounds_.size())) return {closing_bounds_[thread], closing_bounds_[thread + 1]};
+  return {n * thread / team, n * (thread + 1) / team};
+}
+
 void Simulation::compute_forces(double then_kick) {
   const auto& bounds = range_bounds_;
   const int ranges = static_cast<int>(bounds.size()) - 1;
@@ -493,10 +504,7 @@ void Simulation::compute_forces(double then_kick) {
 #pragma omp barrier
           // The loads on particles of other ranges; then these particles' forces are complete,
           // and they get the step's closing half kick in this region.
-          const bool planned = team == ranges;
-          const long count = static_cast<long>(n);
-          const long begin = planned ? closing_bounds_[thread] : count * thread / team;
-          const long end = planned ? closing_bounds_[thread + 1] : count * (thread + 1) / team;
+          const auto [begin, end] = particle_share(thread, team);
           apply_deferred_loads(begin, end);
           if (then_kick > 0.0)
             for (long i = begin; i < end; ++i) kick_particle(i, then_kick);

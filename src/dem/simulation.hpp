@@ -3,6 +3,7 @@
 // It holds state and advances it; it writes no files.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "dem/body_candidates.hpp"
@@ -147,6 +148,7 @@ class Simulation {
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void apply_deferred_loads(long begin, long end);
+  std::pair<long, long> particle_share(int thread, int team) const;
   void sum_mesh_loads();
   struct Moved {
     bool beyond_skin, beyond_margin;  // some particle, since the last rebuild and the last set
