@@ -145,8 +145,9 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   std::uint32_t near[chunk];  // positions in the set
   Vec3 offset[chunk];
   PairBatch batch;
-  const ClosePair* close = close_pairs_.per_range[range].data();
-  const auto close_count = static_cast<std::uint32_t>(close_pairs_.per_range[range].size());
+  const std::vector<ClosePair>& range_set = close_pairs_.per_range[range];
+  const ClosePair* close = range_set.data();
+  const auto close_count = static_cast<std::uint32_t>(range_set.size());
   for (std::uint32_t first = 0; first < close_count; first += chunk) {
     const std::uint32_t last = std::min(first + chunk, close_count);
     std::uint32_t count = 0;
@@ -213,7 +214,8 @@ void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range
   batch.clear();
 }
 
-// History bookkeeping shared by every boundary: live while overlapping, fresh at a new contact.
+// History bookkeeping of one body contact: live while overlapping, fresh at a new contact. (Plane
+// walls run theirs on lanes, apply_wall_batch, with the same rule in the pairs' form.)
 template <typename Law>
 void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
                               const ContactMotion& motion, std::size_t boundary,

@@ -113,7 +113,7 @@ class Simulation {
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
   // bytes (the touching flags), and a byte store may alias any object, so through the members
-  // every array's pointer would be loaded again at every pair (on the pile 7 to 10 % of a step).
+  // every array's pointer would be loaded again at every pair (on the pile 6 to 10 % of a step).
   struct PairLoopArrays {
     const Vec3* position;
     const Vec3* velocity;

@@ -16,7 +16,7 @@ struct WorkCosts {
   double row = 1.0;           // the row itself and its particle's kicks
   double listed_pair = 0.5;   // a listed pair: the filter, at the steps it is a close pair
   double near_pair = 6.0;     // a pair within reach: the contact law on a batch lane
-  double wall_contact = 8.0;  // a wall contact: the law on one contact, without lanes
+  double wall_contact = 8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
 };
 
 // Boundaries b[0] = 0 <= b[1] <= ... <= b[parts] = cost.size() splitting the rows into `parts`
