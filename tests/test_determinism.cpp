@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include "test_support.hpp"
 
 namespace spreadsim::dem {
@@ -12,8 +14,9 @@ namespace {
 
 constexpr double size = 0.5e-3;
 
-// A cohesive pile settling on a floor: many sticking contacts with history.
-ParticleStore final_state(int threads, int resort_every, double skin, int steps = 1000) {
+// A cohesive pile settling on a floor: many sticking contacts with history. Run in calls of
+// `chunk` steps each (0: one call).
+ParticleStore final_state(int threads, int resort_every, double skin, int steps = 1000, int chunk = 0) {
   omp_set_num_threads(threads);
   Material m;
   auto settings = test::box_settings(m, size, false, {0, 0, -9.81});
@@ -22,7 +25,8 @@ ParticleStore final_state(int threads, int resort_every, double skin, int steps 
   settings.neighbours.skin = skin;
   const PlaneWall floor{{0, 0, 0}, {0, 0, 1}, {}, 0.8, 1.0};
   Simulation sim(settings, test::random_gas(300, size, 5, 0.3), {floor});
-  sim.run(steps);
+  const int per_call = chunk > 0 ? chunk : steps;
+  for (int done = 0; done < steps; done += per_call) sim.run(std::min(per_call, steps - done));
   EXPECT_GT(sim.counters().neighbour_builds, 3);
   ParticleStore p = sim.particles();
   // Put particles back in id order for comparison.
@@ -47,6 +51,14 @@ TEST(Determinism, SameThreadCountIsBitIdentical) {
     ASSERT_EQ(a.position[i], b.position[i]);
     ASSERT_EQ(a.angular_velocity[i], b.angular_velocity[i]);
   }
+}
+
+// Within a run, a step's closing half kick is done in the pass that opens the next step; a run
+// of many steps must still be its steps one after the other, bit for bit.
+TEST(Determinism, ARunInOneCallIsItsStepsOneAtATime) {
+  const ParticleStore whole = final_state(2, 20, 5e-6);
+  test::expect_same_particles(whole, final_state(2, 20, 5e-6, 1000, 1));
+  test::expect_same_particles(whole, final_state(2, 20, 5e-6, 1000, 7));
 }
 
 TEST(Determinism, OneAndTwoThreadsAgree) {

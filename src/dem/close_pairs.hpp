@@ -38,12 +38,12 @@ struct ClosePairs {
   std::vector<Vec3> position_at_refresh;
   bool stale = true;
 
-  // Whether particle i, now at x, has moved so far since the set was made that it must be made
-  // again. The threshold is a little under margin / 2, so that rounding in the distances cannot
-  // let a pair in.
-  bool moved_too_far(std::uint32_t i, const Vec3& x) const {
+  // A particle that has moved further than this (squared) since the set was made asks for it to
+  // be made again. The threshold is a little under margin / 2, so that rounding in the distances
+  // cannot let a pair in.
+  double limit_squared() const {
     const double limit = 0.49 * margin;
-    return norm_squared(x - position_at_refresh[i]) > limit * limit;
+    return limit * limit;
   }
 };
 

@@ -59,13 +59,12 @@ class NeighbourList {
                                    const std::vector<std::uint32_t>* keep = nullptr);
   // Recomputes `owner` from `row_start` (done by build; needed after load).
   void refresh_owners();
-  // Whether the list was built for n particles, and whether particle i, now at x, has moved more
-  // than half the skin since then (either asks for a rebuild).
+  // Whether the list was built for n particles, and the positions it was built for: a particle
+  // that has moved more than half the skin (squared: move_limit_squared) since then asks for a
+  // rebuild, as does a list built for another number of particles.
   bool built_for(std::size_t n) const { return position_at_build_.size() == n; }
   const std::vector<Vec3>& positions_at_build() const { return position_at_build_; }
-  bool moved_too_far(std::uint32_t i, const Vec3& x, double skin) const {
-    return norm_squared(x - position_at_build_[i]) > 0.25 * skin * skin;
-  }
+  static double move_limit_squared(double skin) { return 0.25 * skin * skin; }
   std::int64_t builds() const { return builds_; }
   // The whole list, bit for bit (checkpoints).
   void save(BinaryWriter& out) const;

@@ -93,43 +93,66 @@ void Simulation::rebuild_neighbours() {
   }
 }
 
+// A velocity-Verlet step is a half kick and a drift, the forces, and a second half kick. Within a
+// run, the second half kick of a step waits for the first of the next, and both are done in the
+// pass that drifts: a pass through memory fewer per step (a large system does not fit in cache).
+// The two kicks are applied one after the other, as in separate steps, so the results are the
+// same bit for bit; the run's last step closes at once. (In-process against step by step: the
+// collapsing pack 6 to 11 % faster at 1 thread and 6 % at 2, the pile 3 % at 1 thread.)
 void Simulation::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const Moved moved = kick_and_drift(s == 0 ? 1 : 2);
+    time_ += time_step_;
+    if (moved.beyond_skin) rebuild_neighbours();
+    if (moved.beyond_margin) close_pairs_.stale = true;
+    compute_forces(s + 1 == steps);
+    ++steps_;
+  }
 }
 
-void Simulation::step() {
-  const Moved moved = kick_and_drift(0.5 * time_step_);
-  time_ += time_step_;
-  if (moved.beyond_skin) rebuild_neighbours();
-  if (moved.beyond_margin) close_pairs_.stale = true;
-  compute_forces(0.5 * time_step_);
-  ++steps_;
-}
-
-// The first half kick, the drift and the test for a rebuild in one pass over the particles (the
-// step's other loops are each a pass through memory of their own, and a large system does not fit
-// in cache), with the tests whether the neighbour list and the close pairs must be made again.
-Simulation::Moved Simulation::kick_and_drift(double half_step) {
-  auto& p = particles_;
-  const double dt = time_step_, skin = settings_.neighbours.skin;
-  int beyond_skin = !neighbours_.built_for(p.size());
+Simulation::Moved Simulation::kick_and_drift(int kicks) {
+  const std::size_t n = particles_.size();
+  const Kick kick = half_kick();
+  Vec3* const position = particles_.position.data();
+  const double dt = time_step_;
+  // The thresholds in locals too: a position store could alias the members they come from.
+  const Vec3* const built = neighbours_.positions_at_build().data();
+  const Vec3* const refreshed = close_pairs_.position_at_refresh.data();
+  const double skin_limit = NeighbourList::move_limit_squared(settings_.neighbours.skin);
+  const double margin_limit = close_pairs_.limit_squared();
+  int beyond_skin = !neighbours_.built_for(n);
   // A stale set is made again anyway (and its positions may be for other particles). A reduction's
   // private copies start from zero, so the loop asks whether to check, not the flag.
   const bool check_margin = !close_pairs_.stale;
   int beyond_margin = close_pairs_.stale;
-#pragma omp parallel reduction(| : beyond_skin, beyond_margin) if (worth_threading(p.size()))
+#pragma omp parallel reduction(| : beyond_skin, beyond_margin) if (worth_threading(n))
   {
-    // Each thread takes the particles it kicked at the close of the last step.
+    // Defined in the region, so that it sets this thread's copies of the flags.
+    const auto drift = [&](long i) {
+      position[i] += dt * kick.velocity[i];
+      beyond_skin |= norm_squared(position[i] - built[i]) > skin_limit;
+      if (check_margin) beyond_margin |= norm_squared(position[i] - refreshed[i]) > margin_limit;
+    };
     const auto [begin, end] = particle_share(omp_get_thread_num(), omp_get_num_threads());
-    for (long i = begin; i < end; ++i) {
-      kick_particle(i, half_step);
-      p.position[i] += dt * p.velocity[i];
-      const auto particle = static_cast<std::uint32_t>(i);
-      beyond_skin |= neighbours_.moved_too_far(particle, p.position[i], skin);
-      if (check_margin) beyond_margin |= close_pairs_.moved_too_far(particle, p.position[i]);
-    }
+    if (kicks == 2)
+      for (long i = begin; i < end; ++i) {
+        kick(i);
+        kick(i);
+        drift(i);
+      }
+    else
+      for (long i = begin; i < end; ++i) {
+        kick(i);
+        drift(i);
+      }
   }
   return {beyond_skin != 0, beyond_margin != 0};
+}
+
+Simulation::Kick Simulation::half_kick() {
+  auto& p = particles_;
+  return {p.inverse_mass.data(), p.inverse_inertia.data(), p.force.data(),          p.torque.data(),
+          p.velocity.data(),     p.angular_velocity.data(), settings_.gravity,      0.5 * time_step_};
 }
 
 template <typename Law>
@@ -439,7 +462,7 @@ void Simulation::balance_ranges() {
   plan_closing_pass(within);
 }
 
-// The pass after the barrier (deferred loads, then the kick) may split the particles anywhere:
+// The pass after the barrier (deferred loads, and on a run's last step the kick) may split the particles anywhere:
 // each particle's loads are added in range order whichever thread adds them. The loads deferred
 // into a range land mostly on its first rows (partners lie ahead in cell order, after a re-sort),
 // so a split at the range bounds would leave them to one thread (on the pile, 2.4 times the
@@ -464,17 +487,23 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
     std::nth_element(partners.begin(), median, partners.end());
     closing_bounds_[r] = std::clamp(*median, closing_bounds_[r - 1], ranges[r + 1]);
   }
+
 }
 
-// The particles a thread kicks: the same at the close of a step as at the start of the next, so
-// that their data stays in its core's caches (on the pile and the pack 1 to 2 % at 2 threads).
+// The particles a thread kicks and drifts: an even share, since each costs the same. (With the
+// closing share, one thread drifted 53 % of the pack: 2 to 4 % slower at 2 threads.)
 std::pair<long, long> Simulation::particle_share(int thread, int team) const {
   const long n = static_cast<long>(particles_.size());
-  if (team + 1 == static_cast<int>(closing_bounds_.size())) return {closing_bounds_[thread], closing_bounds_[thread + 1]};
   return {n * thread / team, n * (thread + 1) / team};
 }
 
-void Simulation::compute_forces(double then_kick) {
+// The particles whose deferred loads a thread adds after the barrier (see plan_closing_pass).
+std::pair<long, long> Simulation::closing_share(int thread, int team) const {
+  if (team + 1 == static_cast<int>(closing_bounds_.size())) return {closing_bounds_[thread], closing_bounds_[thread + 1]};
+  return particle_share(thread, team);
+}
+
+void Simulation::compute_forces(bool close_step) {
   const auto& bounds = range_bounds_;
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
@@ -506,10 +535,12 @@ void Simulation::compute_forces(double then_kick) {
 #pragma omp barrier
           // The loads on particles of other ranges; then these particles' forces are complete,
           // and they get the step's closing half kick in this region.
-          const auto [begin, end] = particle_share(thread, team);
+          const auto [begin, end] = closing_share(thread, team);
           apply_deferred_loads(begin, end);
-          if (then_kick > 0.0)
-            for (long i = begin; i < end; ++i) kick_particle(i, then_kick);
+          if (close_step) {
+            const Kick kick = half_kick();
+            for (long i = begin; i < end; ++i) kick(i);
+          }
         }
       },
       law_);

@@ -60,7 +60,7 @@ class Simulation {
   Simulation(SimulationSettings settings, ParticleStore particles, std::vector<PlaneWall> walls,
              std::vector<MeshWall> meshes = {});
 
-  void step();
+  void step() { run(1); }
   void run(std::int64_t steps);
 
   const ParticleStore& particles() const { return particles_; }
@@ -106,9 +106,9 @@ class Simulation {
   // Splits the rows over this run's threads by their estimated work (see work_split.hpp).
   void balance_ranges();
   void plan_closing_pass(const std::vector<std::uint8_t>& within);
-  // Forces and torques on every particle; with then_kick > 0, each particle is then kicked by
-  // that half step (the close of a velocity-Verlet step) by the thread that completed its forces.
-  void compute_forces(double then_kick = 0.0);
+  // Forces and torques on every particle; with close_step, each particle then gets the closing
+  // half kick of the step from the thread that added its deferred loads.
+  void compute_forces(bool close_step = false);
   void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
@@ -149,16 +149,31 @@ class Simulation {
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void apply_deferred_loads(long begin, long end);
   std::pair<long, long> particle_share(int thread, int team) const;
+  std::pair<long, long> closing_share(int thread, int team) const;
   void sum_mesh_loads();
   struct Moved {
     bool beyond_skin, beyond_margin;  // some particle, since the last rebuild and the last set
   };
-  Moved kick_and_drift(double half_step);
-  void kick_particle(long i, double half_step) {
-    auto& p = particles_;
-    p.velocity[i] += half_step * (p.inverse_mass[i] * p.force[i] + settings_.gravity);
-    p.angular_velocity[i] += (half_step * p.inverse_inertia[i]) * p.torque[i];
-  }
+  // `kicks` half kicks (2: the closing one of the last step, then the opening one), the drift and
+  // the tests whether the neighbour list and the close pairs must be made again.
+  Moved kick_and_drift(int kicks);
+  // What a kick reads and writes, in locals: through the members, each velocity store could alias
+  // gravity (doubles in the settings), which would then be loaded again for every particle.
+  struct Kick {
+    const double* inverse_mass;
+    const double* inverse_inertia;
+    const Vec3* force;
+    const Vec3* torque;
+    Vec3* velocity;
+    Vec3* angular_velocity;
+    Vec3 gravity;
+    double half_step;
+    void operator()(long i) const {
+      velocity[i] += half_step * (inverse_mass[i] * force[i] + gravity);
+      angular_velocity[i] += (half_step * inverse_inertia[i]) * torque[i];
+    }
+  };
+  Kick half_kick();
 
   SimulationSettings settings_;
   ParticleStore particles_;
