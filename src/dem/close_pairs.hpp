@@ -36,6 +36,9 @@ struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
   std::vector<std::vector<ClosePair>> per_range;           // each range's, in ascending pair index
   std::vector<Vec3> position_at_refresh;
+  // Per range: the farthest any of its particles lay from its position at the neighbour build
+  // when the set was made.
+  std::vector<double> farthest_from_build;
   bool stale = true;
 
   // A particle that has moved further than this (squared) since the set was made asks for it to

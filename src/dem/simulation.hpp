@@ -157,6 +157,9 @@ class Simulation {
   // `kicks` half kicks (2: the closing one of the last step, then the opening one), the drift and
   // the tests whether the neighbour list and the close pairs must be made again.
   Moved kick_and_drift(int kicks);
+  // Squared distance from its close-pair position beyond which a particle may have moved half the
+  // skin since the neighbour build.
+  double skin_suspect_limit() const;
   // What a kick reads and writes, in locals: through the members, each velocity store could alias
   // gravity (doubles in the settings), which would then be loaded again for every particle.
   struct Kick {
