@@ -490,11 +490,11 @@ void Simulation::balance_ranges() {
   plan_closing_pass(within);
 }
 
-// The pass after the barrier (deferred loads, and on a run's last step the kick) may split the particles anywhere:
-// each particle's loads are added in range order whichever thread adds them. The loads deferred
-// into a range land mostly on its first rows (partners lie ahead in cell order, after a re-sort),
-// so a split at the range bounds would leave them to one thread (on the pile, 2.4 times the
-// other's work in this pass); each split moves to the median of those partners instead.
+// The pass after the barrier (deferred loads, and at a run's last step the kick) may split the
+// particles anywhere: each particle's loads are added in range order whichever thread adds them.
+// The loads deferred into a range land mostly on its first rows (partners lie ahead in cell order,
+// after a re-sort), so a split at the range bounds would leave them to one thread (on the pile,
+// 2.4 times the other's work in this pass); each split moves to the median of those partners.
 void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
   const auto& nl = neighbours_;
   const auto& ranges = range_bounds_;
@@ -515,7 +515,6 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
     std::nth_element(partners.begin(), median, partners.end());
     closing_bounds_[r] = std::clamp(*median, closing_bounds_[r - 1], ranges[r + 1]);
   }
-
 }
 
 // The particles a thread kicks and drifts: an even share, since each costs the same. (With the
@@ -562,8 +561,8 @@ void Simulation::compute_forces(bool close_step) {
             mesh_forces<Law>(range, first, last);
           }
 #pragma omp barrier
-          // The loads on particles of other ranges; then these particles' forces are complete,
-          // and they get the step's closing half kick in this region.
+          // The loads on particles of other ranges; then these particles' forces are complete.
+          // At a run's last step they get the closing half kick here (else the next drift does).
           const auto [begin, end] = closing_share(thread, team);
           apply_deferred_loads(begin, end);
           if (close_step) {
