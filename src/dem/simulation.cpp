@@ -461,12 +461,14 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
     close.push_back({k, i, j, nl.image[k], effective_radius(p.radius[i], p.radius[j]),
                      root_effective_mass(p.mass[i], p.mass[j])});
   }
-  std::copy(p.position.begin() + row_begin, p.position.begin() + row_end,
-            close_pairs_.position_at_refresh.begin() + row_begin);
+  // The positions the drift measures from, and how far the farthest lies from its build position
+  // (see skin_suspect_limit).
   const std::vector<Vec3>& built = nl.positions_at_build();
-  double farthest = 0.0;  // squared, from the build position (see skin_suspect_limit)
-  for (std::uint32_t i = row_begin; i < row_end; ++i)
+  double farthest = 0.0;  // squared
+  for (std::uint32_t i = row_begin; i < row_end; ++i) {
+    close_pairs_.position_at_refresh[i] = p.position[i];
     farthest = std::max(farthest, norm_squared(p.position[i] - built[i]));
+  }
   close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
 }
 
