@@ -14,11 +14,34 @@ Vec3 minimum_image(Vec3 d, const Domain& box) {
   return d;
 }
 
+// A gas in a cube of edge `size`, laid `copies` times side by side along `axis` (no axis: the
+// cube alone), in a box as long.
+struct GasInBox {
+  ParticleStore particles;
+  Domain box;
+};
+GasInBox gas_along(int count, double size, int axis, int copies, std::array<bool, 3> periodic) {
+  const ParticleStore cube = test::random_gas(count, size, 9, 0.0, 0.0);
+  GasInBox gas{{}, {{0, 0, 0}, {size, size, size}, periodic}};
+  if (axis < 0) copies = 1;
+  for (int copy = 0; copy < copies; ++copy)
+    for (std::size_t i = 0; i < cube.size(); ++i) {
+      Vec3 x = cube.position[i];
+      if (axis >= 0) x[axis] += copy * size;
+      gas.particles.add(static_cast<std::int64_t>(gas.particles.size()) + 1, x, cube.radius[i], 4430.0, {});
+    }
+  if (axis >= 0) gas.box.max[axis] *= copies;
+  return gas;
+}
+
+// The cell index lays the axis the particles span most slowest: each stretched axis in turn, so
+// that every order of the axes is tried.
 TEST(NeighbourList, MatchesBruteForceIncludingPeriodicImages) {
+  for (const int long_axis : {-1, 0, 1, 2})
   for (bool periodic : {false, true}) {
+    SCOPED_TRACE("long axis " + std::to_string(long_axis) + (periodic ? ", periodic" : ""));
     const double size = 0.3e-3;
-    ParticleStore p = test::random_gas(250, size, 9, 0.0, 0.0);
-    const Domain box{{0, 0, 0}, {size, size, size}, {periodic, periodic, false}};
+    auto [p, box] = gas_along(250, size, long_axis, 3, {periodic, periodic, false});
     NeighbourSettings s;
     s.skin = 4e-6;
     s.cutoff_relative = 0.01;
@@ -45,6 +68,22 @@ TEST(NeighbourList, MatchesBruteForceIncludingPeriodicImages) {
       }
     EXPECT_EQ(listed.size(), expected);
     EXPECT_GT(expected, 30u);
+  }
+}
+
+// Rows split into contiguous thread ranges are then slabs across the longest extent, and a
+// partner lies a slab's face of cells ahead in memory, not a whole layer's.
+TEST(NeighbourList, ResortLaysTheLongestSpanSlowest) {
+  for (const int long_axis : {0, 1, 2}) {
+    SCOPED_TRACE("long axis " + std::to_string(long_axis));
+    auto [p, box] = gas_along(200, 0.3e-3, long_axis, 4, {true, true, false});
+    const NeighbourSettings settings;
+    NeighbourList list;
+    list.build(p, box, settings);
+    const double cell = box.length(long_axis) / std::floor(box.length(long_axis) / cell_size_for(p.largest_radius(), settings));
+    for (std::size_t k = 1; k < p.size(); ++k)
+      EXPECT_LE(std::floor(p.position[k - 1][long_axis] / cell), std::floor(p.position[k][long_axis] / cell))
+          << "particle " << k;
   }
 }
 

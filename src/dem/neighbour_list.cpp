@@ -14,15 +14,20 @@ constexpr std::uint8_t image_code(int sx, int sy, int sz) {
   return static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1) + 9 * (sz + 1));
 }
 
-// The 13 neighbour cells "ahead" of a cell; with the cell itself they visit every pair once.
-constexpr std::array<std::array<int, 3>, 13> forward_stencil() {
+// The 13 neighbour cells "ahead" of a cell in the order of the cell index, whose axes vary from
+// fastest (axes[0]) to slowest; with the cell itself they visit every pair once.
+std::array<std::array<int, 3>, 13> forward_stencil(const std::array<int, 3>& axes) {
   std::array<std::array<int, 3>, 13> offsets{};
   int k = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0))
-          offsets[k++] = {dx, dy, dz};
+  for (int slow = -1; slow <= 1; ++slow)
+    for (int middle = -1; middle <= 1; ++middle)
+      for (int fast = -1; fast <= 1; ++fast)
+        if (slow > 0 || (slow == 0 && middle > 0) || (slow == 0 && middle == 0 && fast > 0)) {
+          offsets[k][axes[0]] = fast;
+          offsets[k][axes[1]] = middle;
+          offsets[k][axes[2]] = slow;
+          ++k;
+        }
   return offsets;
 }
 
@@ -39,7 +44,7 @@ void bucket_by_cell(const std::vector<std::uint32_t>& cell, std::size_t cell_cou
 
 }  // namespace
 
-void NeighbourList::setup_grid(const Domain& domain, double cell_size) {
+void NeighbourList::setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions) {
   for (int axis = 0; axis < 3; ++axis) {
     const double length = domain.length(axis);
     if (!(length > 0.0)) throw Error("domain has no extent along axis " + std::to_string(axis));
@@ -51,6 +56,7 @@ void NeighbourList::setup_grid(const Domain& domain, double cell_size) {
     cells_per_axis_[axis] = n;
     inverse_cell_size_[axis] = n / length;
   }
+  order_axes_by_span(domain, positions);
   for (int sz = -1; sz <= 1; ++sz)
     for (int sy = -1; sy <= 1; ++sy)
       for (int sx = -1; sx <= 1; ++sx)
@@ -58,19 +64,53 @@ void NeighbourList::setup_grid(const Domain& domain, double cell_size) {
                                            sz * domain.length(2)};
 }
 
-std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles,
-                                                  const Domain& domain) const {
+// The particles' cell span along each axis: the one they fill with the most cells varies slowest
+// in the cell index, the one with the fewest fastest. Threads split the rows into contiguous
+// ranges, so ranges are then slabs across the longest extent, whose faces few pairs cross (on
+// the pile, a layer 3 x 1 x 0.38 mm: 1 % of the close pairs across the middle instead of 5 %),
+// and a partner ahead lies within a slab's face of cells in memory, not a whole layer's.
+void NeighbourList::order_axes_by_span(const Domain& domain, const std::vector<Vec3>& positions) {
+  Vec3 low = domain.max, high = domain.min;
+  for (const Vec3& x : positions) {
+    low = {std::min(low.x, x.x), std::min(low.y, x.y), std::min(low.z, x.z)};
+    high = {std::max(high.x, x.x), std::max(high.y, x.y), std::max(high.z, x.z)};
+  }
+  std::array<int, 3> span{};
+  for (int axis = 0; axis < 3; ++axis)
+    span[axis] = cell_coordinate(axis, high[axis], domain) - cell_coordinate(axis, low[axis], domain) + 1;
+  axes_by_stride_ = {0, 1, 2};
+  std::stable_sort(axes_by_stride_.begin(), axes_by_stride_.end(), [&](int a, int b) { return span[a] < span[b]; });
+}
+
+// Particles outside an open face share the edge cell: still found, just less sparse.
+int NeighbourList::cell_coordinate(int axis, double x, const Domain& domain) const {
+  const int c = static_cast<int>(std::floor((x - domain.min[axis]) * inverse_cell_size_[axis]));
+  return std::clamp(c, 0, cells_per_axis_[axis] - 1);
+}
+
+std::uint32_t NeighbourList::cell_index(const std::array<int, 3>& at) const {
+  const auto& nc = cells_per_axis_;
+  const auto& a = axes_by_stride_;
+  return static_cast<std::uint32_t>(at[a[0]] + nc[a[0]] * (at[a[1]] + nc[a[1]] * at[a[2]]));
+}
+
+std::array<int, 3> NeighbourList::cell_coordinates(std::uint32_t index) const {
+  const auto& nc = cells_per_axis_;
+  const auto& a = axes_by_stride_;
+  std::array<int, 3> at{};
+  at[a[0]] = static_cast<int>(index % static_cast<std::uint32_t>(nc[a[0]]));
+  index /= static_cast<std::uint32_t>(nc[a[0]]);
+  at[a[1]] = static_cast<int>(index % static_cast<std::uint32_t>(nc[a[1]]));
+  at[a[2]] = static_cast<int>(index / static_cast<std::uint32_t>(nc[a[1]]));
+  return at;
+}
+
+std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles, const Domain& domain) const {
   std::vector<std::uint32_t> cell(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    std::uint32_t index = 0, stride = 1;
-    for (int axis = 0; axis < 3; ++axis) {
-      // Particles outside an open face share the edge cell: still found, just less sparse.
-      const int c = static_cast<int>(
-          std::floor((particles.position[i][axis] - domain.min[axis]) * inverse_cell_size_[axis]));
-      index += stride * static_cast<std::uint32_t>(std::clamp(c, 0, cells_per_axis_[axis] - 1));
-      stride *= static_cast<std::uint32_t>(cells_per_axis_[axis]);
-    }
-    cell[i] = index;
+    const Vec3& x = particles.position[i];
+    cell[i] = cell_index({cell_coordinate(0, x.x, domain), cell_coordinate(1, x.y, domain),
+                          cell_coordinate(2, x.z, domain)});
   }
   return cell;
 }
@@ -134,7 +174,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     particles.permute(order);
   }
   const std::size_t n = particles.size();
-  setup_grid(domain, cell_size_for(particles.largest_radius(), settings));
+  setup_grid(domain, cell_size_for(particles.largest_radius(), settings), particles.position);
   std::vector<std::uint32_t> cell = cell_of(particles, domain);
   const std::size_t cell_count = static_cast<std::size_t>(cells_per_axis_[0]) *
                                  cells_per_axis_[1] * cells_per_axis_[2];
@@ -154,7 +194,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   row_start.assign(n + 1, 0);
   partner.clear();
   image.clear();
-  static constexpr auto stencil = forward_stencil();
+  const auto stencil = forward_stencil(axes_by_stride_);
   const auto& nc = cells_per_axis_;
   auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
     const Vec3 d = particles.position[j] + shifts_[code] - particles.position[i];
@@ -167,13 +207,11 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   };
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t c = cell[i];
-    const int cx = static_cast<int>(c % nc[0]);
-    const int cy = static_cast<int>((c / nc[0]) % nc[1]);
-    const int cz = static_cast<int>(c / (static_cast<std::uint32_t>(nc[0]) * nc[1]));
+    const std::array<int, 3> home = cell_coordinates(c);
     for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
       if (members[k] > i) add_if_near(i, members[k], image_code(0, 0, 0));
     for (const auto& offset : stencil) {
-      std::array<int, 3> at{cx + offset[0], cy + offset[1], cz + offset[2]};
+      std::array<int, 3> at{home[0] + offset[0], home[1] + offset[1], home[2] + offset[2]};
       std::array<int, 3> wrap{0, 0, 0};
       bool inside = true;
       for (int axis = 0; axis < 3; ++axis) {
@@ -183,7 +221,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
         at[axis] -= wrap[axis] * nc[axis];
       }
       if (!inside) continue;
-      const std::uint32_t other = static_cast<std::uint32_t>(at[0] + nc[0] * (at[1] + nc[1] * at[2]));
+      const std::uint32_t other = cell_index(at);
       const std::uint8_t code = image_code(wrap[0], wrap[1], wrap[2]);
       for (std::uint32_t k = start[other]; k < start[other + 1]; ++k) add_if_near(i, members[k], code);
     }

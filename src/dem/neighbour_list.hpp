@@ -79,10 +79,15 @@ class NeighbourList {
   // particles the order leaves out are dropped.
   std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order, std::size_t old_count) const;
   void put_back(const std::vector<CarriedContact>& carried);
-  void setup_grid(const Domain& domain, double cell_size);
+  void setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions);
+  void order_axes_by_span(const Domain& domain, const std::vector<Vec3>& positions);
+  int cell_coordinate(int axis, double x, const Domain& domain) const;
+  std::uint32_t cell_index(const std::array<int, 3>& at) const;
+  std::array<int, 3> cell_coordinates(std::uint32_t index) const;
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
 
   std::array<int, 3> cells_per_axis_{1, 1, 1};
+  std::array<int, 3> axes_by_stride_{0, 1, 2};  // in the cell index, from fastest to slowest
   std::array<double, 3> inverse_cell_size_{1, 1, 1};
   std::array<Vec3, 27> shifts_{};
   std::vector<Vec3> position_at_build_;
