@@ -9,12 +9,17 @@
 // set keeps the list's order, so the forces are summed as over the whole list: the results are
 // the same bit for bit. Each entry carries its pair's particles and periodic image, copied from
 // the list when the set is made, so that the force loop reads one stream in order instead of
-// three arrays at the pair's index (on the pile 6 to 9 % of a step).
+// three arrays at the pair's index (on the pile 6 to 9 % of a step). While a set stands it holds
+// its pairs' contact history too, in its own order: the force loop then reads and writes the
+// history as one dense stream, not at the pairs' places among all the listed pairs, whose gaps it
+// had to ask for ahead (the pile 3 to 4 % faster). The list gets the history back before it is
+// rebuilt, before the set is made again, and in a checkpoint (see Simulation::return_history).
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "dem/contact_law.hpp"
 
 namespace spreadsim::dem {
 
@@ -35,6 +40,8 @@ struct ClosePair {
 struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
   std::vector<std::vector<ClosePair>> per_range;           // each range's, in ascending pair index
+  // Beside each entry of per_range: its pair's history, live while the list marks it touching.
+  std::vector<std::vector<ContactHistory>> history;
   std::vector<Vec3> position_at_refresh;
   // Per range: the farthest any of its particles lay from its position at the neighbour build
   // when the set was made.

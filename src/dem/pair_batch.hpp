@@ -17,7 +17,8 @@ class PairBatch {
   // reach, so every contact goes through the same vector code wherever it sits in the batch.
   static constexpr std::uint32_t lane_group = 8;
 
-  // Who a slot belongs to: the pair's index in the neighbour list and its two particles.
+  // Who a slot belongs to: the pair's place in its range's close pairs (a wall contact: the
+  // particle) and its two particles.
   struct Pair {
     std::uint32_t index, i, j;
   };

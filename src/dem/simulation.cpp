@@ -80,6 +80,7 @@ std::vector<std::uint32_t> Simulation::particles_to_keep() const {
 }
 
 void Simulation::rebuild_neighbours() {
+  return_all_history();
   const std::vector<std::uint32_t> keep = particles_to_keep();
   const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
@@ -180,7 +181,7 @@ Simulation::Kick Simulation::half_kick() {
 
 template <typename Law>
 void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  const PairLoopArrays a = pair_loop_arrays();
+  const PairLoopArrays a = pair_loop_arrays(range);
   std::fill(a.force + row_begin, a.force + row_end, Vec3{});
   std::fill(a.torque + row_begin, a.torque + row_end, Vec3{});
   const ReachBound reach_bound(settings_.neighbours);
@@ -191,16 +192,12 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
   std::uint32_t near[chunk];  // positions in the set
   Vec3 offset[chunk];
   PairBatch batch;
-  const std::vector<ClosePair>& range_set = close_pairs_.per_range[range];
-  const ClosePair* close = range_set.data();
-  const auto close_count = static_cast<std::uint32_t>(range_set.size());
+  const ClosePair* close = a.close;
+  const auto close_count = static_cast<std::uint32_t>(close_pairs_.per_range[range].size());
   for (std::uint32_t first = 0; first < close_count; first += chunk) {
     const std::uint32_t last = std::min(first + chunk, close_count);
     std::uint32_t count = 0;
     for (std::uint32_t s = first; s < last; ++s) {
-      // A dense packing's list holds MBs of history, read in pair order: asking for it two chunks
-      // ahead hides the wait for memory (a third faster on the pile).
-      __builtin_prefetch(&a.history[close[std::min(s + 2 * chunk, close_count - 1)].index]);
       const ClosePair& pair = close[s];
       // The pass that fills the batch reads the partner's motion, which this pass does not:
       // asking for it now lets the misses on partners in other cell layers overlap (a tenth
@@ -217,22 +214,22 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     }
     for (std::uint32_t c = 0; c < count; ++c) {
       const ClosePair& pair = close[near[c]];
-      const std::uint32_t k = pair.index, i = pair.i, j = pair.j;
-      batch.add({k, i, j}, {offset[c], a.radius[i], a.radius[j], pair.effective_radius, pair.root_effective_mass,
-                            {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
-                            a.touching[k] ? a.history[k] : ContactHistory{}});
+      const std::uint32_t i = pair.i, j = pair.j;
+      batch.add({near[c], i, j}, {offset[c], a.radius[i], a.radius[j], pair.effective_radius, pair.root_effective_mass,
+                                  {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
+                                  a.touching[pair.index] ? a.history[near[c]] : ContactHistory{}});
       if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
     }
   }
   if (batch.size() > 0) apply_batch<Law>(batch, a, range, row_begin, row_end);
 }
 
-Simulation::PairLoopArrays Simulation::pair_loop_arrays() {
+Simulation::PairLoopArrays Simulation::pair_loop_arrays(int range) {
   auto& p = particles_;
   auto& nl = neighbours_;
   return {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.radius.data(),
-          p.force.data(),    p.torque.data(),   &nl.image_shift(0),         nl.history.data(),
-          nl.touching.data()};
+          p.force.data(),    p.torque.data(),   &nl.image_shift(0),         nl.touching.data(),
+          close_pairs_.per_range[range].data(), close_pairs_.history[range].data()};
 }
 
 // Runs the law on a full batch and hands its loads out. This range owns the forces of its rows;
@@ -244,10 +241,10 @@ void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range
   batch.evaluate<Law>(pair_parameters_, time_step_);
   std::vector<DeferredLoad>& deferred = deferred_loads_[range];
   for (std::uint32_t c = 0; c < batch.size(); ++c) {
-    const auto [k, i, j] = batch.pair(c);
+    const auto [slot, i, j] = batch.pair(c);
     const ContactResult r = batch.result(c);
-    a.touching[k] = batch.overlapping(c);
-    a.history[k] = batch.history(c);
+    a.touching[a.close[slot].index] = batch.overlapping(c);
+    a.history[slot] = batch.history(c);
     a.force[i] += r.force_i;
     a.torque[i] += r.torque_i;
     if (j >= row_begin && j < row_end) {
@@ -445,13 +442,17 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
   return cost;
 }
 
-// This range's part of the close pairs, from its rows of the neighbour list. A pair left out is
-// beyond reach until the set is next made, so it is not touching.
+// This range's part of the close pairs, from its rows of the neighbour list, with their history.
+// A pair left out is beyond reach until the set is next made, so it is not touching. The range's
+// old set is of the same rows (a rebuild, which may move the ranges, empties the sets first).
 void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
   const auto& p = particles_;
   auto& nl = neighbours_;
+  return_history(range, nl);
   std::vector<ClosePair>& close = close_pairs_.per_range[range];
+  std::vector<ContactHistory>& history = close_pairs_.history[range];
   close.clear();
+  history.clear();
   for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
     if (!within_reach(k, close_pairs_.margin)) {
       nl.touching[k] = 0;
@@ -460,6 +461,7 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
     const std::uint32_t i = nl.owner[k], j = nl.partner[k];
     close.push_back({k, i, j, nl.image[k], effective_radius(p.radius[i], p.radius[j]),
                      root_effective_mass(p.mass[i], p.mass[j])});
+    history.push_back(nl.history[k]);
   }
   // The positions the drift measures from, and how far the farthest lies from its build position
   // (see skin_suspect_limit).
@@ -470,6 +472,22 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
     farthest = std::max(farthest, norm_squared(p.position[i] - built[i]));
   }
   close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
+}
+
+void Simulation::return_history(int range, NeighbourList& list) const {
+  if (static_cast<std::size_t>(range) >= close_pairs_.per_range.size()) return;
+  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
+  const std::vector<ContactHistory>& history = close_pairs_.history[range];
+  for (std::size_t s = 0; s < close.size(); ++s)
+    if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
+}
+
+// Before a rebuild: the list carries the history over, and the sets are then of another list.
+void Simulation::return_all_history() {
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
+    return_history(range, neighbours_);
+  close_pairs_.per_range.clear();
+  close_pairs_.history.clear();
 }
 
 // Whether listed pair k lies within the force loop's reach bound plus `extra` now.
@@ -541,6 +559,7 @@ void Simulation::compute_forces(bool close_step) {
   if (refresh_close_pairs_now) {
     ++close_pair_refreshes_;
     close_pairs_.per_range.resize(ranges);
+    close_pairs_.history.resize(ranges);
     close_pairs_.farthest_from_build.resize(ranges);
     close_pairs_.position_at_refresh.resize(n);
   }
@@ -619,7 +638,9 @@ void Simulation::save_state(BinaryWriter& out) const {
   out.value(steps_);
   out.value(removed_);
   transfer_particles(out, particles_);
-  neighbours_.save(out);
+  NeighbourList list = neighbours_;  // with the close pairs' history, which the sets hold
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range) return_history(range, list);
+  list.save(out);
   out.array(range_bounds_);
   out.value(static_cast<std::uint64_t>(wall_history_.size()));
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
@@ -646,6 +667,8 @@ void Simulation::restore_state(BinaryReader& in) {
                                  p.torque.size()})
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
+  close_pairs_.per_range.clear();  // of the list before, with its history
+  close_pairs_.history.clear();
   if (!neighbours_.indexes_valid_for(n)) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_owners();
   in.array(range_bounds_);

@@ -110,6 +110,10 @@ class Simulation {
   // half kick of the step from the thread that added its deferred loads.
   void compute_forces(bool close_step = false);
   void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  // Writes the history of the range's close pairs that touch back into `list` (the neighbour
+  // list, or a copy of it for a checkpoint).
+  void return_history(int range, NeighbourList& list) const;
+  void return_all_history();
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
   // bytes (the touching flags), and a byte store may alias any object, so through the members
@@ -122,10 +126,11 @@ class Simulation {
     Vec3* force;
     Vec3* torque;
     const Vec3* image_shift;
-    ContactHistory* history;
     std::uint8_t* touching;
+    const ClosePair* close;   // the range's close pairs
+    ContactHistory* history;  // and their history
   };
-  PairLoopArrays pair_loop_arrays();
+  PairLoopArrays pair_loop_arrays(int range);
   // Takes the arrays by value, so that they stay in registers here too.
   template <typename Law>
   void apply_batch(PairBatch& batch, PairLoopArrays arrays, int range, std::uint32_t row_begin,
