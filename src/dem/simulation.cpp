@@ -199,11 +199,14 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     std::uint32_t count = 0;
     for (std::uint32_t s = first; s < last; ++s) {
       const ClosePair& pair = close[s];
-      // The pass that fills the batch reads the partner's motion, which this pass does not:
-      // asking for it now lets the misses on partners in other cell layers overlap (a tenth
-      // faster on the pile at one thread).
+      // The pass that fills the batch reads the partner's motion, and the batch then adds to its
+      // force and torque, which this pass does not touch: asking for them now lets the misses on
+      // partners in other cell layers overlap (the motion: a tenth faster on the pile at one
+      // thread; the loads: 3.5 % more at one thread, none at two).
       __builtin_prefetch(&a.velocity[pair.j]);
       __builtin_prefetch(&a.angular_velocity[pair.j]);
+      __builtin_prefetch(&a.force[pair.j], 1);
+      __builtin_prefetch(&a.torque[pair.j], 1);
       const Vec3 d = a.position[pair.j] + a.image_shift[pair.image] - a.position[pair.i];
       const double bound = reach_bound(a.radius[pair.i], a.radius[pair.j]);
       const bool within = norm_squared(d) < bound * bound;
