@@ -23,9 +23,12 @@
 
 namespace spreadsim::dem {
 
-// The margin as a share of the neighbour skin: a pile keeps its set for good, while a falling
-// particle (moving about a skin between rebuilds) has it made again a few times per rebuild.
-inline constexpr double kClosePairMarginOfSkin = 0.25;
+// The margin as a share of the neighbour skin: a pile keeps its set for long, while a falling
+// particle (moving about a skin between rebuilds) has it made again several times per rebuild.
+// A tenth, not a quarter: on the pile the set holds a fifth fewer pairs and is made again a few
+// times more often, which costs far less than the filter saves (in-process: pile +5.5 % at 1
+// thread and +5 % at 2, pack +3.6 %; a twentieth: pile +6.6 %, pack +2 %).
+inline constexpr double kClosePairMarginOfSkin = 0.1;
 
 // Pair `index` of the neighbour list: owner i, partner j and the partner's periodic image, with
 // the pair's constants R* and sqrt(m*), worked out when the set is made. On the force loop's
