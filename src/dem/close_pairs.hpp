@@ -51,6 +51,13 @@ struct ClosePairs {
   std::vector<double> farthest_from_build;
   bool stale = true;
 
+  // Drops every range's set with its history: at a rebuild, once the list has the history back,
+  // and at a restore, whose list brings its own.
+  void clear_sets() {
+    per_range.clear();
+    history.clear();
+  }
+
   // A particle that has moved further than this (squared) since the set was made asks for it to
   // be made again. The threshold is a little under margin / 2, so that rounding in the distances
   // cannot let a pair in.

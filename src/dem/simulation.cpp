@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "core/error.hpp"
@@ -80,7 +81,9 @@ std::vector<std::uint32_t> Simulation::particles_to_keep() const {
 }
 
 void Simulation::rebuild_neighbours() {
-  return_all_history();
+  // The list carries the history over; the sets are then of another list.
+  return_history(neighbours_);
+  close_pairs_.clear_sets();
   const std::vector<std::uint32_t> keep = particles_to_keep();
   const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
@@ -315,10 +318,9 @@ void Simulation::wall_forces(int range, long begin, long end) {
 // those misses overlap (on the pile 5 % faster at 1 thread, 4 % at 2: the floor had taken 6 %).
 void Simulation::prefetch_wall_contact(std::size_t w, std::uint32_t i) const {
   const auto& p = particles_;
-  for (const void* read : {static_cast<const void*>(&p.position[i]), static_cast<const void*>(&p.velocity[i]),
-                           static_cast<const void*>(&p.angular_velocity[i]), static_cast<const void*>(&p.radius[i]),
-                           static_cast<const void*>(&p.mass[i]), static_cast<const void*>(&wall_history_[w][i]),
-                           static_cast<const void*>(&wall_touching_[w][i])})
+  for (const void* read : std::initializer_list<const void*>{&p.position[i], &p.velocity[i], &p.angular_velocity[i],
+                                                             &p.radius[i], &p.mass[i], &wall_history_[w][i],
+                                                             &wall_touching_[w][i]})
     __builtin_prefetch(read);
   __builtin_prefetch(&p.force[i], 1);
   __builtin_prefetch(&p.torque[i], 1);
@@ -495,19 +497,14 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
 }
 
 void Simulation::return_history(int range, NeighbourList& list) const {
-  if (static_cast<std::size_t>(range) >= close_pairs_.per_range.size()) return;
   const std::vector<ClosePair>& close = close_pairs_.per_range[range];
   const std::vector<ContactHistory>& history = close_pairs_.history[range];
   for (std::size_t s = 0; s < close.size(); ++s)
     if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
 }
 
-// Before a rebuild: the list carries the history over, and the sets are then of another list.
-void Simulation::return_all_history() {
-  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
-    return_history(range, neighbours_);
-  close_pairs_.per_range.clear();
-  close_pairs_.history.clear();
+void Simulation::return_history(NeighbourList& list) const {
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range) return_history(range, list);
 }
 
 // Whether listed pair k lies within the force loop's reach bound plus `extra` now.
@@ -659,7 +656,7 @@ void Simulation::save_state(BinaryWriter& out) const {
   out.value(removed_);
   transfer_particles(out, particles_);
   NeighbourList list = neighbours_;  // with the close pairs' history, which the sets hold
-  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range) return_history(range, list);
+  return_history(list);
   list.save(out);
   out.array(range_bounds_);
   out.value(static_cast<std::uint64_t>(wall_history_.size()));
@@ -687,8 +684,7 @@ void Simulation::restore_state(BinaryReader& in) {
                                  p.torque.size()})
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
-  close_pairs_.per_range.clear();  // of the list before, with its history
-  close_pairs_.history.clear();
+  close_pairs_.clear_sets();  // of the list before, with its history
   if (!neighbours_.indexes_valid_for(n)) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_owners();
   in.array(range_bounds_);

@@ -113,7 +113,7 @@ class Simulation {
   // Writes the history of the range's close pairs that touch back into `list` (the neighbour
   // list, or a copy of it for a checkpoint).
   void return_history(int range, NeighbourList& list) const;
-  void return_all_history();
+  void return_history(NeighbourList& list) const;  // every range's
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
   // bytes (the touching flags), and a byte store may alias any object, so through the members
