@@ -133,28 +133,23 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
 #pragma omp parallel reduction(| : beyond_skin, beyond_margin) if (worth_threading(n))
   {
     // Whether some particle of this thread may have moved half the skin since the build. Without a
-    // valid close-pair set there is no bound: every particle is tested.
-    int suspect = !check_margin;
-    // Defined in the region, so that it sets this thread's copies of the flags.
-    const auto drift = [&](long i) {
-      position[i] += dt * kick.velocity[i];
+    // valid close-pair set there is no bound: every particle is tested. (Flags in locals: the
+    // reduction's copies, reached through the lambda, would be stored at every particle.)
+    int suspect = !check_margin, margin = 0;
+    const auto kick_and_drift_one = [&](long i, int times) {
+      const Vec3 x = position[i] + dt * kick(i, times);
+      position[i] = x;
       if (!check_margin) return;
-      const double moved = norm_squared(position[i] - refreshed[i]);
-      beyond_margin |= moved > margin_limit;
+      const double moved = norm_squared(x - refreshed[i]);
+      margin |= moved > margin_limit;
       suspect |= moved > suspect_limit;
     };
     const auto [begin, end] = particle_share(omp_get_thread_num(), omp_get_num_threads());
     if (kicks == 2)
-      for (long i = begin; i < end; ++i) {
-        kick(i);
-        kick(i);
-        drift(i);
-      }
+      for (long i = begin; i < end; ++i) kick_and_drift_one(i, 2);
     else
-      for (long i = begin; i < end; ++i) {
-        kick(i);
-        drift(i);
-      }
+      for (long i = begin; i < end; ++i) kick_and_drift_one(i, 1);
+    beyond_margin |= margin;
     if (suspect)
       for (long i = begin; i < end; ++i) beyond_skin |= norm_squared(position[i] - built[i]) > skin_limit;
   }

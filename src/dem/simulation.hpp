@@ -177,9 +177,21 @@ class Simulation {
     Vec3* angular_velocity;
     Vec3 gravity;
     double half_step;
-    void operator()(long i) const {
-      velocity[i] += half_step * (inverse_mass[i] * force[i] + gravity);
-      angular_velocity[i] += (half_step * inverse_inertia[i]) * torque[i];
+    // Applies the half kick `times` times in a row, as that many separate kicks would (the same
+    // sums), and returns the new velocity. The values stay in registers: through the pointers,
+    // which could alias, every kick re-read what the last had stored.
+    Vec3 operator()(long i, int times = 1) const {
+      const Vec3 acceleration = inverse_mass[i] * force[i] + gravity;
+      const double angular_step = half_step * inverse_inertia[i];
+      const Vec3 t = torque[i];
+      Vec3 v = velocity[i], w = angular_velocity[i];
+      for (int k = 0; k < times; ++k) {
+        v += half_step * acceleration;
+        w += angular_step * t;
+      }
+      velocity[i] = v;
+      angular_velocity[i] = w;
+      return v;
     }
   };
   Kick half_kick();
