@@ -133,10 +133,12 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
 #pragma omp parallel reduction(| : beyond_skin, beyond_margin) if (worth_threading(n))
   {
     // Whether some particle of this thread may have moved half the skin since the build. Without a
-    // valid close-pair set there is no bound: every particle is tested. (Flags in locals: the
-    // reduction's copies, reached through the lambda, would be stored at every particle.)
+    // valid close-pair set there is no bound: every particle is tested. The flags are locals (the
+    // reduction's copies, reached through the lambda, were stored at every particle), the rest is
+    // captured by value (a position store could alias a limit captured by reference, which was
+    // then read again for every particle: pack +2 % at 2 threads, +6 % at 1; pile +1.7 %).
     int suspect = !check_margin, margin = 0;
-    const auto kick_and_drift_one = [&](long i, int times) {
+    const auto kick_and_drift_one = [=, &margin, &suspect](long i, int times) {
       const Vec3 x = position[i] + dt * kick(i, times);
       position[i] = x;
       if (!check_margin) return;
