@@ -87,6 +87,28 @@ TEST(NeighbourList, ResortLaysTheLongestSpanSlowest) {
   }
 }
 
+// The list's reach for two equal spheres, R* = r / 2, is where the build's division-free bound
+// (R* at most (ri + rj) / 4) is tight: a pair a part in 10^12 inside is listed, one outside not.
+TEST(NeighbourList, ListsAPairOfEqualSpheresUpToTheReachExactly) {
+  for (const double cutoff_relative : {0.0, 0.5, 2.0})
+    for (const double radius : {5e-6, 20e-6})
+      for (const double side : {-1.0, 1.0}) {
+        NeighbourSettings s;
+        s.skin = 3e-6;
+        s.cutoff_relative = cutoff_relative;
+        s.cutoff_absolute = 1e-6;
+        const double reach = 2 * radius + cutoff_relative * radius / 2 + s.cutoff_absolute + s.skin;
+        ParticleStore p;
+        p.add(1, {100e-6, 100e-6, 100e-6}, radius, 4430.0, {});
+        p.add(2, {100e-6 + reach * (1 + side * 1e-12), 100e-6, 100e-6}, radius, 4430.0, {});
+        const Domain box{{0, 0, 0}, {300e-6, 300e-6, 300e-6}, {false, false, false}};
+        NeighbourList list;
+        list.build(p, box, s);
+        EXPECT_EQ(list.pair_count(), side < 0 ? 1u : 0u)
+            << "cutoff_relative " << cutoff_relative << ", radius " << radius << ", side " << side;
+      }
+}
+
 TEST(NeighbourList, ResortOrdersParticlesByCellAndKeepsTheirData) {
   ParticleStore p = test::random_gas(200, 0.3e-3, 4, 0.1, 0.0);
   const ParticleStore before = p;
