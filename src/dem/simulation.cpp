@@ -293,7 +293,6 @@ void Simulation::wall_forces(int range, long begin, long end) {
     const Vec3 wall_point = wall.point_at(time_);
     const std::vector<std::uint32_t>& candidates = plane_candidates<Law>(range, w, wall_point, begin, end).particles;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-      prefetch_wall_contact(w, candidates[std::min(c + 8, candidates.size() - 1)]);
       const std::uint32_t i = candidates[c];
       const double height = dot(p.position[i] - wall_point, wall.normal);
       const double gap = height - p.radius[i];
@@ -308,19 +307,6 @@ void Simulation::wall_forces(int range, long begin, long end) {
     }
     if (batch.size() > 0) apply_wall_batch<Law>(batch, w);
   }
-}
-
-// The particles near a floor lie apart in memory: one at the foot of each column of cells, when
-// the cell index runs fastest up the thin layer. Asking for a candidate's data eight ahead lets
-// those misses overlap (on the pile 5 % faster at 1 thread, 4 % at 2: the floor had taken 6 %).
-void Simulation::prefetch_wall_contact(std::size_t w, std::uint32_t i) const {
-  const auto& p = particles_;
-  for (const void* read : std::initializer_list<const void*>{&p.position[i], &p.velocity[i], &p.angular_velocity[i],
-                                                             &p.radius[i], &p.mass[i], &wall_history_[w][i],
-                                                             &wall_touching_[w][i]})
-    __builtin_prefetch(read);
-  __builtin_prefetch(&p.force[i], 1);
-  __builtin_prefetch(&p.torque[i], 1);
 }
 
 template <typename Law>

@@ -137,7 +137,6 @@ class Simulation {
                    std::uint32_t row_end);
   template <typename Law> void wall_forces(int range, long begin, long end);
   template <typename Law> void apply_wall_batch(PairBatch& batch, std::size_t w);
-  void prefetch_wall_contact(std::size_t w, std::uint32_t i) const;
   template <typename Law> void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
