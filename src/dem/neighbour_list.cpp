@@ -196,17 +196,15 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   image.clear();
   const auto stencil = forward_stencil(axes_by_stride_);
   const auto& nc = cells_per_axis_;
-  // R* = ri rj / (ri + rj) is at most (ri + rj) / 4, so a bound without the division (widened by
-  // far more than its rounding) turns away most candidates before the exact reach is computed:
-  // the same list, built 7 to 9 % faster (pile and collapsed pack, in-process).
-  const double loose_factor = 1.0 + 0.25 * settings.cutoff_relative;
-  const double fixed_reach = settings.cutoff_absolute + settings.skin;
+  // The bound (widened by far more than its rounding) turns away most candidates before the exact
+  // reach is computed: the same list, built 7 to 9 % faster (pile and collapsed pack, in-process).
+  const ReachBound reach_bound(settings);
   auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
     const Vec3 d = particles.position[j] + shifts_[code] - particles.position[i];
     const double ri = particles.radius[i], rj = particles.radius[j];
     const double distance_squared = norm_squared(d);
-    const double loose = (ri + rj) * loose_factor + fixed_reach;
-    if (distance_squared >= (1.0 + 1e-9) * loose * loose) return;
+    const double bound = reach_bound(ri, rj) + settings.skin;
+    if (distance_squared >= (1.0 + 1e-9) * bound * bound) return;
     const double reach = ri + rj + settings.cutoff_relative * ri * rj / (ri + rj) +
                          settings.cutoff_absolute + settings.skin;
     if (distance_squared >= reach * reach) return;

@@ -19,6 +19,16 @@ struct NeighbourSettings {
   int resort_every_builds = 20;  // re-sort particles by cell every this many builds (0: never)
 };
 
+// A cheap bound on a pair's reach, R_i + R_j + cutoff_relative R* + cutoff_absolute with
+// R* <= (R_i + R_j) / 4: without a division, it rejects most pairs out of reach (in the force
+// loop before any square root, in the list build before the exact reach).
+struct ReachBound {
+  double factor, extra;
+  explicit ReachBound(const NeighbourSettings& reach)
+      : factor(1.0 + 0.25 * reach.cutoff_relative), extra(reach.cutoff_absolute) {}
+  double operator()(double radius_i, double radius_j) const { return (radius_i + radius_j) * factor + extra; }
+};
+
 // Edge of a grid cell: the largest pair reach plus the skin, so all partners sit in adjacent cells.
 inline double cell_size_for(double largest_radius, const NeighbourSettings& s) {
   // R* of two largest particles is R_max / 2.

@@ -14,17 +14,6 @@
 
 namespace spreadsim::dem {
 
-namespace {
-// The force loop's cheap bound on a pair's reach, R_i + R_j + cutoff_relative R* + cutoff_absolute
-// with R* <= (R_i + R_j) / 4: it rejects most out-of-reach pairs before any square root.
-struct ReachBound {
-  double factor, extra;
-  explicit ReachBound(const NeighbourSettings& reach)
-      : factor(1.0 + 0.25 * reach.cutoff_relative), extra(reach.cutoff_absolute) {}
-  double operator()(double radius_i, double radius_j) const { return (radius_i + radius_j) * factor + extra; }
-};
-}  // namespace
-
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
                                    choose_contact_law(material));
