@@ -17,6 +17,15 @@ namespace {
 
 const std::filesystem::path data = std::filesystem::path(build_info::source_dir) / "tests" / "data";
 
+SpreadingRunOptions options(const std::filesystem::path& out, bool restart = false,
+                            std::optional<double> pause_at_s = std::nullopt) {
+  SpreadingRunOptions o;
+  o.out_dir = out;
+  o.restart = restart;
+  o.pause_at_s = pause_at_s;
+  return o;
+}
+
 SpreadingScenario read_mini() {
   ConfigDocument document = ConfigDocument::from_file(data / "spreading_mini.toml");
   return read_spreading_scenario(document);
@@ -31,15 +40,15 @@ class SpreadingRun : public test::ScratchFolderTest {};
 
 TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   const SpreadingScenario scenario = read_mini();
-  const SpreadingOutcome whole = run_spreading(scenario, {dir_ / "whole", nullptr, false, std::nullopt});
+  const SpreadingOutcome whole = run_spreading(scenario, options(dir_ / "whole"));
   ASSERT_TRUE(whole.finished);
 
-  const SpreadingOutcome first_half = run_spreading(scenario, {dir_ / "halves", nullptr, false, 0.05});
+  const SpreadingOutcome first_half = run_spreading(scenario, options(dir_ / "halves", false, 0.05));
   ASSERT_FALSE(first_half.finished);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "halves.partial" / "checkpoint.bin"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "halves"));
   const SpreadingOutcome second_half = run_spreading(scenario_of_work_folder(dir_ / "halves.partial"),
-                                                     {dir_ / "halves", nullptr, true, std::nullopt});
+                                                     options(dir_ / "halves", true));
   ASSERT_TRUE(second_half.finished);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "halves.partial"));
   EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
@@ -66,7 +75,7 @@ TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
   SpreadingScenario scenario = read_mini();
   scenario.numerics.max_particle_speed_m_s = 0.05;  // the falling powder passes this within the settle
   try {
-    run_spreading(scenario, {dir_ / "unstable", nullptr, false, std::nullopt});
+    run_spreading(scenario, options(dir_ / "unstable"));
     FAIL() << "the guard did not stop the run";
   } catch (const Error& e) {
     const std::string message = e.what();

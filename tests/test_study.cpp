@@ -108,7 +108,7 @@ TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
                                  "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.2, 0.5, 1.5, 0.8]\n");
   const auto cases = expand(plan);
   const CaseStore store(dir_ / "out");
-  const RunnerReport first = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr});
+  const RunnerReport first = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
   EXPECT_EQ(first.ran, 3u);
   EXPECT_EQ(first.failed, 1u);  // restitution 1.5 is rejected by the scenario reader
   EXPECT_EQ(store.state(cases[2]), CaseState::failed);
@@ -119,7 +119,7 @@ TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
   // A crash took case 1 with it: its folder is gone. The rerun runs it alone.
   const auto stamp = std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json");
   std::filesystem::remove_all(store.run_folder(cases[1]));
-  const RunnerReport second = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr});
+  const RunnerReport second = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
   EXPECT_EQ(second.ran, 1u);
   EXPECT_EQ(second.skipped, 3u);
   EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json"), stamp);

@@ -55,6 +55,27 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
   EXPECT_NE(stdout_text().find("pending: 0"), std::string::npos) << stdout_text();
 }
 
+TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
+  // Two kinematics of a 300-particle spread share one preparation.
+  const std::string mini = std::string(SPREADSIM_TEST_DATA_DIR) + "/spreading_mini.toml";
+  write("study.toml", "base = \"" + mini + "\"\n"
+                      "[set]\n\"powder.particles\" = 300\n\"geometry.reservoir_length_mm\" = 0.7\n"
+                      "\"geometry.bed_length_mm\" = 0.5\n\"analysis.window_start_mm\" = 0.1\n"
+                      "\"analysis.window_length_mm\" = 0.3\n"
+                      "[[axis]]\nkey = \"kinematics.type\"\nvalues = [\"none\", \"transverse_oscillation\"]\n");
+  ASSERT_EQ(run_study("", "shared"), 0) << text_of(dir_ / "shared.stderr");
+  ASSERT_EQ(run_study("", "alone", "--no-shared-preparation"), 0) << text_of(dir_ / "alone.stderr");
+  EXPECT_NE(text_of(dir_ / "shared.stdout").find("shared preparations: 1"), std::string::npos);
+  EXPECT_NE(text_of(dir_ / "alone.stdout").find("shared preparations: 0"), std::string::npos);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_ / "shared" / "preparations"),
+                          std::filesystem::directory_iterator{}),
+            2);  // the preparation and its log
+  const auto shared = summary_of("shared");
+  for (const auto& row : shared["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
+  EXPECT_NE(shared["cases"][0]["packing_fraction_mean"], shared["cases"][1]["packing_fraction_mean"]);
+  EXPECT_EQ(summary_of("alone"), shared);
+}
+
 TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {
 #ifndef SPREADSIM_MPIEXEC
   GTEST_SKIP() << "built without MPI";

@@ -26,6 +26,8 @@ struct RunArguments {
   std::vector<std::string> overrides;
   std::string restart;
   double pause_at_s = 0.0;
+  std::string from_preparation;
+  bool preparation_only = false;  // `spreadsim prepare`
 };
 
 std::string default_scenario() {
@@ -40,6 +42,12 @@ void report(const process::SpreadingOutcome& outcome) {
     return;
   }
   const auto& m = outcome.metrics;
+  if (outcome.preparation) {
+    std::cout << "prepared: " << outcome.folder.string() << "\n"
+              << "t = " << m["time_s"] << " s after " << m["steps"] << " steps, wall time: " << m["wall_time_s"]
+              << " s\nspread from it with: spreadsim run SCENARIO --from-preparation " << outcome.folder.string() << "\n";
+    return;
+  }
   std::cout << "run folder: " << outcome.folder.string() << "\n"
             << "steps: " << m["steps"] << ", wall time: " << m["wall_time_s"]
             << " s, particle-steps/s: " << m["particle_steps_per_s"] << "\n";
@@ -50,8 +58,13 @@ void report(const process::SpreadingOutcome& outcome) {
 
 void run_spreading(const process::SpreadingScenario& scenario, const std::filesystem::path& out,
                    const RunArguments& args, bool restart) {
-  process::SpreadingRunOptions options{out, progress_stream(args), restart, std::nullopt};
+  process::SpreadingRunOptions options;
+  options.out_dir = out;
+  options.progress = progress_stream(args);
+  options.restart = restart;
   if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
+  options.preparation_only = args.preparation_only;
+  if (!args.from_preparation.empty()) options.from_preparation = args.from_preparation;
   if (!args.quiet)
     std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles << " particles, "
               << to_string(scenario.kinematics.type) << ", " << omp_get_max_threads() << " threads) -> " << out.string()
@@ -68,15 +81,20 @@ void restart(const RunArguments& args) {
 
 void run(const RunArguments& args) {
   use_threads(args.threads);
-  if (!args.restart.empty()) return restart(args);
+  if (!args.restart.empty()) {
+    if (!args.from_preparation.empty()) throw Error("--restart and --from-preparation exclude each other");
+    return restart(args);
+  }
   const std::string file = args.scenario.empty() ? default_scenario() : args.scenario;
   ConfigDocument document = ConfigDocument::from_file(file);
   for (const auto& assignment : args.overrides) document.apply_override(assignment);
   if (process::is_spreading_scenario(document)) {
     const process::SpreadingScenario scenario = process::read_spreading_scenario(document);
-    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name : args.out, args, false);
+    const std::string suffix = args.preparation_only ? "-preparation" : "";
+    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name + suffix : args.out, args, false);
   }
-  if (args.pause_at_s > 0.0) throw Error("--pause-at-s needs a spreading scenario");
+  if (args.pause_at_s > 0.0 || args.preparation_only || !args.from_preparation.empty())
+    throw Error("--pause-at-s, --from-preparation and prepare need a spreading scenario");
   const process::ExplicitScenario scenario = process::read_explicit_scenario(document);
   const std::filesystem::path out = args.out.empty() ? "runs/" + scenario.name : args.out;
   if (!args.quiet)
@@ -89,6 +107,19 @@ void run(const RunArguments& args) {
             << " s, particle-steps/s: " << metrics["particle_steps_per_s"] << "\n"
             << "kinetic_energy_j: " << metrics["kinetic_energy_j"] << "\n";
 }
+
+// The options `run` and `prepare` share.
+void add_common_options(CLI::App* cmd, RunArguments& args) {
+  cmd->add_option("scenario", args.scenario, "Scenario TOML file");
+  cmd->add_option("--threads", args.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
+  cmd->add_flag("--quiet", args.quiet, "No progress lines on stderr");
+  cmd->add_option("--restart", args.restart,
+                  "Continue an unfinished spreading run or preparation from the checkpoint in DIR (its .partial folder)");
+  cmd->add_option("--pause-at-s", args.pause_at_s,
+                  "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
+      ->check(CLI::PositiveNumber);
+}
 }  // namespace
 
 void add_run_command(CLI::App& app) {
@@ -96,19 +127,22 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Run a scenario: a spreading process or explicit particles (default: the spreading demo "
              "scenarios/spreading_demo/spreading_demo.toml)");
-  cmd->add_option("scenario", args->scenario, "Scenario TOML file");
+  add_common_options(cmd, *args);
   cmd->add_option("--out", args->out, "Run folder to write (default: runs/<scenario name>)");
-  cmd->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--set", args->overrides,
-                  "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
-  cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
-  cmd->add_option("--restart", args->restart,
-                  "Continue an unfinished spreading run from the checkpoint in DIR (the run's .partial folder)");
-  cmd->add_option("--pause-at-s", args->pause_at_s,
-                  "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--from-preparation", args->from_preparation,
+                  "Spreading runs: start the spread stage from the prepared powder in DIR (made by `spreadsim "
+                  "prepare` from a scenario that differs at most in kinematics, traverse velocity, tool stop, relax, "
+                  "analysis and output)");
   cmd->callback([args] { run(*args); });
+
+  auto prepare_args = std::make_shared<RunArguments>();
+  prepare_args->preparation_only = true;
+  CLI::App* prepare = app.add_subcommand(
+      "prepare", "Fill, settle and lift a spreading scenario's powder once, for runs that start from it "
+                 "(spreadsim run --from-preparation DIR)");
+  add_common_options(prepare, *prepare_args);
+  prepare->add_option("--out", prepare_args->out, "Preparation folder to write (default: runs/<scenario name>-preparation)");
+  prepare->callback([prepare_args] { run(*prepare_args); });
 }
 
 }  // namespace spreadsim::cli

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "core/config.hpp"
 #include "study/mpi_session.hpp"
+#include "study/shared_preparation.hpp"
 #include "study/summary.hpp"
 
 namespace spreadsim::cli {
@@ -18,6 +19,7 @@ struct StudyArguments {
   bool status = false;
   bool retry_failed = false;
   bool quiet = false;
+  bool no_shared_preparation = false;
 };
 
 void print_status(const std::vector<study::StudyCase>& cases, const study::CaseStore& store) {
@@ -36,18 +38,25 @@ void print_status(const std::vector<study::StudyCase>& cases, const study::CaseS
 // Rank 0 of an MPI run (or the only process) dispatches and writes the summary; other ranks serve.
 void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan& plan,
                              const std::vector<study::StudyCase>& cases, const study::CaseStore& store,
-                             const study::RunnerSettings& settings, const study::MpiSession* mpi) {
+                             const study::RunnerSettings& settings,
+                             const std::vector<study::SharedPreparation>& preparations, const study::MpiSession* mpi) {
   if (mpi && mpi->rank() > 0) return mpi->serve(plan, cases, store, settings);
   const auto remote = mpi ? mpi->other_ranks() : nullptr;
   if (!args.quiet)
     std::cerr << "spreadsim study: " << args.study << " (" << cases.size() << " cases, " << args.workers << " workers x "
               << args.threads_per_case << " threads" << (mpi ? " on each of " + std::to_string(mpi->size()) + " MPI ranks" : "")
               << ") -> " << store.folder().string() << "\n";
-  const auto report = study::run_cases(plan, cases, store, settings, remote.get());
+  const std::size_t unprepared = study::make_shared_preparations(preparations, plan, cases, store, settings);
+  auto report = study::run_cases(plan, cases, store, settings, remote.get());
+  if (!settings.retry_failed) {  // else the runner took them up again, and they failed
+    report.skipped -= unprepared;
+    report.failed += unprepared;
+  }
   study::write_summary(study::summarise(plan, cases, store), store);
   std::cout << "study folder: " << store.folder().string() << "\n"
             << "cases: " << cases.size() << ", ran: " << report.ran << ", failed: " << report.failed
             << ", skipped (done, running or failed before): " << report.skipped << "\n"
+            << "shared preparations: " << preparations.size() << "\n"
             << "summary: " << (store.folder() / "summary.csv").string() << "\n";
 }
 
@@ -57,12 +66,16 @@ void run_study(const StudyArguments& args) {
   const auto cases = study::expand(plan);
   const study::CaseStore store(args.out.empty() ? "runs/" + plan.name : args.out);
   if (args.status) return print_status(cases, store);
-  const study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
-                                       args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr};
+  study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
+                                 args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr, {}};
+  std::vector<study::SharedPreparation> preparations;
+  if (!args.no_shared_preparation) preparations = study::plan_shared_preparations(plan, cases, store);
+  for (const auto& p : preparations)
+    for (const std::size_t index : p.cases) settings.preparation_of[index] = p.folder;
   std::optional<study::MpiSession> mpi;
   if (study::MpiSession::launched()) mpi.emplace();
   try {
-    run_cases_and_summarise(args, plan, cases, store, settings, mpi ? &*mpi : nullptr);
+    run_cases_and_summarise(args, plan, cases, store, settings, preparations, mpi ? &*mpi : nullptr);
   } catch (const std::exception& e) {
     if (mpi) mpi->abort(e.what());
     throw;
@@ -82,6 +95,9 @@ void add_study_command(CLI::App& app) {
   cmd->add_flag("--status", args->status, "Print each case's state (done, running, partial, failed, pending) and stop");
   cmd->add_flag("--retry-failed", args->retry_failed, "Run failed cases again");
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  cmd->add_flag("--no-shared-preparation", args->no_shared_preparation,
+                "Prepare every spreading case's powder itself (default: cases that differ only in kinematics, "
+                "traverse velocity, relax, analysis or output start from one shared preparation)");
   cmd->callback([args] { run_study(*args); });
 }
 

@@ -18,6 +18,7 @@
 #include "io/run_folder.hpp"
 #include "io/vtk_writer.hpp"
 #include "process/posed_bodies.hpp"
+#include "process/preparation.hpp"
 #include "process/run_scenario.hpp"
 #include "process/scenario_sections.hpp"
 #include "process/spreading_setup.hpp"
@@ -50,11 +51,14 @@ std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const d
 
 class SpreadingRun {
  public:
-  SpreadingRun(SpreadingSetup setup, io::RunFolder folder, const SpreadingRunOptions& options)
+  // A preparation stops after the last step before the spread stage: the kinematic acts from
+  // the stage's first step on (at its start time, an oscillation already has its full speed).
+  SpreadingRun(SpreadingSetup setup, io::RunFolder folder, const SpreadingRunOptions& options, bool preparing)
       : setup_(std::move(setup)), folder_(std::move(folder)), options_(options),
         sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
-        total_steps_(steps_for(setup_.stages.relax_end_s, sim_.time_step())) {
+        stop_before_s_(preparing ? std::optional<double>(setup_.stages.lift_end_s) : std::nullopt),
+        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s, sim_.time_step())) {
     if (setup_.resolved.output.frames_every_s) {
       frames_.emplace(folder_.path());
       frame_every_ = std::max<std::int64_t>(1, std::llround(*setup_.resolved.output.frames_every_s / sim_.time_step()));
@@ -65,6 +69,15 @@ class SpreadingRun {
     if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
     log("fill: " + std::to_string(sim_.particles().size()) + " particles on the reservoir grid, reservoir depth " +
         format_number(setup_.reservoir_depth_m * 1e3) + " mm");
+  }
+
+  // Starts from a prepared state: its frames and wall time stay with the preparation.
+  void start_from(const fs::path& preparation) {
+    const io::RunProgress saved = io::read_checkpoint(preparation / "checkpoint.bin", sim_);
+    preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
+    if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+    log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
+        " s (step " + std::to_string(sim_.counters().steps) + ")");
   }
 
   void restore() {
@@ -88,6 +101,7 @@ class SpreadingRun {
     const double checkpoint_every = 60.0 * setup_.resolved.output.checkpoint_every_min;
     std::string stage = stage_at(setup_.stages, sim_.time());
     for (std::int64_t s = first + 1; s <= total_steps_; ++s) {
+      if (stop_before_s_ && sim_.time() + sim_.time_step() >= *stop_before_s_) break;
       sim_.step();
       particle_steps_ += static_cast<std::int64_t>(sim_.particles().size());
       if (frames_ && s % frame_every_ == 0) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
@@ -114,6 +128,18 @@ class SpreadingRun {
     progress.finish();
     wall_session_ = std::chrono::duration<double>(Clock::now() - session_start).count();
     return true;
+  }
+
+  // Keeps the state after the last step of the preparation: the folder becomes a preparation.
+  nlohmann::json finish_preparation() {
+    guard();
+    checkpoint(wall_before_ + wall_session_);
+    if (frames_) frames_->finish();
+    log("prepared at t = " + format_number(sim_.time()) + " s (step " + std::to_string(sim_.counters().steps) +
+        "), the last step before the spread stage");
+    folder_.commit();
+    return {{"time_s", sim_.time()}, {"steps", sim_.counters().steps}, {"wall_time_s", wall_before_ + wall_session_},
+            {"particles", sim_.particles().size()}};
   }
 
   nlohmann::json finish() {
@@ -158,8 +184,10 @@ class SpreadingRun {
   }
 
   void checkpoint(Clock::time_point session_start) {
-    const double wall = wall_before_ + std::chrono::duration<double>(Clock::now() - session_start).count();
-    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall});
+    checkpoint(wall_before_ + std::chrono::duration<double>(Clock::now() - session_start).count());
+  }
+  void checkpoint(double wall_time_s) {
+    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall_time_s});
   }
 
   void add_process_metrics(nlohmann::json& m) const {
@@ -178,6 +206,10 @@ class SpreadingRun {
     m["powder_supply_ratio"] = setup_.powder_solid_volume_m3 /
                                (sc.bed.bed_length_m * sc.bed.width_m * sc.bed.gap_m * 0.5);
     m["frames"] = frames_ ? frames_->count() : 0;
+    if (preparation_) {
+      m["preparation"] = preparation_->folder.string();
+      m["preparation_wall_time_s"] = preparation_->wall_time_s;
+    }
     m["spreadsim_version"] = build_info::version;
     m["scenario"] = to_json(scenario_table(sc));
   }
@@ -187,7 +219,13 @@ class SpreadingRun {
   const SpreadingRunOptions& options_;
   dem::Simulation sim_;
   PosedBodies bodies_;
+  std::optional<double> stop_before_s_;
   std::int64_t total_steps_;
+  struct PreparationUsed {
+    fs::path folder;
+    double wall_time_s;
+  };
+  std::optional<PreparationUsed> preparation_;
   std::optional<io::FrameSeries> frames_;
   std::int64_t frame_every_ = 0;
   double wall_before_ = 0.0, wall_session_ = 0.0;
@@ -204,14 +242,26 @@ SpreadingScenario scenario_of_work_folder(const fs::path& partial_folder) {
 }
 
 SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const SpreadingRunOptions& options) {
+  if (options.from_preparation && (options.restart || options.preparation_only))
+    throw Error("a run from a preparation neither continues a checkpoint nor prepares");
+  std::optional<SpreadingScenario> resolved;
+  if (!options.restart) resolved = resolve_spreading_scenario(scenario);
+  if (options.from_preparation) check_preparation_fits(*options.from_preparation, *resolved);
   io::RunFolder folder = io::RunFolder::resumable(options.out_dir, options.restart);
   const std::string name = options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
-  if (!options.restart) write_resolved_scenario(folder.file("scenario.toml"), scenario_table(resolve_spreading_scenario(scenario)));
+  if (resolved) write_resolved_scenario(folder.file("scenario.toml"), scenario_table(*resolved));
+  if (resolved && options.preparation_only) write_preparation_table(folder.file(preparation_file), *resolved);
+  // A restart goes on as what it was started as.
+  const bool preparing = fs::is_regular_file(folder.file(preparation_file));
   SpreadingSetup setup = setup_from_folder(folder.path(), name);
-  SpreadingRun run(std::move(setup), std::move(folder), options);
-  if (options.restart) run.restore(); else run.start_fresh();
-  if (!run.advance()) return {false, run.work_folder(), {}};
-  return {true, fs::absolute(options.out_dir), run.finish()};
+  SpreadingRun run(std::move(setup), std::move(folder), options, preparing);
+  if (options.restart) run.restore();
+  else if (options.from_preparation) run.start_from(*options.from_preparation);
+  else run.start_fresh();
+  if (!run.advance()) return {false, false, run.work_folder(), {}};
+  const fs::path destination = fs::absolute(options.out_dir);
+  if (preparing) return {true, true, destination, run.finish_preparation()};
+  return {true, false, destination, run.finish()};
 }
 
 }  // namespace spreadsim::process

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "core/format.hpp"
 #include "motion/equivalence.hpp"
 #include "process/scenario_sections.hpp"
 
@@ -218,6 +219,11 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   if (sc.kinematics.type != Kinematic::none && sc.tool.shape != ToolShape::roller && sc.tool.shape != ToolShape::cylinder &&
       sc.kinematics.type != Kinematic::transverse_oscillation)
     root.section("kinematics").fail("type", to_string(sc.kinematics.type) + " needs a roller or cylinder tool");
+  // The tool and the bed reach one width beyond the periodic width on either side, whatever the
+  // kinematic, so that the prepared powder does not depend on it (process/preparation.hpp).
+  if (sc.kinematics.amplitude_m > sc.bed.width_m)
+    root.section("kinematics").fail("amplitude_mm", "must not exceed geometry.width_mm (" +
+                                                        format_number(sc.bed.width_m * 1e3) + " mm)");
   document.reject_unknown_keys();
   return sc;
 }

@@ -162,7 +162,9 @@ Resolution resolve(const SpreadingScenario& scenario) {
   if (!sc.stages.lift_s) sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * (depth + piston_end) / (4.0 * g_safe)));
 
   // The tool: its lowest point at the gap, starting behind the pile (estimated at its loosest).
-  r.margin = sc.kinematics.amplitude_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
+  // Beyond the width by the largest transverse amplitude (the width itself), two particles and
+  // the skin: the same bodies for every kinematic.
+  r.margin = bed.width_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
   r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
   r.pile_top = piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
   r.extent = tool_extent(r.tool, r.pile_top - bed.gap_m);

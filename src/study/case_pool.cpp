@@ -1,22 +1,20 @@
 #include "study/case_pool.hpp"
 
-#include <fcntl.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
 #include <string>
 
 #include "core/error.hpp"
+#include "study/child_process.hpp"
 
 namespace spreadsim::study {
 namespace {
 namespace fs = std::filesystem;
 
-// The command line of one case: the base scenario with the case's overrides, or the restart of
-// its checkpoint.
+// The command line of one case: the base scenario with the case's overrides (from its shared
+// preparation, if it has one), or the restart of its checkpoint.
 std::vector<std::string> case_command(const StudyPlan& plan, const StudyCase& c, const CaseStore& store,
                                       const RunnerSettings& settings, bool resume) {
   std::vector<std::string> args{settings.program.string(), "run", "--quiet", "--threads",
@@ -27,38 +25,9 @@ std::vector<std::string> case_command(const StudyPlan& plan, const StudyCase& c,
   }
   args.insert(args.end(), {plan.base_scenario.string(), "--out", store.run_folder(c).string()});
   for (const auto& assignment : c.assignments()) args.insert(args.end(), {"--set", assignment});
+  if (const auto shared = settings.preparation_of.find(c.index); shared != settings.preparation_of.end())
+    args.insert(args.end(), {"--from-preparation", shared->second.string()});
   return args;
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw Error("cannot start a case: fork failed");
-  if (pid > 0) return pid;
-  // In the child: die with the runner, write to the case's log.
-  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (::getppid() != parent) ::_exit(127);
-  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-  }
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  ::execv(argv[0], argv.data());
-  ::_exit(127);
-}
-
-std::string tail_of(const fs::path& file) {
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return text.size() > 2000 ? text.substr(text.size() - 2000) : text;
-}
-
-std::string describe(int status) {
-  return WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                             : "exit status " + std::to_string(WEXITSTATUS(status));
 }
 
 }  // namespace
@@ -75,7 +44,7 @@ CasePool::~CasePool() {
 void CasePool::start(std::size_t position, bool resume) {
   const StudyCase& c = cases_.at(position);
   fs::remove(store_.failure_file(c));
-  running_[spawn(case_command(plan_, c, store_, settings_, resume), store_.log_file(c))] = position;
+  running_[spawn_child(case_command(plan_, c, store_, settings_, resume), store_.log_file(c))] = position;
 }
 
 std::optional<FinishedCase> CasePool::reap(bool wait) {
@@ -90,7 +59,7 @@ std::optional<FinishedCase> CasePool::reap(bool wait) {
     running_.erase(it);
     if (!finished.ok) {
       const StudyCase& c = cases_[finished.position];
-      std::ofstream(store_.failure_file(c)) << describe(status) << "\n" << tail_of(store_.log_file(c));
+      std::ofstream(store_.failure_file(c)) << describe_exit(status) << "\n" << tail_of(store_.log_file(c));
     }
     return finished;
   }
