@@ -51,6 +51,45 @@ TEST_F(Study, AxesMultiplyInOrderAndExclusionsDropCases) {
   EXPECT_EQ(cases[4].assignments()[2], "kinematics.rpm=750.0");
 }
 
+TEST_F(Study, ListedCasesEachMultiplyTheAxes) {
+  tiny_base();
+  const StudyPlan plan = plan_of(
+      "base = \"tiny/base.toml\"\n[set]\n\"material.friction\" = 0.5\n"
+      "[[case]]\n\"kinematics.type\" = \"none\"\n"
+      "[[case]]\n\"kinematics.type\" = \"transverse_oscillation\"\n\"kinematics.amplitude_mm\" = 0.02\n"
+      "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.4, 0.6]\n"
+      "[[exclude]]\n\"kinematics.type\" = \"none\"\n\"material.restitution\" = 0.6\n");
+  const auto cases = expand(plan);
+  ASSERT_EQ(cases.size(), 3u);  // 2 listed x 2 values, one excluded
+  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'", "material.restitution=0.4"};
+  EXPECT_EQ(cases[0].assignments(), first);
+  const std::vector<std::string> last{"material.friction=0.5", "kinematics.amplitude_mm=0.02",
+                                      "kinematics.type='transverse_oscillation'", "material.restitution=0.6"};
+  EXPECT_EQ(cases[2].assignments(), last);
+  EXPECT_EQ(cases[2].name, "case_0003");
+}
+
+TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
+  const nlohmann::json summary{
+      {"study", "s"},
+      {"cases",
+       {{{"case", "case_0000"}, {"state", "pending"}, {"parameters", {{"kinematics.type", "none"}}}},
+        {{"case", "case_0001"},
+         {"state", "pending"},
+         {"parameters", {{"kinematics.amplitude_mm", "0.02"}, {"kinematics.type", "transverse_oscillation"}}}}}}};
+  const CaseStore store(dir_ / "out");
+  std::filesystem::create_directories(dir_ / "out");
+  write_summary(summary, store);
+  std::ifstream csv(dir_ / "out" / "summary.csv");
+  std::string header, first, second;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  std::getline(csv, second);
+  EXPECT_EQ(header.rfind("case,state,kinematics.amplitude_mm,kinematics.type,equivalent_rpm,", 0), 0u) << header;
+  EXPECT_EQ(first.rfind("case_0000,pending,,none,", 0), 0u) << first;
+  EXPECT_EQ(second.rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << second;
+}
+
 TEST_F(Study, ErrorsNameTheKey) {
   tiny_base();
   const auto error_of = [&](const std::string& text) {

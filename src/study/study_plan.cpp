@@ -1,5 +1,6 @@
 #include "study/study_plan.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <sstream>
@@ -90,6 +91,11 @@ StudyPlan read_study(ConfigDocument& document) {
     axis.mark_all_used();
     plan.axes.push_back(std::move(a));
   }
+  for (const ConfigSection& listed : root.table_array("case")) {
+    plan.listed.push_back(assignments_of(listed, listed.raw_table()));
+    if (plan.listed.back().empty()) listed.fail("", "a [[case]] needs at least one scenario key");
+    listed.mark_all_used();
+  }
   for (const ConfigSection& exclude : root.table_array("exclude")) {
     plan.excludes.push_back(assignments_of(exclude, exclude.raw_table()));
     exclude.mark_all_used();
@@ -100,14 +106,20 @@ StudyPlan read_study(ConfigDocument& document) {
 }
 
 std::vector<StudyCase> expand(const StudyPlan& plan) {
-  std::size_t total = 1;
-  for (const auto& axis : plan.axes) total *= axis.values.size();
+  std::size_t product = 1;
+  for (const auto& axis : plan.axes) product *= axis.values.size();
+  const std::size_t listed = std::max<std::size_t>(1, plan.listed.size());
+  const std::size_t total = listed * product;
   std::vector<StudyCase> cases;
   for (std::size_t index = 0; index < total; ++index) {
     StudyCase c;
     c.index = index;
     c.overrides = plan.fixed;
-    std::size_t rest = index, stride = total;
+    if (!plan.listed.empty()) {
+      const auto& own = plan.listed[index / product];
+      c.overrides.insert(c.overrides.end(), own.begin(), own.end());
+    }
+    std::size_t rest = index % product, stride = product;
     for (const auto& axis : plan.axes) {
       stride /= axis.values.size();
       c.overrides.emplace_back(axis.key, axis.values[rest / stride]);

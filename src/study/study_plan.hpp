@@ -22,6 +22,8 @@ struct StudyPlan {
   std::string name;
   std::filesystem::path base_scenario;
   std::vector<Assignment> fixed;                   // [set]
+  // [[case]]: cases named one by one, each with its keys; the axes multiply each of them.
+  std::vector<std::vector<Assignment>> listed;
   std::vector<Axis> axes;                          // [[axis]], the first varies slowest
   std::vector<std::vector<Assignment>> excludes;   // [[exclude]]: a case matching all of one is dropped
 };
@@ -29,13 +31,14 @@ struct StudyPlan {
 struct StudyCase {
   std::size_t index = 0;             // position in the full product, stable when exclusions change
   std::string name;                  // case_0007
-  std::vector<Assignment> overrides;  // fixed keys, then one value per axis
+  std::vector<Assignment> overrides;  // fixed keys, the listed case's, then one value per axis
   // `key=value` strings for ConfigDocument::apply_override.
   std::vector<std::string> assignments() const;
 };
 
 // Reads study.toml; errors name file, line and key. Axes give `values = [...]` or
-// `range = {start, stop, count}` (count evenly spaced numbers, both ends included).
+// `range = {start, stop, count}` (count evenly spaced numbers, both ends included). A study of
+// cases that are no product of axes lists them: `[[case]]` tables of dotted keys.
 StudyPlan read_study(ConfigDocument& document);
 
 // The cases of the plan in axis order, exclusions dropped.

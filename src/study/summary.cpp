@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <set>
 
 #include "core/error.hpp"
 #include "io/report_files.hpp"
@@ -63,8 +64,11 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   const auto& rows = summary["cases"];
   std::ofstream out(store.folder() / "summary.csv");
   out << "case,state";
-  const auto& first = rows.empty() ? nlohmann::json::object() : rows[0]["parameters"];
-  for (const auto& [key, value] : first.items()) out << "," << csv_field(key);
+  // Every key any case sets (listed cases may set different ones); a case without it leaves it empty.
+  std::set<std::string> keys;
+  for (const auto& row : rows)
+    for (const auto& [key, value] : row["parameters"].items()) keys.insert(key);
+  for (const auto& key : keys) out << "," << csv_field(key);
   out << ",equivalent_rpm";
   for (const char* key : summary_metrics) out << "," << key;
   out << "\n";
@@ -73,7 +77,9 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   };
   for (const auto& row : rows) {
     out << row["case"].get<std::string>() << "," << row["state"].get<std::string>();
-    for (const auto& [key, value] : row["parameters"].items()) out << "," << csv_field(value.get<std::string>());
+    const auto& parameters = row["parameters"];
+    for (const auto& key : keys)
+      out << "," << (parameters.contains(key) ? csv_field(parameters[key].get<std::string>()) : std::string());
     out << "," << number(row.value("equivalent_rpm", nlohmann::json()));
     for (const char* key : summary_metrics) out << "," << number(row.value(key, nlohmann::json()));
     out << "\n";
