@@ -1,10 +1,12 @@
 #include <omp.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/idle_cores.hpp"
 #include "io/run_folder.hpp"
 #include "process/explicit_scenario.hpp"
 #include "process/run_scenario.hpp"
@@ -14,7 +16,8 @@
 namespace spreadsim::cli {
 
 void use_threads(int threads) {
-  if (threads > 0) omp_set_num_threads(threads);
+  if (threads > 0) return omp_set_num_threads(threads);
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(idle_cores());
 }
 
 namespace {
@@ -111,7 +114,7 @@ void run(const RunArguments& args) {
 // The options `run` and `prepare` share.
 void add_common_options(CLI::App* cmd, RunArguments& args) {
   cmd->add_option("scenario", args.scenario, "Scenario TOML file");
-  cmd->add_option("--threads", args.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
   cmd->add_flag("--quiet", args.quiet, "No progress lines on stderr");
   cmd->add_option("--restart", args.restart,

@@ -1,9 +1,11 @@
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <optional>
 
 #include "commands.hpp"
 #include "core/config.hpp"
+#include "core/idle_cores.hpp"
 #include "study/mpi_session.hpp"
 #include "study/shared_preparation.hpp"
 #include "study/summary.hpp"
@@ -14,7 +16,7 @@ namespace {
 struct StudyArguments {
   std::string study;
   std::string out;
-  int workers = 1;
+  int workers = 0;  // 0: the idle cores over threads_per_case
   int threads_per_case = 1;
   bool status = false;
   bool retry_failed = false;
@@ -60,12 +62,26 @@ void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan&
             << "summary: " << (store.folder() / "summary.csv").string() << "\n";
 }
 
-void run_study(const StudyArguments& args) {
+// Cases at once: as many as the idle cores hold at threads_per_case each, unless given. More
+// threads than cores make every case wait on the others at each step.
+int workers_for(const StudyArguments& args) {
+  const int cores = usable_cores();
+  if (args.workers > 0) {
+    if (args.workers * args.threads_per_case > cores && !args.quiet)
+      std::cerr << "spreadsim study: warning: " << args.workers << " workers x " << args.threads_per_case
+                << " threads exceed the " << cores << " cores; the cases will wait on each other\n";
+    return args.workers;
+  }
+  return std::max(1, idle_cores() / args.threads_per_case);
+}
+
+void run_study(StudyArguments args) {
   ConfigDocument document = ConfigDocument::from_file(args.study);
   const study::StudyPlan plan = study::read_study(document);
   const auto cases = study::expand(plan);
   const study::CaseStore store(args.out.empty() ? "runs/" + plan.name : args.out);
   if (args.status) return print_status(cases, store);
+  args.workers = workers_for(args);
   study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
                                  args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr, {}};
   std::vector<study::SharedPreparation> preparations;
@@ -89,7 +105,9 @@ void add_study_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("study", "Run a parameter study: a base scenario swept over axes, resumable; under mpirun across the ranks");
   cmd->add_option("study", args->study, "Study TOML file")->required();
   cmd->add_option("--out", args->out, "Study folder (default: runs/<study name>)");
-  cmd->add_option("--workers", args->workers, "Cases run at once (on each MPI rank; default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--workers", args->workers,
+                  "Cases run at once (on each MPI rank; default: the idle cores over --threads-per-case)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--threads-per-case", args->threads_per_case, "OpenMP threads of each case (default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--status", args->status, "Print each case's state (done, running, partial, failed, pending) and stop");
