@@ -199,9 +199,13 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   // The bound (widened by far more than its rounding) turns away most candidates before the exact
   // reach is computed: the same list, built 7 to 9 % faster (pile and collapsed pack, in-process).
   const ReachBound reach_bound(settings);
+  // The arrays in locals: through the store, each push_back (which may alias anything) made the
+  // loop load their data pointers again for every candidate.
+  const Vec3* const position = particles.position.data();
+  const double* const radius = particles.radius.data();
   auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
-    const Vec3 d = particles.position[j] + shifts_[code] - particles.position[i];
-    const double ri = particles.radius[i], rj = particles.radius[j];
+    const Vec3 d = position[j] + shifts_[code] - position[i];
+    const double ri = radius[i], rj = radius[j];
     const double distance_squared = norm_squared(d);
     const double bound = reach_bound(ri, rj) + settings.skin;
     if (distance_squared >= (1.0 + 1e-9) * bound * bound) return;
