@@ -103,6 +103,8 @@ TEST_F(Preparation, RunFromItIsTheRunFromScratchBitForBitAndAKilledOneContinues)
   EXPECT_EQ(text_of(dir_ / "scratch" / "final.csv"),
             text_of(dir_ / "from_preparation" / "final.csv"));
   EXPECT_EQ(spread.metrics["preparation"], (dir_ / "prepared").string());
+  EXPECT_EQ(spread.metrics["spreadsim_commit"], build_info::commit());
+  EXPECT_NE(std::string(build_info::commit()), "");
   EXPECT_NE(text_of(dir_ / "from_preparation" / "log.txt").find("from the preparation"),
             std::string::npos);
   // Its frames begin where it began.

@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"spreadsim: discrete element simulation of powder spreading"};
-  app.set_version_flag("--version", std::string("spreadsim ") + spreadsim::build_info::version);
+  app.set_version_flag("--version", std::string("spreadsim ") + spreadsim::build_info::version + " (" +
+                                        spreadsim::build_info::commit() + ")");
   app.require_subcommand(1);
   spreadsim::cli::add_run_command(app);
   spreadsim::cli::add_analyze_command(app);

@@ -77,6 +77,7 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   metrics["particle_steps_per_s"] = wall_time > 0 ? sim.particles().size() * steps / wall_time : 0.0;
   metrics["frames"] = frames ? frames->count() : 0;
   metrics["spreadsim_version"] = build_info::version;
+  metrics["spreadsim_commit"] = build_info::commit();
   metrics["scenario"] = to_json(resolved);
   io::write_json_file(folder.file("metrics.json"), metrics);
   folder.commit();

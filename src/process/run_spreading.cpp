@@ -211,6 +211,7 @@ class SpreadingRun {
       m["preparation_wall_time_s"] = preparation_->wall_time_s;
     }
     m["spreadsim_version"] = build_info::version;
+    m["spreadsim_commit"] = build_info::commit();
     m["scenario"] = to_json(scenario_table(sc));
   }
 

@@ -1,0 +1,8 @@
+#include "spreadsim/build_info.hpp"
+#include "spreadsim/source_commit.hpp"
+
+namespace spreadsim::build_info {
+
+const char* commit() { return SPREADSIM_SOURCE_COMMIT; }
+
+}  // namespace spreadsim::build_info
