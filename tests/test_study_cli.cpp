@@ -55,6 +55,17 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
   EXPECT_NE(stdout_text().find("pending: 0"), std::string::npos) << stdout_text();
 }
 
+TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
+  write_tiny_base(dir_, "2e-4");
+  write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 2.0]\n");
+  EXPECT_NE(run_study("", "out"), 0);
+  EXPECT_NE(text_of(dir_ / "out.stderr").find("1 of 2 cases failed"), std::string::npos) << text_of(dir_ / "out.stderr");
+  const auto summary = summary_of("out");
+  EXPECT_EQ(summary["cases"][0]["state"], "done");
+  EXPECT_EQ(summary["cases"][1]["state"], "failed");
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "cases" / "case_0001.failed"));
+}
+
 TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   // Two kinematics of a 300-particle spread share one preparation.
   const std::string mini = std::string(SPREADSIM_TEST_DATA_DIR) + "/spreading_mini.toml";

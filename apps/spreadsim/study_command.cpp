@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "core/config.hpp"
+#include "core/error.hpp"
 #include "core/idle_cores.hpp"
 #include "study/mpi_session.hpp"
 #include "study/shared_preparation.hpp"
@@ -60,6 +61,9 @@ void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan&
             << ", skipped (done, running or failed before): " << report.skipped << "\n"
             << "shared preparations: " << preparations.size() << "\n"
             << "summary: " << (store.folder() / "summary.csv").string() << "\n";
+  if (report.failed > 0) throw Error(std::to_string(report.failed) + " of " + std::to_string(cases.size()) +
+                                     " cases failed (their .failed files in " + (store.folder() / "cases").string() +
+                                     " hold each error; --retry-failed runs them again)");
 }
 
 // Cases at once: as many as the idle cores hold at threads_per_case each, unless given. More
