@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
-./build/spreadsim run "$@"
+# The default job replaces its own last run; a job named on the command line does not.
+if [ $# -eq 0 ]; then ./build/spreadsim run --overwrite; else ./build/spreadsim run "$@"; fi

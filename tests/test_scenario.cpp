@@ -560,6 +560,34 @@ TEST_F(Scenario, CliBadSetKeyFailsNamingTheKey) {
   EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--set")) << read_text(dir_ / "stderr.txt");
 }
 
+TEST_F(Scenario, CliRefusesToReplaceAFolderUnlessToldTo) {
+  const fs::path file = write_scenario(basic("time_step_s = 1e-6\n"));
+  const fs::path out = dir_ / "mine";
+  fs::create_directories(out);
+  std::ofstream(out / "notes.txt") << "the user's own file\n";
+  const std::string command = "run " + quoted(file) + " --out " + quoted(out) + " --quiet";
+  EXPECT_NE(spreadsim(command, dir_ / "stdout.txt", dir_ / "stderr.txt"), 0);
+  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--overwrite")) << read_text(dir_ / "stderr.txt");
+  EXPECT_EQ(read_text(out / "notes.txt"), "the user's own file\n");
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
+  ASSERT_EQ(spreadsim(command + " --overwrite", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0)
+      << read_text(dir_ / "stderr.txt");
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
+TEST_F(Scenario, CliNeverDropsAnUnfinishedSpreadingRun) {
+  const std::string mini = quoted(fs::path(SPREADSIM_TEST_DATA_DIR) / "spreading_mini.toml");
+  const fs::path out = dir_ / "spread";
+  const std::string small = " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --out " + quoted(out);
+  ASSERT_EQ(spreadsim("run " + mini + small + " --pause-at-s 0.002", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0)
+      << read_text(dir_ / "stderr.txt");
+  const std::string checkpoint = read_text(fs::path(out.string() + ".partial") / "checkpoint.bin");
+  ASSERT_FALSE(checkpoint.empty());
+  EXPECT_NE(spreadsim("run " + mini + small + " --overwrite", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0);
+  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--restart")) << read_text(dir_ / "stderr.txt");
+  EXPECT_EQ(read_text(fs::path(out.string() + ".partial") / "checkpoint.bin"), checkpoint);
+}
+
 TEST_F(Scenario, CliMissingScenarioFails) {
   const int rc = spreadsim("run " + quoted(dir_ / "absent.toml") + " --quiet --out " +
                                quoted(dir_ / "x"),

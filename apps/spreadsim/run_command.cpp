@@ -26,6 +26,7 @@ struct RunArguments {
   std::string out;
   int threads = 0;
   bool quiet = false;
+  bool overwrite = false;
   std::vector<std::string> overrides;
   std::string restart;
   double pause_at_s = 0.0;
@@ -59,8 +60,20 @@ void report(const process::SpreadingOutcome& outcome) {
     std::cout << key << ": " << m[key] << "\n";
 }
 
+// A fresh run never takes the place of what is there unless told to: a finished run (or anything
+// else) at `out` needs --overwrite, and an unfinished run's checkpoint is never thrown away.
+void refuse_to_replace(const std::filesystem::path& out, const RunArguments& args) {
+  const std::filesystem::path partial = out.string() + ".partial";
+  if (std::filesystem::exists(partial / "checkpoint.bin"))
+    throw Error(partial.string() + " holds an unfinished run: continue it with `spreadsim run --restart " +
+                partial.string() + "`, or remove that folder to start afresh");
+  if (std::filesystem::exists(out) && !args.overwrite)
+    throw Error(out.string() + " exists: name another --out, or give --overwrite to replace it");
+}
+
 void run_spreading(const process::SpreadingScenario& scenario, const std::filesystem::path& out,
                    const RunArguments& args, bool restart) {
+  if (!restart) refuse_to_replace(out, args);
   process::SpreadingRunOptions options;
   options.out_dir = out;
   options.progress = progress_stream(args);
@@ -100,6 +113,7 @@ void run(const RunArguments& args) {
     throw Error("--pause-at-s, --from-preparation and prepare need a spreading scenario");
   const process::ExplicitScenario scenario = process::read_explicit_scenario(document);
   const std::filesystem::path out = args.out.empty() ? "runs/" + scenario.name : args.out;
+  refuse_to_replace(out, args);
   if (!args.quiet)
     std::cerr << "spreadsim run: " << file << " (" << scenario.particles.size() << " particles, "
               << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
@@ -122,6 +136,8 @@ void add_common_options(CLI::App* cmd, RunArguments& args) {
   cmd->add_option("--pause-at-s", args.pause_at_s,
                   "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--overwrite", args.overwrite,
+                "Replace the output folder if it exists (an unfinished run's checkpoint is never replaced)");
 }
 }  // namespace
 

@@ -25,7 +25,8 @@ std::deque<Job> jobs_to_run(const std::vector<StudyCase>& cases, const CaseStore
     if (state == CaseState::done || state == CaseState::running || (state == CaseState::failed && !retry_failed))
       ++skipped;
     else
-      jobs.push_back({i, state == CaseState::partial});
+      // A failed case taken up again continues its last checkpoint, if it has one.
+      jobs.push_back({i, std::filesystem::exists(store.partial_folder(cases[i]) / "checkpoint.bin")});
   }
   return jobs;
 }
