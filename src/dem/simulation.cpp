@@ -77,13 +77,13 @@ void Simulation::rebuild_neighbours() {
   const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
-  balance_ranges();
+  if (!order.empty())
+    for (std::size_t w = 0; w < wall_history_.size(); ++w) {
+      apply_permutation(wall_history_[w], order);
+      apply_permutation(wall_touching_[w], order);
+    }
+  balance_ranges();  // weighs the body contacts of the rows as they now are
   close_pairs_.stale = true;
-  if (order.empty()) return;
-  for (std::size_t w = 0; w < wall_history_.size(); ++w) {
-    apply_permutation(wall_history_[w], order);
-    apply_permutation(wall_touching_[w], order);
-  }
 }
 
 // A velocity-Verlet step is a half kick and a drift, the forces, and a second half kick. Within a
@@ -433,6 +433,11 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
       const double gap = wall.height_of(p.position[i], time_) - p.radius[i];
       if (gap < reach.cutoff_relative * p.radius[i] + reach.cutoff_absolute) cost[i] += costs.wall_contact;
     }
+  // A body's contacts fall to the few rows at its surface (the heap before a tool): as they were at
+  // the last step, which the next steps resemble.
+  for (std::size_t b = walls_.size(); b < wall_touching_.size(); ++b)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (wall_touching_[b][i]) cost[i] += costs.body_contact;
   return cost;
 }
 

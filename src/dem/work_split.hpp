@@ -3,7 +3,7 @@
 // (particles, in cell order): their pair forces, wall and body contacts. A listed pair beyond
 // reach costs a few comparisons while one within it runs the whole law, and a floor's contacts
 // all fall to the rows of one range, so each row is weighted by an estimate of its work: its
-// pairs, its pairs within reach and its plane-wall contacts (body contacts are not counted).
+// pairs, its pairs within reach, its plane-wall contacts and its body contacts.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -17,6 +17,10 @@ struct WorkCosts {
   double listed_pair = 0.5;   // a listed pair: the filter, at the steps it is a close pair
   double near_pair = 6.0;     // a pair within reach: the contact law on a batch lane
   double wall_contact = 8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
+  // A body contact (a particle that touched a tool, piston or bed at the last step): the closest
+  // point on the mesh and the law one contact at a time, some 170 ns against 2 to 3 for a
+  // rejected pair.
+  double body_contact = 80.0;
 };
 
 // Boundaries b[0] = 0 <= b[1] <= ... <= b[parts] = cost.size() splitting the rows into `parts`
