@@ -2,9 +2,12 @@
 // with two and three ranks gives the same summary (timings aside), and `--status` reads it back.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "spreadsim/build_info.hpp"
 #include "tiny_study.hpp"
 
 namespace spreadsim::test {
@@ -85,6 +88,25 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   for (const auto& row : shared["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
   EXPECT_NE(shared["cases"][0]["packing_fraction_mean"], shared["cases"][1]["packing_fraction_mean"]);
   EXPECT_EQ(summary_of("alone"), shared);
+
+  // tools/validation_report.py tabulates and draws the finished cases.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-matplotlib is not installed";
+  const std::string report = std::string("/usr/bin/python3 ") + build_info::source_dir +
+                             "/tools/validation_report.py " + (dir_ / "shared").string() + " " +
+                             (dir_ / "report").string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(report.c_str()), 0);
+  std::ifstream results(dir_ / "report" / "results.csv");
+  std::string header, none, oscillating, end;
+  std::getline(results, header);
+  std::getline(results, none);
+  std::getline(results, oscillating);
+  EXPECT_EQ(header.rfind("case,kinematics_type,frequency_hz,amplitude_mm,", 0), 0u) << header;
+  EXPECT_EQ(none.rfind("case_0000,none,", 0), 0u) << none;
+  EXPECT_EQ(oscillating.rfind("case_0001,transverse_oscillation,477.0,0.087,", 0), 0u) << oscillating;
+  EXPECT_FALSE(std::getline(results, end));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "packing_vs_frequency.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "top_views_477hz.png"));
 }
 
 TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {
