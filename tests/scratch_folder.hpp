@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace spreadsim::test {
 
@@ -32,6 +33,14 @@ class ScratchFolderTest : public ::testing::Test {
     std::ofstream out(file);
     out << text;
     return file;
+  }
+
+  // The lines of a text file (a CSV's header and rows).
+  static std::vector<std::string> lines_of(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
   }
 
   std::filesystem::path dir_;

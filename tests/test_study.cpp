@@ -80,14 +80,11 @@ TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
   const CaseStore store(dir_ / "out");
   std::filesystem::create_directories(dir_ / "out");
   write_summary(summary, store);
-  std::ifstream csv(dir_ / "out" / "summary.csv");
-  std::string header, first, second;
-  std::getline(csv, header);
-  std::getline(csv, first);
-  std::getline(csv, second);
-  EXPECT_EQ(header.rfind("case,state,kinematics.amplitude_mm,kinematics.type,equivalent_rpm,", 0), 0u) << header;
-  EXPECT_EQ(first.rfind("case_0000,pending,,none,", 0), 0u) << first;
-  EXPECT_EQ(second.rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << second;
+  const auto csv = lines_of(dir_ / "out" / "summary.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0].rfind("case,state,kinematics.amplitude_mm,kinematics.type,equivalent_rpm,", 0), 0u) << csv[0];
+  EXPECT_EQ(csv[1].rfind("case_0000,pending,,none,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[2].rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << csv[2];
 }
 
 TEST_F(Study, ErrorsNameTheKey) {

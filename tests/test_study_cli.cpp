@@ -44,7 +44,7 @@ class StudyCli : public CliTest {
 
 TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
   write_study();
-  ASSERT_EQ(run_study("", "serial"), 0) << text_of(dir_ / "serial.stderr");
+  ASSERT_EQ(run_study("", "serial", "--workers 1"), 0) << text_of(dir_ / "serial.stderr");
   ASSERT_EQ(run_study("", "workers", "--workers 2"), 0) << text_of(dir_ / "workers.stderr");
   const auto serial = summary_of("serial");
   ASSERT_EQ(serial["cases"].size(), 4u);
@@ -96,15 +96,11 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
                              "/tools/validation_report.py " + (dir_ / "shared").string() + " " +
                              (dir_ / "report").string() + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(report.c_str()), 0);
-  std::ifstream results(dir_ / "report" / "results.csv");
-  std::string header, none, oscillating, end;
-  std::getline(results, header);
-  std::getline(results, none);
-  std::getline(results, oscillating);
-  EXPECT_EQ(header.rfind("case,kinematics_type,frequency_hz,amplitude_mm,", 0), 0u) << header;
-  EXPECT_EQ(none.rfind("case_0000,none,", 0), 0u) << none;
-  EXPECT_EQ(oscillating.rfind("case_0001,transverse_oscillation,477.0,0.087,", 0), 0u) << oscillating;
-  EXPECT_FALSE(std::getline(results, end));
+  const auto results = lines_of(dir_ / "report" / "results.csv");
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_EQ(results[0].rfind("case,kinematics_type,frequency_hz,amplitude_mm,", 0), 0u) << results[0];
+  EXPECT_EQ(results[1].rfind("case_0000,none,", 0), 0u) << results[1];
+  EXPECT_EQ(results[2].rfind("case_0001,transverse_oscillation,477.0,0.087,", 0), 0u) << results[2];
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "packing_vs_frequency.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "top_views_477hz.png"));
 }
@@ -114,7 +110,7 @@ TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {
   GTEST_SKIP() << "built without MPI";
 #else
   write_study();
-  ASSERT_EQ(run_study("", "serial"), 0) << text_of(dir_ / "serial.stderr");
+  ASSERT_EQ(run_study("", "serial", "--workers 1"), 0) << text_of(dir_ / "serial.stderr");
   // Root is allowed (containers); more ranks than cores is fine for cases this small. Under
   // AddressSanitizer, leak checks stay with the serial runs: Open MPI's own start-up allocations
   // are never freed, in dlopen'ed modules no suppression can name.
