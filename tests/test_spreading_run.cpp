@@ -88,6 +88,26 @@ TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
 
 class SpreadingCli : public test::CliTest {};
 
+TEST_F(SpreadingCli, SigtermWritesACheckpointAndTheRunContinuesFromIt) {
+  const std::string small = (data / "spreading_mini.toml").string() +
+                            " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --threads 1";
+  const std::string out = (dir_ / "stopped").string();
+  // Started in the background, stopped once its lift has begun.
+  const std::string script = std::string(SPREADSIM_BINARY) + " run " + small + " --out " + out + " 2>" +
+                             (dir_ / "stopped.err").string() + " & pid=$!; n=0; until grep -qs 'lift begins' " + out +
+                             ".partial/log.txt || [ $n -ge 1200 ]; do sleep 0.05; n=$((n + 1)); done; "
+                             "kill -TERM $pid; wait $pid; echo $? > " +
+                             (dir_ / "rc").string();
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(text_of(dir_ / "rc"), "143\n");  // 128 + SIGTERM
+  EXPECT_NE(text_of(dir_ / "stopped.err").find("--restart " + out + ".partial"), std::string::npos)
+      << text_of(dir_ / "stopped.err");
+  ASSERT_TRUE(std::filesystem::exists(dir_ / "stopped.partial" / "checkpoint.bin"));
+  EXPECT_NE(text_of(dir_ / "stopped.partial" / "log.txt").find("stopped by signal 15"), std::string::npos);
+  ASSERT_EQ(run("run --restart " + out + ".partial --quiet"), 0) << stderr_text();
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "stopped" / "metrics.json"));
+}
+
 TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
   const std::string mini = (data / "spreading_mini.toml").string();
   const std::string out = (dir_ / "cli").string();

@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/stop_signals.hpp"
 #include "spreadsim/build_info.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const spreadsim::Stopped& e) {
+    std::cerr << "spreadsim: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const spreadsim::Error& e) {
     std::cerr << "spreadsim: error: " << e.what() << "\n";
     return 1;

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
+#include "core/stop_signals.hpp"
 #include "io/checkpoint.hpp"
 #include "io/layer_report.hpp"
 #include "io/particle_table.hpp"
@@ -122,6 +123,7 @@ class SpreadingRun {
         log("paused at t = " + format_number(sim_.time()) + " s; continue with --restart " + folder_.path().string());
         return false;
       }
+      if (const int signal = StopSignals::requested()) stop_for(signal, session_start);
       progress.update(s, stage + ", t = " + format_number(sim_.time()) + " s, " +
                              std::to_string(sim_.particles().size()) + " particles");
     }
@@ -168,6 +170,16 @@ class SpreadingRun {
   void log(const std::string& line) {
     if (options_.progress) *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;
     std::ofstream(folder_.file("log.txt"), std::ios::app) << line << "\n";
+  }
+
+  // A stop asked for by a signal: the state goes into the checkpoint, the work folder stays.
+  [[noreturn]] void stop_for(int signal, Clock::time_point session_start) {
+    guard();
+    checkpoint(session_start);
+    const std::string line = "stopped by signal " + std::to_string(signal) + " at t = " + format_number(sim_.time()) +
+                             " s; continue with spreadsim run --restart " + folder_.path().string();
+    log(line);
+    throw Stopped(signal, line);
   }
 
   void guard() {
@@ -248,6 +260,7 @@ SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const Spreadin
   std::optional<SpreadingScenario> resolved;
   if (!options.restart) resolved = resolve_spreading_scenario(scenario);
   if (options.from_preparation) check_preparation_fits(*options.from_preparation, *resolved);
+  const StopSignals stop_signals;  // Ctrl-C and SIGTERM end the run with a checkpoint
   io::RunFolder folder = io::RunFolder::resumable(options.out_dir, options.restart);
   const std::string name = options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
   if (resolved) write_resolved_scenario(folder.file("scenario.toml"), scenario_table(*resolved));

@@ -55,9 +55,12 @@ std::optional<FinishedCase> CasePool::reap(bool wait) {
     if (pid < 0) throw Error("waiting for the study's cases failed");
     const auto it = running_.find(pid);
     if (it == running_.end()) continue;  // not one of ours
-    const FinishedCase finished{it->second, WIFEXITED(status) && WEXITSTATUS(status) == 0};
+    const bool exited = WIFEXITED(status);
+    const int code = exited ? WEXITSTATUS(status) : 0;
+    const FinishedCase finished{it->second, exited && code == 0,
+                                exited && (code == 128 + SIGINT || code == 128 + SIGTERM)};
     running_.erase(it);
-    if (!finished.ok) {
+    if (!finished.ok && !finished.stopped) {
       const StudyCase& c = cases_[finished.position];
       std::ofstream(store_.failure_file(c)) << describe_exit(status) << "\n" << tail_of(store_.log_file(c));
     }

@@ -16,6 +16,7 @@ namespace spreadsim::study {
 struct FinishedCase {
   std::size_t position = 0;  // in the study's case list
   bool ok = false;
+  bool stopped = false;  // by SIGINT or SIGTERM, after writing its checkpoint: not a failure
 };
 
 class CasePool {

@@ -67,10 +67,15 @@ class Dispatcher {
     return job;
   }
 
-  void record(std::size_t position, bool ok, const std::string& where) {
+  void record(std::size_t position, bool ok, const std::string& where, bool stopped = false) {
     const StudyCase& c = cases_[position];
     store_.release(c);
     handed_out_.erase(position);
+    if (stopped) {
+      ++report_.stopped;
+      say(c.name + " stopped" + where + "; it continues from its checkpoint when the study runs again");
+      return;
+    }
     ++(ok ? report_.ran : report_.failed);
     const std::size_t finished = report_.ran + report_.failed;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -92,7 +97,7 @@ class Dispatcher {
 
   bool reap_local() {
     const auto finished = local_.reap(false);
-    if (finished) record(finished->position, finished->ok, "");
+    if (finished) record(finished->position, finished->ok, "", finished->stopped);
     return finished.has_value();
   }
 

@@ -13,6 +13,7 @@ namespace spreadsim::study {
 
 struct RunnerReport {
   std::size_t ran = 0, failed = 0, skipped = 0;
+  std::size_t stopped = 0;  // stopped by a signal with their checkpoint: the next run continues them
 };
 
 // Processes elsewhere that run cases for the dispatcher (the other ranks of an MPI run). A
