@@ -104,6 +104,25 @@ TEST_F(Study, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("base = \"nowhere.toml\"\n").find("base"), std::string::npos);
   EXPECT_NE(error_of("base = \"tiny/base.toml\"\nworkers = 3\n").find("workers"), std::string::npos);
+  // Two axes on one key would override each other; a misspelt exclusion would never match.
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nvalues = [1]\n"
+                     "[[axis]]\nkey = \"a.b\"\nvalues = [2]\n")
+                .find("axis[1].key"),
+            std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"kinematics.rpm\"\nvalues = [1.0]\n"
+                     "[[exclude]]\n\"kinematics.rmp\" = 1.0\n")
+                .find("kinematics.rmp"),
+            std::string::npos);
+}
+
+TEST_F(Study, AnExclusionMatchesANumberHoweverItIsWritten) {
+  tiny_base();
+  const StudyPlan plan = plan_of(
+      "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"kinematics.rpm\"\nvalues = [250.0, 500.0]\n"
+      "[[exclude]]\n\"kinematics.rpm\" = 500\n");
+  const auto cases = expand(plan);
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].assignments()[0], "kinematics.rpm=250.0");
 }
 
 TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {

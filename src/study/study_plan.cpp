@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -67,6 +68,29 @@ std::vector<Assignment> assignments_of(const ConfigSection& section, const toml:
   return out;
 }
 
+// Whether the plan gives `key` a value anywhere: an exclusion of any other key matches nothing.
+bool sets_key(const StudyPlan& plan, const std::string& key) {
+  const auto in = [&](const std::vector<Assignment>& assignments) {
+    return std::any_of(assignments.begin(), assignments.end(), [&](const Assignment& a) { return a.first == key; });
+  };
+  return in(plan.fixed) || std::any_of(plan.listed.begin(), plan.listed.end(), in) ||
+         std::any_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == key; });
+}
+
+// Two TOML values of a study are the same when their texts are, or both are numbers of equal
+// value (an exclusion written 500 matches the axis value 500.0).
+bool same_value(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const auto number = [](const std::string& text) -> std::optional<double> {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    return value;
+  };
+  const auto x = number(a), y = number(b);
+  return x && y && *x == *y;
+}
+
 }  // namespace
 
 std::vector<std::string> StudyCase::assignments() const {
@@ -87,6 +111,8 @@ StudyPlan read_study(ConfigDocument& document) {
     Axis a;
     a.key = axis.string("key", "");
     if (a.key.empty()) axis.fail("key", "an axis needs the scenario key it varies, e.g. key = \"kinematics.rpm\"");
+    for (const Axis& earlier : plan.axes)
+      if (earlier.key == a.key) axis.fail("key", "'" + a.key + "' is varied by an earlier axis already");
     a.values = axis_values(axis, *axis.raw_table());
     axis.mark_all_used();
     plan.axes.push_back(std::move(a));
@@ -98,6 +124,9 @@ StudyPlan read_study(ConfigDocument& document) {
   }
   for (const ConfigSection& exclude : root.table_array("exclude")) {
     plan.excludes.push_back(assignments_of(exclude, exclude.raw_table()));
+    for (const auto& [key, value] : plan.excludes.back())
+      if (!sets_key(plan, key))
+        exclude.fail(key, "no axis, [set] or [[case]] of the study sets this key, so the exclusion would never match");
     exclude.mark_all_used();
   }
   set.mark_all_used();
@@ -128,7 +157,7 @@ std::vector<StudyCase> expand(const StudyPlan& plan) {
     const auto matches = [&](const std::vector<Assignment>& rule) {
       for (const auto& [key, value] : rule) {
         bool hit = false;
-        for (const auto& [k, v] : c.overrides) hit |= k == key && v == value;
+        for (const auto& [k, v] : c.overrides) hit |= k == key && same_value(v, value);
         if (!hit) return false;
       }
       return !rule.empty();
