@@ -14,9 +14,9 @@ NSTEPS=${NSTEPS:-20000}; NPS=${NPS:-"1 2"}; REPS=${REPS:-1}
 SPREADSIM=${SPREADSIM:-$ROOT/build/spreadsim}
 
 # The spreading job of ../shared/bench/spreading-liggghts/ through its run.sh (preparation once,
-# then the spread stage of each case) against its mirror bench/spreading-liggghts/: spreadsim runs
-# each case's preparation with --pause-at-s (at the last step before the spread stage) and the
-# spread stage with --restart, so that each stage has its own process and wall time, as in run.sh.
+# then the spread stage of each case) against its mirror bench/spreading-liggghts/: spreadsim
+# prepares once (spreadsim prepare) and spreads each case from that preparation
+# (--from-preparation), so that each stage has its own process and wall time, as in run.sh.
 # Rates: particles x steps / wall time of the stage's process, the peer README's measure.
 spreading_liggghts() {
   local job=$ROOT/../shared/bench/spreading-liggghts mine=$ROOT/bench/spreading-liggghts
@@ -36,10 +36,8 @@ spreading_liggghts() {
   key() {  # a key set in the mirror's scenario.toml
     awk -F= -v k="$1" '$1 ~ "^" k "[ ]*$" {sub(/#.*/, "", $2); gsub(/[ "]/, "", $2); print $2; exit}' "$mine/scenario.toml"
   }
-  local particles dt pause tmp results
-  particles=$(key particles); dt=$(key time_step_s)
-  # Half a step before the lift's end, so the pause falls on the preparation's last step.
-  pause=$(awk -v s="$(key settle_s)" -v l="$(key lift_s)" -v dt="$dt" 'BEGIN {printf "%.12g", s + l - 0.5 * dt}')
+  local particles tmp results
+  particles=$(key particles)
   tmp=$(mktemp -d "${TMPDIR:-/tmp}/spreading-liggghts.XXXXXX")
   results=$tmp/results; : >"$results"
   now() { date +%s.%N; }
@@ -66,26 +64,30 @@ spreading_liggghts() {
       echo "LIGGGHTS $2 whole_$c $((ps + s)) $(plus "$pw" "$w")" | tee -a "$results"
     done
   }
-  run_spreadsim() {  # rep np
-    local c scen out t0 t1 t2 ps total rate
+  run_spreadsim() {  # rep np: one preparation, then each case's spread stage from it, as run.sh does
+    local c scen out prep t0 t1 t2 ps pw total rate
+    prep=$tmp/spreadsim-$1-np$2-preparation
+    t0=$(now)
+    "$SPREADSIM" prepare "$mine/scenario.toml" --threads "$2" --out "$prep" >"$prep.log" 2>&1 ||
+      { echo "spreadsim failed (preparation, np=$2):" >&2; tail -n 20 "$prep.log" >&2; exit 1; }
+    t1=$(now)
+    pw=$(minus "$t1" "$t0")
+    ps=$(sed -n 's/^prepared at t = .* (step \([0-9]*\)).*/\1/p' "$prep/log.txt" | tail -n 1)
+    [ -n "$ps" ] || { echo "$prep/log.txt: no 'prepared at' line to count the preparation's steps" >&2; exit 1; }
+    echo "spreadsim $2 prep $ps $pw" | tee -a "$results"
     for c in $cases; do
       scen=$mine/scenario.toml; [ "$c" = b ] && scen=$mine/scenario_oscillation.toml
       out=$tmp/spreadsim-$1-np$2-$c
-      t0=$(now)
-      "$SPREADSIM" run "$scen" --threads "$2" --out "$out" --pause-at-s "$pause" >"$out.prep.log" 2>&1 ||
-        { echo "spreadsim failed (preparation, case $c, np=$2):" >&2; tail -n 20 "$out.prep.log" >&2; exit 1; }
       t1=$(now)
-      "$SPREADSIM" run --restart "$out.partial" --threads "$2" >"$out.spread.log" 2>&1 ||
+      "$SPREADSIM" run "$scen" --threads "$2" --out "$out" --from-preparation "$prep" >"$out.spread.log" 2>&1 ||
         { echo "spreadsim failed (spread stage, case $c, np=$2):" >&2; tail -n 20 "$out.spread.log" >&2; exit 1; }
       t2=$(now)
-      ps=$(sed -n 's/^restart from the checkpoint at t = .* (step \([0-9]*\))$/\1/p' "$out/log.txt" | tail -n 1)
-      [ -n "$ps" ] || { echo "$out/log.txt: no restart line to count the preparation's steps" >&2; exit 1; }
       read -r total rate < <(python3 -c 'import json, sys; m = json.load(open(sys.argv[1])); print(m["steps"], m["particle_steps_per_s"])' "$out/metrics.json")
-      echo "spreadsim $2 prep $ps $(minus "$t1" "$t0")" | tee -a "$results"
       echo "spreadsim $2 spread_$c $((total - ps)) $(minus "$t2" "$t1") $rate" | tee -a "$results"
-      echo "spreadsim $2 whole_$c $total $(minus "$t2" "$t0")" | tee -a "$results"
+      echo "spreadsim $2 whole_$c $total $(plus "$pw" "$(minus "$t2" "$t1")")" | tee -a "$results"
     done
   }
+
   local rep np
   for rep in $(seq 1 "$REPS"); do
     for np in $NPS; do  # the codes' order alternates between repeats
