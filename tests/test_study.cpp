@@ -104,6 +104,12 @@ TEST_F(Study, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("base = \"nowhere.toml\"\n").find("base"), std::string::npos);
   EXPECT_NE(error_of("base = \"tiny/base.toml\"\nworkers = 3\n").find("workers"), std::string::npos);
+  // A name is a folder name, not a path; the axes may not multiply into an unbounded study.
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nname = \"../elsewhere\"\n").find("name"), std::string::npos);
+  std::string huge = "base = \"tiny/base.toml\"\n";
+  for (int axis = 0; axis < 16; ++axis)
+    huge += "[[axis]]\nkey = \"k.a" + std::to_string(axis) + "\"\nrange = {start = 0.0, stop = 1.0, count = 16}\n";
+  EXPECT_NE(error_of(huge).find("more than 100000"), std::string::npos) << error_of(huge);
   // Two axes on one key would override each other; a misspelt exclusion would never match.
   EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nvalues = [1]\n"
                      "[[axis]]\nkey = \"a.b\"\nvalues = [2]\n")

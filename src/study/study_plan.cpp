@@ -103,6 +103,9 @@ StudyPlan read_study(ConfigDocument& document) {
   ConfigSection root = document.root();
   StudyPlan plan;
   plan.name = root.string("name", std::filesystem::path(document.source_name()).stem().string());
+  // The name is the default study folder's (runs/<name>): a plain file name, never a path.
+  if (plan.name.empty() || plan.name == "." || plan.name == ".." || plan.name.find('/') != std::string::npos)
+    root.fail("name", "must be a plain folder name (no '/', not '.' or '..'), got '" + plan.name + "'");
   plan.base_scenario = root.existing_file("base");
   // [set] and [[exclude]] hold scenario keys, which are checked when the cases run.
   const ConfigSection set = root.section("set");
@@ -128,6 +131,13 @@ StudyPlan read_study(ConfigDocument& document) {
       if (!sets_key(plan, key))
         exclude.fail(key, "no axis, [set] or [[case]] of the study sets this key, so the exclusion would never match");
     exclude.mark_all_used();
+  }
+  std::size_t cases = std::max<std::size_t>(1, plan.listed.size());
+  for (const Axis& axis : plan.axes) {
+    if (cases > kMaxStudyCases / axis.values.size())
+      root.fail("axis", "the study's cases would be more than " + std::to_string(kMaxStudyCases) +
+                            "; split it into several studies");
+    cases *= axis.values.size();
   }
   set.mark_all_used();
   document.reject_unknown_keys();

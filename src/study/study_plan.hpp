@@ -36,6 +36,9 @@ struct StudyCase {
   std::vector<std::string> assignments() const;
 };
 
+// The most cases a study may have (listed cases times the axes' values): more is refused.
+inline constexpr std::size_t kMaxStudyCases = 100000;
+
 // Reads study.toml; errors name file, line and key. Axes give `values = [...]` or
 // `range = {start, stop, count}` (count evenly spaced numbers, both ends included). A study of
 // cases that are no product of axes lists them: `[[case]]` tables of dotted keys.
