@@ -7,6 +7,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/idle_cores.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_folder.hpp"
 #include "process/explicit_scenario.hpp"
 #include "process/run_scenario.hpp"
@@ -64,7 +65,7 @@ void report(const process::SpreadingOutcome& outcome) {
 // else) at `out` needs --overwrite, and an unfinished run's checkpoint is never thrown away.
 void refuse_to_replace(const std::filesystem::path& out, const RunArguments& args) {
   const std::filesystem::path partial = out.string() + ".partial";
-  if (std::filesystem::exists(partial / "checkpoint.bin"))
+  if (io::has_checkpoint(partial))
     throw Error(partial.string() + " holds an unfinished run: continue it with `spreadsim run --restart " +
                 partial.string() + "`, or remove that folder to start afresh");
   if (std::filesystem::exists(out) && !args.overwrite)

@@ -9,6 +9,12 @@
 
 namespace spreadsim::io {
 
+// The checkpoint a run's work folder (or a preparation folder) holds, and whether it holds one.
+inline std::filesystem::path checkpoint_in(const std::filesystem::path& folder) { return folder / "checkpoint.bin"; }
+inline bool has_checkpoint(const std::filesystem::path& folder) {
+  return std::filesystem::is_regular_file(checkpoint_in(folder));
+}
+
 struct RunProgress {
   std::vector<double> frame_times;  // frames already on disk
   double wall_time_s = 0.0;         // spent before this checkpoint

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/checkpoint.hpp"
 #include "process/spreading_setup.hpp"
 
 namespace spreadsim::process {
@@ -104,7 +105,7 @@ void check_preparation_fits(const fs::path& folder, const SpreadingScenario& res
     throw Error(folder.string() +
                 ": an unfinished preparation; finish it first with spreadsim run --restart " +
                 folder.string());
-  if (!fs::is_regular_file(file) || !fs::is_regular_file(folder / "checkpoint.bin"))
+  if (!fs::is_regular_file(file) || !io::has_checkpoint(folder))
     throw Error(folder.string() + ": not a finished preparation (it needs " + preparation_file +
                 " and checkpoint.bin; make one with `spreadsim prepare`)");
   toml::table stored;

@@ -74,7 +74,7 @@ class SpreadingRun {
 
   // Starts from a prepared state: its frames and wall time stay with the preparation.
   void start_from(const fs::path& preparation) {
-    const io::RunProgress saved = io::read_checkpoint(preparation / "checkpoint.bin", sim_);
+    const io::RunProgress saved = io::read_checkpoint(io::checkpoint_in(preparation), sim_);
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
     if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
     log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
@@ -165,7 +165,7 @@ class SpreadingRun {
   const fs::path& work_folder() const { return folder_.path(); }
 
  private:
-  fs::path checkpoint_file() const { return folder_.file("checkpoint.bin"); }
+  fs::path checkpoint_file() const { return io::checkpoint_in(folder_.path()); }
 
   void log(const std::string& line) {
     if (options_.progress) *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;

@@ -23,7 +23,7 @@ void prepare_once(const std::string& name, const fs::path& prepared, std::ostrea
   options.progress = progress;
   options.preparation_only = true;
   const fs::path partial = prepared.string() + ".partial";
-  options.restart = fs::is_regular_file(partial / "checkpoint.bin");
+  options.restart = io::has_checkpoint(partial);
   if (options.restart) {
     run_spreading(scenario_of_work_folder(partial), options);
     return;
@@ -84,7 +84,7 @@ SpreadBenchmark load_spread_benchmark(const std::string& name, const fs::path& f
     io::read_checkpoint(at_heap, *bench.simulation);
     return bench;
   }
-  io::read_checkpoint(prepared / "checkpoint.bin", *bench.simulation);
+  io::read_checkpoint(io::checkpoint_in(prepared), *bench.simulation);
   advance_to_heap(*bench.simulation, bench.tool, setup.stages, progress);
   io::write_checkpoint(at_heap, *bench.simulation, {});
   return bench;

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "io/checkpoint.hpp"
+
 namespace spreadsim::study {
 namespace fs = std::filesystem;
 namespace {
@@ -54,11 +56,13 @@ CaseStore::CaseStore(fs::path study_folder) : folder_(std::move(study_folder)), 
   fs::create_directories(cases_);
 }
 
+bool CaseStore::has_checkpoint(const StudyCase& c) const { return io::has_checkpoint(partial_folder(c)); }
+
 CaseState CaseStore::state(const StudyCase& c) const {
   if (fs::exists(run_folder(c) / "metrics.json")) return CaseState::done;
   if (lock_live(lock_file(c))) return CaseState::running;
   if (fs::exists(failure_file(c))) return CaseState::failed;
-  if (fs::exists(partial_folder(c) / "checkpoint.bin")) return CaseState::partial;
+  if (has_checkpoint(c)) return CaseState::partial;
   return CaseState::pending;
 }
 

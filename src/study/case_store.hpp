@@ -36,6 +36,8 @@ class CaseStore {
   std::filesystem::path lock_file(const StudyCase& c) const { return cases_ / (c.name + ".running"); }
   std::filesystem::path failure_file(const StudyCase& c) const { return cases_ / (c.name + ".failed"); }
   std::filesystem::path log_file(const StudyCase& c) const { return cases_ / (c.name + ".log"); }
+  // Whether the case's unfinished run can be continued (a failed one too).
+  bool has_checkpoint(const StudyCase& c) const;
   const std::filesystem::path& folder() const { return folder_; }
 
   // The calling process takes the case (writes its lock), refreshes its heartbeat, gives it back.

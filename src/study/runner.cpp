@@ -26,7 +26,7 @@ std::deque<Job> jobs_to_run(const std::vector<StudyCase>& cases, const CaseStore
       ++skipped;
     else
       // A failed case taken up again continues its last checkpoint, if it has one.
-      jobs.push_back({i, std::filesystem::exists(store.partial_folder(cases[i]) / "checkpoint.bin")});
+      jobs.push_back({i, store.has_checkpoint(cases[i])});
   }
   return jobs;
 }

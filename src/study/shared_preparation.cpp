@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "io/checkpoint.hpp"
 #include "process/preparation.hpp"
 #include "study/child_process.hpp"
 
@@ -51,7 +52,7 @@ std::vector<std::string> preparation_command(const SharedPreparation& p, const S
   const fs::path partial = p.folder.string() + ".partial";
   std::vector<std::string> args{settings.program.string(), "prepare", "--quiet", "--threads",
                                 std::to_string(settings.threads_per_case)};
-  if (fs::is_regular_file(partial / "checkpoint.bin")) {  // else it is made afresh, as a case is
+  if (io::has_checkpoint(partial)) {  // else it is made afresh, as a case is
     args.insert(args.end(), {"--restart", partial.string()});
     return args;
   }
