@@ -9,34 +9,20 @@
 #include "process/preparation.hpp"
 #include "process/run_spreading.hpp"
 #include "process/spreading_setup.hpp"
+#include "small_spread.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
 namespace {
 
-const std::filesystem::path mini =
-    std::filesystem::path(build_info::source_dir) / "tests" / "data" / "spreading_mini.toml";
-
-// The mini spread cut to 300 particles on a shorter bed: about 2 s at one thread.
-SpreadingScenario small_spread(const std::vector<std::string>& overrides = {}) {
-  ConfigDocument document = ConfigDocument::from_file(mini);
-  for (const char* assignment : {"powder.particles=300", "geometry.reservoir_length_mm=0.7",
-                                 "geometry.bed_length_mm=0.5", "analysis.window_start_mm=0.1",
-                                 "analysis.window_length_mm=0.3", "output.frames_every_s=0.01"})
-    document.apply_override(assignment);
-  for (const auto& assignment : overrides) document.apply_override(assignment);
-  return read_spreading_scenario(document);
-}
+using test::small_spread;
+using test::text_of;
+const std::filesystem::path& mini = test::mini_spread_file;
 
 SpreadingRunOptions options_for(const std::filesystem::path& out) {
   SpreadingRunOptions options;
   options.out_dir = out;
   return options;
-}
-
-std::string text_of(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 TEST(PreparationTable, HoldsWhatActsBeforeTheSpreadStageAndNothingElse) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/fnv_hash.hpp"
 #include "io/checkpoint.hpp"
 #include "process/spreading_setup.hpp"
 
@@ -90,13 +91,17 @@ void write_preparation_table(const fs::path& file, const SpreadingScenario& reso
 }
 
 std::string preparation_id(const SpreadingScenario& scenario) {
-  const std::string text = text_of(preparation_table(resolve_spreading_scenario(scenario)));
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV-1a, 64 bits
-  for (const unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ull;
   char id[17];
-  std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(id, sizeof id, "%016llx",
+                static_cast<unsigned long long>(preparation_key(resolve_spreading_scenario(scenario))));
   return std::string(id, 12);
 }
+
+std::uint64_t preparation_key(const SpreadingScenario& resolved) {
+  return fnv1a_64(text_of(preparation_table(resolved)));
+}
+
+std::uint64_t scenario_key(const SpreadingScenario& resolved) { return fnv1a_64(text_of(scenario_table(resolved))); }
 
 void check_preparation_fits(const fs::path& folder, const SpreadingScenario& resolved) {
   const fs::path file = folder / preparation_file;

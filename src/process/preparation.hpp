@@ -7,6 +7,7 @@
 // A preparation folder holds `checkpoint.bin` (the engine's state after the last step before the
 // spread stage begins), `preparation.toml` (the keys it depends on, resolved), the resolved
 // `scenario.toml` of the run that made it and its `log.txt`.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -27,6 +28,12 @@ void write_preparation_table(const std::filesystem::path& file, const SpreadingS
 // A short name for the preparation of a scenario (resolved or not): equal for scenarios whose
 // preparation tables are equal.
 std::string preparation_id(const SpreadingScenario& scenario);
+
+// The fingerprint a checkpoint carries of the values its state depends on: a preparation's of
+// its preparation keys (so any case that shares them may start from it), a run's of the whole
+// resolved scenario.
+std::uint64_t preparation_key(const SpreadingScenario& resolved);
+std::uint64_t scenario_key(const SpreadingScenario& resolved);
 
 // Throws spreadsim::Error, naming up to a few keys that differ and both values, unless the
 // folder holds a finished preparation of the resolved scenario's preparation keys.

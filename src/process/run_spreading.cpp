@@ -41,6 +41,11 @@ SpreadingSetup setup_from_folder(const fs::path& folder, const std::string& name
   return build_spreading_setup(scenario);
 }
 
+std::string unverified_note(const fs::path& checkpoint) {
+  return "note: " + checkpoint.string() +
+         " has the first checkpoint format, without checksum or scenario key: restored unverified";
+}
+
 // The particles of the layer: centres at most `layer_top` above the substrate.
 std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const dem::Domain& domain, double layer_top) {
   std::vector<analysis::Sphere> spheres;
@@ -59,7 +64,9 @@ class SpreadingRun {
         sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
         stop_before_s_(preparing ? std::optional<double>(setup_.stages.lift_end_s) : std::nullopt),
-        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s, sim_.time_step())) {
+        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s, sim_.time_step())),
+        key_{preparing ? preparation_key(setup_.resolved) : scenario_key(setup_.resolved),
+             folder_.file("scenario.toml").string()} {
     if (setup_.resolved.output.frames_every_s) {
       frames_.emplace(folder_.path());
       frame_every_ = std::max<std::int64_t>(1, std::llround(*setup_.resolved.output.frames_every_s / sim_.time_step()));
@@ -74,7 +81,9 @@ class SpreadingRun {
 
   // Starts from a prepared state: its frames and wall time stay with the preparation.
   void start_from(const fs::path& preparation) {
-    const io::RunProgress saved = io::read_checkpoint(io::checkpoint_in(preparation), sim_);
+    const io::StateKey key{preparation_key(setup_.resolved), (preparation / preparation_file).string()};
+    const io::RunProgress saved = io::read_checkpoint(io::checkpoint_in(preparation), sim_, key);
+    if (!saved.verified) log(unverified_note(io::checkpoint_in(preparation)));
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
     if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
     log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
@@ -82,7 +91,8 @@ class SpreadingRun {
   }
 
   void restore() {
-    const io::RunProgress saved = io::read_checkpoint(checkpoint_file(), sim_);
+    const io::RunProgress saved = io::read_checkpoint(checkpoint_file(), sim_, key_);
+    if (!saved.verified) log(unverified_note(checkpoint_file()));
     wall_before_ = saved.wall_time_s;
     if (frames_) {
       std::vector<std::string> names;
@@ -199,7 +209,7 @@ class SpreadingRun {
     checkpoint(wall_before_ + std::chrono::duration<double>(Clock::now() - session_start).count());
   }
   void checkpoint(double wall_time_s) {
-    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall_time_s});
+    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall_time_s}, key_);
   }
 
   void add_process_metrics(nlohmann::json& m) const {
@@ -234,6 +244,7 @@ class SpreadingRun {
   PosedBodies bodies_;
   std::optional<double> stop_before_s_;
   std::int64_t total_steps_;
+  io::StateKey key_;  // of the scenario values this run's state depends on
   struct PreparationUsed {
     fs::path folder;
     double wall_time_s;

@@ -80,13 +80,14 @@ SpreadBenchmark load_spread_benchmark(const std::string& name, const fs::path& f
                                                        setup.bodies);
   bench.tool = tool_index(*bench.simulation);
   const fs::path at_heap = folder / "at_heap.bin";
+  const io::StateKey key{preparation_key(setup.resolved), (prepared / "scenario.toml").string()};
   if (!bench.prepared_now) {
-    io::read_checkpoint(at_heap, *bench.simulation);
+    io::read_checkpoint(at_heap, *bench.simulation, key);
     return bench;
   }
-  io::read_checkpoint(io::checkpoint_in(prepared), *bench.simulation);
+  io::read_checkpoint(io::checkpoint_in(prepared), *bench.simulation, key);
   advance_to_heap(*bench.simulation, bench.tool, setup.stages, progress);
-  io::write_checkpoint(at_heap, *bench.simulation, {});
+  io::write_checkpoint(at_heap, *bench.simulation, {}, key);
   return bench;
 }
 
