@@ -151,11 +151,16 @@ TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {
   EXPECT_EQ(store.state(c), CaseState::partial);
   store.refresh(c);
   EXPECT_EQ(store.state(c), CaseState::running);
-  store.release(c);
+  std::filesystem::remove(store.lock_file(c));
   EXPECT_EQ(store.state(c), CaseState::partial);
-  store.claim(c);  // this process, on this host
-  EXPECT_EQ(store.state(c), CaseState::running);
-  store.release(c);
+  {
+    const std::optional<CaseClaim> claim = store.claim(c);  // this process, on this host
+    ASSERT_TRUE(claim);
+    EXPECT_EQ(store.state(c), CaseState::running);
+    EXPECT_FALSE(store.claim(c)) << "one case was taken twice";
+  }
+  EXPECT_FALSE(std::filesystem::exists(store.lock_file(c)));
+  EXPECT_EQ(store.state(c), CaseState::partial);
   std::ofstream(store.failure_file(c)) << "exit status 1\n";
   EXPECT_EQ(store.state(c), CaseState::failed);
   std::filesystem::create_directories(store.run_folder(c));

@@ -69,6 +69,30 @@ TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "cases" / "case_0001.failed"));
 }
 
+TEST_F(StudyCli, TwoRunnersOnOneStudyRunEachCaseOnce) {
+  write_tiny_base(dir_, "0.2");  // cases of about 0.3 s, so that the two runners overlap
+  write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\n"
+                      "values = [0.3, 0.4, 0.5, 0.6, 0.7, 0.8]\n");
+  const std::string one = std::string(SPREADSIM_BINARY) + " study " + (dir_ / "study.toml").string() + " --out " +
+                          (dir_ / "out").string() + " --workers 1 --threads-per-case 1";
+  const std::string both = "(" + one + " > " + (dir_ / "a.log").string() + " 2>&1; echo $? >> " +
+                           (dir_ / "a.log").string() + ") & (" + one + " > " + (dir_ / "b.log").string() + " 2>&1" +
+                           "; echo $? >> " + (dir_ / "b.log").string() + ") & wait";
+  ASSERT_EQ(std::system(both.c_str()), 0);
+  const std::string logs = text_of(dir_ / "a.log") + text_of(dir_ / "b.log");
+  std::size_t started = 0;
+  for (auto at = logs.find(" started"); at != std::string::npos; at = logs.find(" started", at + 1)) ++started;
+  EXPECT_EQ(started, 6u) << logs;
+  EXPECT_NE(logs.find("another runner has taken it"), std::string::npos) << "the runners did not overlap:\n" << logs;
+  EXPECT_EQ(logs.find("FAILED"), std::string::npos) << logs;
+  for (int i = 0; i < 6; ++i) {
+    const auto name = "case_000" + std::to_string(i);
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "cases" / name / "metrics.json")) << name;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "cases" / (name + ".failed"))) << name;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "cases" / (name + ".running"))) << name;
+  }
+}
+
 TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   // Two kinematics of a 300-particle spread share one preparation.
   const std::string mini = std::string(SPREADSIM_TEST_DATA_DIR) + "/spreading_mini.toml";

@@ -33,13 +33,19 @@ RunFolder::RunFolder(fs::path destination, Resumable, bool continue_existing)
   temporary_ = destination_.parent_path() / (destination_.filename().string() + partial_suffix);
   std::error_code ec;
   if (continue_existing) {
-    if (!fs::is_directory(temporary_)) throw Error(temporary_.string() + ": no unfinished run to continue");
+    if (!fs::is_directory(temporary_))
+      throw Error(temporary_.string() + ": no unfinished run to continue");
+    lock_ = FolderLock::take(temporary_);
     return;
   }
   fs::create_directories(destination_.parent_path(), ec);
-  fs::remove_all(temporary_, ec);
+  if (fs::is_directory(temporary_)) {
+    const FolderLock old = FolderLock::take(temporary_);  // not cleared under a live run
+    fs::remove_all(temporary_, ec);
+  }
   fs::create_directory(temporary_, ec);
   if (ec) throw Error(temporary_.string() + ": cannot create folder: " + ec.message());
+  lock_ = FolderLock::take(temporary_);
 }
 
 RunFolder RunFolder::resumable(fs::path destination, bool continue_existing) {
@@ -57,8 +63,11 @@ fs::path RunFolder::destination_of_partial(const fs::path& partial) {
 }
 
 RunFolder::RunFolder(RunFolder&& other) noexcept
-    : destination_(std::move(other.destination_)), temporary_(std::move(other.temporary_)),
-      committed_(other.committed_), keep_on_failure_(other.keep_on_failure_) {
+    : destination_(std::move(other.destination_)),
+      temporary_(std::move(other.temporary_)),
+      committed_(other.committed_),
+      keep_on_failure_(other.keep_on_failure_),
+      lock_(std::move(other.lock_)) {
   other.committed_ = true;  // the moved-from folder owns nothing
 }
 
@@ -72,8 +81,8 @@ void RunFolder::commit() {
   std::error_code ec;
   fs::path previous;
   if (fs::exists(destination_)) {
-    previous = destination_.parent_path() / ("." + destination_.filename().string() + ".previous-" +
-                                             std::to_string(::getpid()));
+    previous = destination_.parent_path() /
+               ("." + destination_.filename().string() + ".previous-" + std::to_string(::getpid()));
     fs::rename(destination_, previous, ec);
     if (ec) throw Error(destination_.string() + ": cannot replace: " + ec.message());
   }
@@ -82,7 +91,9 @@ void RunFolder::commit() {
     std::error_code restore;
     fs::rename(previous, destination_, restore);  // put the older run back
   }
-  if (ec) throw Error(destination_.string() + ": cannot move the finished run into place: " + ec.message());
+  if (ec)
+    throw Error(destination_.string() +
+                ": cannot move the finished run into place: " + ec.message());
   committed_ = true;
   if (!previous.empty()) fs::remove_all(previous, ec);
 }

@@ -2,6 +2,9 @@
 // An output folder that appears only when complete: everything is written into a temporary
 // sibling folder, which `commit()` renames into place (replacing an older run of the same name).
 #include <filesystem>
+#include <optional>
+
+#include "io/folder_lock.hpp"
 
 namespace spreadsim::io {
 
@@ -11,7 +14,8 @@ class RunFolder {
 
   // A run that can be restarted works in the visible sibling `<destination>.partial`, which is
   // kept when the run fails so that its checkpoint can be continued. `continue_existing` opens
-  // that folder as it is (a restart); otherwise an old one is cleared.
+  // that folder as it is (a restart); otherwise an old one is cleared. Either way the folder is
+  // locked while this object lives: a second process working in it is refused.
   static RunFolder resumable(std::filesystem::path destination, bool continue_existing);
   // The destination a `.partial` work folder belongs to.
   static std::filesystem::path destination_of_partial(const std::filesystem::path& partial);
@@ -31,6 +35,7 @@ class RunFolder {
   std::filesystem::path destination_, temporary_;
   bool committed_ = false;
   bool keep_on_failure_ = false;
+  std::optional<FolderLock> lock_;
 };
 
 }  // namespace spreadsim::io

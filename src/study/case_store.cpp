@@ -1,6 +1,7 @@
 #include "study/case_store.hpp"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -21,17 +22,31 @@ bool process_alive(long pid) {
   return paren == std::string::npos || paren + 2 >= text.size() || text[paren + 2] != 'Z';
 }
 
-// Whether the runner named by a lock still works on its case.
-bool lock_live(const fs::path& lock_file) {
+// Whether the runner a lock file names still works on its case (for runners that do not hold
+// the lock where this process can see it: on another host, or of an earlier spreadsim).
+bool named_runner_live(const fs::path& lock_file, bool self_counts) {
   std::ifstream lock(lock_file);
   long pid = 0;
   std::string host;
   if (!(lock >> pid)) return false;
   lock >> host;  // locks without a host are this machine's
-  if (host.empty() || host == host_name()) return process_alive(pid);
+  if (host.empty() || host == host_name())
+    return process_alive(pid) && (self_counts || pid != ::getpid());
   std::error_code error;
   const auto touched = fs::last_write_time(lock_file, error);
   return !error && fs::file_time_type::clock::now() - touched < lock_expiry;
+}
+
+bool lock_live(const fs::path& lock_file) {
+  return io::lock_held(lock_file) || named_runner_live(lock_file, true);
+}
+
+// Whether `lock` holds the file that now has the name `file` (not one removed meanwhile).
+bool holds_named_file(const io::FolderLock& lock, const fs::path& file) {
+  struct stat held {
+  }, named{};
+  return ::fstat(lock.descriptor(), &held) == 0 && ::stat(file.c_str(), &named) == 0 &&
+         held.st_dev == named.st_dev && held.st_ino == named.st_ino;
 }
 
 }  // namespace
@@ -44,19 +59,27 @@ std::string host_name() {
 
 std::string to_string(CaseState state) {
   switch (state) {
-    case CaseState::running: return "running";
-    case CaseState::partial: return "partial";
-    case CaseState::done: return "done";
-    case CaseState::failed: return "failed";
-    default: return "pending";
+    case CaseState::running:
+      return "running";
+    case CaseState::partial:
+      return "partial";
+    case CaseState::done:
+      return "done";
+    case CaseState::failed:
+      return "failed";
+    default:
+      return "pending";
   }
 }
 
-CaseStore::CaseStore(fs::path study_folder) : folder_(std::move(study_folder)), cases_(folder_ / "cases") {
+CaseStore::CaseStore(fs::path study_folder)
+    : folder_(std::move(study_folder)), cases_(folder_ / "cases") {
   fs::create_directories(cases_);
 }
 
-bool CaseStore::has_checkpoint(const StudyCase& c) const { return io::has_checkpoint(partial_folder(c)); }
+bool CaseStore::has_checkpoint(const StudyCase& c) const {
+  return io::has_checkpoint(partial_folder(c));
+}
 
 CaseState CaseStore::state(const StudyCase& c) const {
   if (fs::exists(run_folder(c) / "metrics.json")) return CaseState::done;
@@ -66,15 +89,39 @@ CaseState CaseStore::state(const StudyCase& c) const {
   return CaseState::pending;
 }
 
-void CaseStore::claim(const StudyCase& c) const {
-  std::ofstream(lock_file(c)) << ::getpid() << " " << host_name() << "\n";
+CaseClaim::CaseClaim(fs::path lock_file, io::FolderLock lock)
+    : lock_file_(std::move(lock_file)), lock_(std::move(lock)) {}
+
+CaseClaim::CaseClaim(CaseClaim&& other) noexcept
+    : lock_file_(std::move(other.lock_file_)), lock_(std::move(other.lock_)) {
+  other.lock_.reset();
+}
+
+CaseClaim::~CaseClaim() {
+  if (!lock_) return;  // moved from
+  std::error_code ignored;
+  fs::remove(lock_file_, ignored);  // while still locked: a runner waiting on it sees it gone
+}
+
+std::optional<CaseClaim> CaseStore::claim(const StudyCase& c) const {
+  const fs::path file = lock_file(c);
+  for (int attempt = 0; attempt < 3 && state(c) != CaseState::done; ++attempt) {
+    std::ofstream(file, std::ios::app).flush();  // exists, contents kept
+    std::optional<io::FolderLock> lock = io::FolderLock::try_take(file);
+    if (!lock) return std::nullopt;
+    if (!holds_named_file(*lock, file)) continue;  // given back between the open and the lock
+    if (named_runner_live(file, false)) return std::nullopt;
+    CaseClaim claim(file, std::move(*lock));
+    if (state(c) == CaseState::done) return std::nullopt;  // the claim's end removes the lock file
+    std::ofstream(file, std::ios::trunc) << ::getpid() << " " << host_name() << "\n";
+    return claim;
+  }
+  return std::nullopt;
 }
 
 void CaseStore::refresh(const StudyCase& c) const {
   std::error_code ignored;  // a lock removed meanwhile needs no heartbeat
   fs::last_write_time(lock_file(c), fs::file_time_type::clock::now(), ignored);
 }
-
-void CaseStore::release(const StudyCase& c) const { fs::remove(lock_file(c)); }
 
 }  // namespace spreadsim::study

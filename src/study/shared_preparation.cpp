@@ -4,12 +4,15 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "io/checkpoint.hpp"
+#include "io/folder_lock.hpp"
 #include "process/preparation.hpp"
 #include "study/child_process.hpp"
 
@@ -45,11 +48,15 @@ bool waits_for_it(const SharedPreparation& p, const std::vector<StudyCase>& case
   return false;
 }
 
+fs::path partial_of(const SharedPreparation& p) {
+  return p.folder.string() + ".partial";
+}
+
 // `spreadsim prepare` with the first case's overrides, or the restart of an unfinished one.
 std::vector<std::string> preparation_command(const SharedPreparation& p, const StudyPlan& plan,
                                              const std::vector<StudyCase>& cases,
                                              const RunnerSettings& settings) {
-  const fs::path partial = p.folder.string() + ".partial";
+  const fs::path partial = partial_of(p);
   std::vector<std::string> args{settings.program.string(), "prepare", "--quiet", "--threads",
                                 std::to_string(settings.threads_per_case)};
   if (io::has_checkpoint(partial)) {  // else it is made afresh, as a case is
@@ -64,6 +71,14 @@ std::vector<std::string> preparation_command(const SharedPreparation& p, const S
 
 fs::path log_of(const SharedPreparation& p) {
   return p.folder.string() + ".log";
+}
+
+// A preparation another runner is making (a second study on the same folder) is waited for.
+void wait_while_another_makes(const SharedPreparation& p,
+                              const std::function<void(const std::string&)>& say) {
+  if (!io::lock_held(partial_of(p))) return;
+  say("preparation " + p.id + " is being made by another runner; waiting for it");
+  while (io::lock_held(partial_of(p))) std::this_thread::sleep_for(std::chrono::seconds(2));
 }
 
 std::size_t fail_cases_of(const SharedPreparation& p, int status,
@@ -100,16 +115,20 @@ std::vector<SharedPreparation> plan_shared_preparations(const StudyPlan& plan,
 std::size_t make_shared_preparations(const std::vector<SharedPreparation>& preparations,
                                      const StudyPlan& plan, const std::vector<StudyCase>& cases,
                                      const CaseStore& store, const RunnerSettings& settings) {
-  std::vector<const SharedPreparation*> missing;
-  for (const auto& p : preparations)
-    if (!fs::is_directory(p.folder) && waits_for_it(p, cases, store, settings.retry_failed))
-      missing.push_back(&p);
-  if (missing.empty()) return 0;
-  fs::create_directories(store.folder() / "preparations");
   const auto say = [&](const std::string& line) {
     if (settings.progress)
       *settings.progress << "study " << plan.name << ": " << line << "\n" << std::flush;
   };
+  const auto is_missing = [&](const SharedPreparation& p) {
+    return !fs::is_directory(p.folder) && waits_for_it(p, cases, store, settings.retry_failed);
+  };
+  std::vector<const SharedPreparation*> missing;
+  for (const auto& p : preparations) {
+    if (is_missing(p)) wait_while_another_makes(p, say);
+    if (is_missing(p)) missing.push_back(&p);
+  }
+  if (missing.empty()) return 0;
+  fs::create_directories(store.folder() / "preparations");
   std::map<int, const SharedPreparation*> running;
   std::size_t next = 0, failed_cases = 0;
   const auto start = std::chrono::steady_clock::now();
