@@ -44,11 +44,11 @@ TEST(Config, NumbersIntegersBooleansStringsAndFallbacks) {
   EXPECT_DOUBLE_EQ(m.required_number("density_kg_m3"), 4430.0);
   EXPECT_FALSE(m.boolean("tension_cutoff", true));
   EXPECT_EQ(m.string("rolling_model", "coulomb"), "viscous");
-  EXPECT_EQ(m.integer("count", 0), 7);
+  EXPECT_EQ(m.integer("count", 0, 0, 100), 7);
   // Absent keys give the fallback, or nothing.
   EXPECT_DOUBLE_EQ(m.number("friction", 0.8), 0.8);
   EXPECT_FALSE(m.optional_number("friction").has_value());
-  EXPECT_EQ(m.integer("missing", -3), -3);
+  EXPECT_EQ(m.integer("missing", -3, -10, 10), -3);
   EXPECT_TRUE(m.has("restitution"));
   EXPECT_FALSE(m.has("friction"));
   EXPECT_EQ(m.full_key("restitution"), "material.restitution");
@@ -85,7 +85,7 @@ TEST(Config, OtherWrongTypesAreErrors) {
       "sub = 2\n",
       "types.toml");
   const ConfigSection s = doc.root().section("s");
-  EXPECT_EQ(config_error_of([&] { s.integer("real", 0); }).key(), "s.real");
+  EXPECT_EQ(config_error_of([&] { s.integer("real", 0, 0, 10); }).key(), "s.real");
   EXPECT_EQ(config_error_of([&] { s.boolean("flag", false); }).key(), "s.flag");
   EXPECT_EQ(config_error_of([&] { s.string("name", ""); }).key(), "s.name");
   EXPECT_EQ(config_error_of([&] { s.section("sub"); }).key(), "s.sub");

@@ -462,9 +462,9 @@ TEST_F(Scenario, FailedRunLeavesNoFolder) {
   // An impossible step that only the Simulation sees (the reader was given a sane one).
   sc.simulation.time_step = 1.0;
   const fs::path out = dir_ / "runs" / "failed";
+  fs::create_directories(out.parent_path());
   EXPECT_THROW(run_explicit_scenario(sc, {out, nullptr}), Error);
   EXPECT_FALSE(fs::exists(out));
-  ASSERT_TRUE(fs::is_directory(out.parent_path()));
   EXPECT_EQ(entries_containing(out.parent_path(), "incomplete"), 0);
 
   sc = read(write_scenario(basic()));

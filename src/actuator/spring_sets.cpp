@@ -32,9 +32,7 @@ bool is_column_name(const std::string& name) {
 SpringGroup read_group(const ConfigSection& s) {
   SpringGroup g;
   g.rate_n_m = positive(s, "rate_n_mm") * kNewtonPerMillimetre;
-  const long parallel = s.integer("parallel", 1);
-  if (parallel < 1) s.fail("parallel", "must be at least 1");
-  g.parallel = static_cast<int>(parallel);
+  g.parallel = static_cast<int>(s.integer("parallel", 1, 1, 1'000'000));
   return g;
 }
 

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace spreadsim {
 namespace {
@@ -194,7 +197,9 @@ void ConfigSection::mark_all_used() const {
 
 double ConfigSection::as_number(const std::string& key, const toml::node& node) const {
   if (!node.is_number()) fail(key, std::string("expected a number, got ") + type_name(node));
-  return *node.value<double>();
+  const double value = *node.value<double>();
+  if (!std::isfinite(value)) fail(key, "must be a finite number, got " + format_number(value));
+  return value;
 }
 
 double ConfigSection::number(const std::string& key, double fallback) const {
@@ -213,11 +218,15 @@ double ConfigSection::required_number(const std::string& key) const {
   return as_number(key, *node);
 }
 
-long ConfigSection::integer(const std::string& key, long fallback) const {
+long ConfigSection::integer(const std::string& key, long fallback, long min, long max) const {
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   if (!node->is_integer()) fail(key, std::string("expected an integer, got ") + type_name(*node));
-  return static_cast<long>(*node->value<int64_t>());
+  const std::int64_t value = *node->value<std::int64_t>();
+  if (value < min || value > max)
+    fail(key, "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " +
+                  std::to_string(value));
+  return static_cast<long>(value);
 }
 
 bool ConfigSection::boolean(const std::string& key, bool fallback) const {
@@ -250,8 +259,11 @@ Vec3 ConfigSection::vec3(const std::string& key, const Vec3& fallback) const {
   if (!array || array->size() != 3 ||
       !std::all_of(array->begin(), array->end(), [](const toml::node& n) { return n.is_number(); }))
     fail(key, "expected an array of three numbers");
-  return {*array->get(0)->value<double>(), *array->get(1)->value<double>(),
-          *array->get(2)->value<double>()};
+  const Vec3 value{*array->get(0)->value<double>(), *array->get(1)->value<double>(),
+                   *array->get(2)->value<double>()};
+  if (!std::isfinite(value.x) || !std::isfinite(value.y) || !std::isfinite(value.z))
+    fail(key, "expected three finite numbers");
+  return value;
 }
 
 Vec3 ConfigSection::required_vec3(const std::string& key) const {

@@ -47,13 +47,16 @@ class ConfigDocument {
 };
 
 // One table of the document, addressed by its dotted path. Every accessor marks its key used.
+// Every number read is finite: NaN and infinity are errors at their key, whatever the reader.
 class ConfigSection {
  public:
   bool has(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
   double required_number(const std::string& key) const;
   std::optional<double> optional_number(const std::string& key) const;
-  long integer(const std::string& key, long fallback) const;
+  // An integer from `min` to `max`; anything else (a float, a value out of range) is an error
+  // naming the range.
+  long integer(const std::string& key, long fallback, long min, long max) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   // One of `choices`; anything else is an error listing them.

@@ -1,6 +1,10 @@
 #include "io/run_folder.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 #include <string>
 
@@ -10,12 +14,29 @@ namespace spreadsim::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// `.NAME.incomplete-PID` folders of NAME whose process is gone (killed before it could clean up).
+void remove_abandoned_temporaries(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".incomplete-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string entry_name = entry.path().filename().string();
+    if (!entry_name.starts_with(prefix)) continue;
+    const long pid = std::strtol(entry_name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
 RunFolder::RunFolder(fs::path destination) : destination_(fs::absolute(std::move(destination))) {
   if (destination_.filename().empty()) destination_ = destination_.parent_path();
   const fs::path parent = destination_.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw Error(parent.string() + ": cannot create folder: " + ec.message());
+  remove_abandoned_temporaries(parent, destination_.filename().string());
   temporary_ = parent / ("." + destination_.filename().string() + ".incomplete-" +
                          std::to_string(::getpid()));
   fs::remove_all(temporary_, ec);
@@ -75,6 +96,13 @@ RunFolder::~RunFolder() {
   if (committed_ || keep_on_failure_) return;
   std::error_code ec;
   fs::remove_all(temporary_, ec);
+}
+
+void RunFolder::discard() {
+  std::error_code ec;
+  fs::remove_all(temporary_, ec);
+  committed_ = true;
+  lock_.reset();
 }
 
 void RunFolder::commit() {

@@ -10,6 +10,7 @@ namespace spreadsim::io {
 
 class RunFolder {
  public:
+  // Hidden temporary folders of this destination left by killed processes are removed.
   explicit RunFolder(std::filesystem::path destination);
 
   // A run that can be restarted works in the visible sibling `<destination>.partial`, which is
@@ -28,6 +29,8 @@ class RunFolder {
   const std::filesystem::path& destination() const { return destination_; }
   std::filesystem::path file(const std::string& name) const { return temporary_ / name; }
   void commit();
+  // Removes the folder now, for a run that failed before it had anything to keep.
+  void discard();
 
  private:
   struct Resumable {};

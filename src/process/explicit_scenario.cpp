@@ -97,7 +97,7 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   sc.simulation.neighbours.skin = sim.number("neighbour_skin_m", 0.25 * d_max);
   require(sc.simulation.neighbours.skin > 0.0, sim, "neighbour_skin_m", "must be positive");
   sc.simulation.neighbours.resort_every_builds =
-      static_cast<int>(sim.integer("resort_every_builds", sc.simulation.neighbours.resort_every_builds));
+      static_cast<int>(sim.integer("resort_every_builds", sc.simulation.neighbours.resort_every_builds, 0, 1'000'000));
   require(sc.simulation.neighbours.resort_every_builds >= 0, sim, "resort_every_builds", "must not be negative");
   check_periodic_lengths(sc, domain);
 

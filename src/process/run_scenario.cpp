@@ -7,9 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/progress.hpp"
 #include "io/report_files.hpp"
 #include "io/run_folder.hpp"
@@ -17,6 +19,19 @@
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
+namespace {
+
+// An explicit run has no speed limit, but a state that is not finite is never a result.
+void require_finite_state(const dem::Simulation& sim) {
+  const auto bad = sim.find_instability(std::numeric_limits<double>::infinity());
+  if (!bad) return;
+  throw Error("the run went unstable at t = " + format_number(sim.time()) + " s: particle " +
+              std::to_string(bad->particle_id) +
+              " has a position or velocity that is not finite (overlapping particles in the input, or too large a "
+              "simulation.time_step_s); nothing was written");
+}
+
+}  // namespace
 
 nlohmann::json state_metrics(const dem::Simulation& sim) {
   const auto& p = sim.particles();
@@ -45,15 +60,15 @@ nlohmann::json state_metrics(const dem::Simulation& sim) {
 }
 
 nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const RunOptions& options) {
-  io::RunFolder folder(options.out_dir);
   dem::Simulation sim(scenario.simulation, scenario.particle_store(), scenario.walls);
   const std::int64_t steps = steps_for(scenario.duration_s, sim.time_step());
+  const std::int64_t frame_every =
+      scenario.output.frames_every_s ? steps_between_frames(*scenario.output.frames_every_s, sim.time_step(), steps) : 0;
+  io::RunFolder folder(options.out_dir);
 
   std::optional<io::FrameSeries> frames;
-  std::int64_t frame_every = 0;
   if (scenario.output.frames_every_s) {
     frames.emplace(folder.path());
-    frame_every = std::max<std::int64_t>(1, std::llround(*scenario.output.frames_every_s / sim.time_step()));
     frames->write(sim.particles(), sim.time());
   }
 
@@ -62,6 +77,7 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   for (std::int64_t s = 1; s <= steps; ++s) {
     sim.step();
     if (frames && s % frame_every == 0) frames->write(sim.particles(), sim.time());
+    if (s % guard_every_steps == 0 || s == steps) require_finite_state(sim);
     progress.update(s);
   }
   const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

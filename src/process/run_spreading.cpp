@@ -31,7 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::int64_t guard_every_steps = 200;
 
 // The set-up is built from the written scenario.toml, for a fresh run as for a restart, so both
 // use the very same numbers.
@@ -69,7 +68,7 @@ class SpreadingRun {
              folder_.file("scenario.toml").string()} {
     if (setup_.resolved.output.frames_every_s) {
       frames_.emplace(folder_.path());
-      frame_every_ = std::max<std::int64_t>(1, std::llround(*setup_.resolved.output.frames_every_s / sim_.time_step()));
+      frame_every_ = steps_between_frames(*setup_.resolved.output.frames_every_s, sim_.time_step(), total_steps_);
     }
   }
 
@@ -278,7 +277,14 @@ SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const Spreadin
   if (resolved && options.preparation_only) write_preparation_table(folder.file(preparation_file), *resolved);
   // A restart goes on as what it was started as.
   const bool preparing = fs::is_regular_file(folder.file(preparation_file));
-  SpreadingSetup setup = setup_from_folder(folder.path(), name);
+  SpreadingSetup setup = [&] {
+    try {
+      return setup_from_folder(folder.path(), name);
+    } catch (...) {
+      if (!options.restart) folder.discard();  // a fresh run that could not start leaves nothing
+      throw;
+    }
+  }();
   SpreadingRun run(std::move(setup), std::move(folder), options, preparing);
   if (options.restart) run.restore();
   else if (options.from_preparation) run.start_from(*options.from_preparation);

@@ -1,10 +1,12 @@
 #include "process/scenario_sections.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 
 namespace spreadsim::process {
 
@@ -21,7 +23,21 @@ nlohmann::json to_json(const toml::table& table) {
 }
 
 std::int64_t steps_for(double duration, double time_step) {
-  return static_cast<std::int64_t>(std::ceil(duration / time_step - 1e-9));
+  const double steps = std::ceil(duration / time_step - 1e-9);
+  if (!(steps <= kMaxSteps))
+    throw Error("a run of " + format_number(duration) + " s at simulation.time_step_s = " + format_number(time_step) +
+                " s takes " + format_number(steps) + " steps, more than the " + format_number(kMaxSteps) +
+                " any run can finish; check the time step and the durations");
+  return static_cast<std::int64_t>(steps);
+}
+
+std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps) {
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(std::min(frames_every_s / time_step, kMaxSteps)));
+  const std::int64_t frames = total_steps / every + 1;
+  if (frames > kMaxFrames)
+    throw Error("output.frames_every_s = " + format_number(frames_every_s) + " s would write " + std::to_string(frames) +
+                " frames, more than " + std::to_string(kMaxFrames) + "; write them less often");
+  return every;
 }
 
 dem::Material read_material(const ConfigSection& s) {

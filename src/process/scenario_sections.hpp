@@ -25,8 +25,21 @@ inline toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; 
 void write_resolved_scenario(const std::filesystem::path& file, const toml::table& resolved);
 // The same table as JSON, for metrics.json.
 nlohmann::json to_json(const toml::table& table);
-// Steps that cover `duration` (a last partial step counts as one).
+// A run of more steps could not end in any wall time (1e11 steps is a year at 3,000 steps/s),
+// and near 9e18 the count would overflow: such a time step or duration is a mistake.
+inline constexpr double kMaxSteps = 1e11;
+// How often a run checks its state for values that are not finite (and a spreading run, for
+// speeds above its limit).
+inline constexpr std::int64_t guard_every_steps = 200;
+// A run writing more frames than this fills a disk with pictures nobody opens one by one.
+inline constexpr std::int64_t kMaxFrames = 100'000;
+
+// Steps that cover `duration` (a last partial step counts as one); throws spreadsim::Error naming
+// simulation.time_step_s when they exceed kMaxSteps.
 std::int64_t steps_for(double duration, double time_step);
+// Steps between frames written every `frames_every_s`; throws spreadsim::Error naming
+// output.frames_every_s when a run of `total_steps` would write more than kMaxFrames.
+std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps);
 
 // [material]: the contact law's parameters, defaults from the reference study.
 dem::Material read_material(const ConfigSection& section);

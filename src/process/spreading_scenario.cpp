@@ -1,7 +1,10 @@
 #include "process/spreading_scenario.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 
 #include "core/format.hpp"
@@ -33,11 +36,26 @@ std::optional<double> optional_positive(const ConfigSection& s, const std::strin
   return *value * unit;
 }
 
+// What a spreading run holds per particle (its state, neighbour list, contact history, close
+// pairs and the analysis' share): about 2.6 kB on the paper's case (110 MB resident for 42,000
+// particles), rounded up.
+constexpr double bytes_per_particle = 3000.0;
+
+// Refuses a particle count whose run could not fit this machine's memory, before any of it is
+// allocated (an allocation failure names no key).
+void require_memory_for(long particles, const ConfigSection& s) {
+  const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  const double needed = static_cast<double>(particles) * bytes_per_particle;
+  if (available > 0.0 && needed > 0.8 * available)
+    s.fail("particles", "a run of " + std::to_string(particles) + " particles needs about " +
+                            format_number(needed / 1073741824.0) + " GiB of memory; this machine has " +
+                            format_number(available / 1073741824.0) + " GiB");
+}
+
 PowderSpec read_powder(const ConfigSection& s) {
   PowderSpec p;
-  const long count = s.integer("particles", p.particles);
-  require(count > 0 && count < 100'000'000, s, "particles", "must be between 1 and 1e8");
-  p.particles = count;
+  p.particles = s.integer("particles", p.particles, 1, 99'999'999);
+  require_memory_for(p.particles, s);
   p.d10_m = positive(s, "d10_um", p.d10_m, um);
   p.d50_m = positive(s, "d50_um", p.d50_m, um);
   p.d90_m = positive(s, "d90_um", p.d90_m, um);
@@ -46,9 +64,7 @@ PowderSpec read_powder(const ConfigSection& s) {
   require(p.cutoff_m > p.d90_m, s, "cutoff_um", "must exceed D90");
   p.basis = s.choice("basis", "number", {"number", "volume"}) == "volume" ? powder::PercentileBasis::volume
                                                                            : powder::PercentileBasis::number;
-  const long seed = s.integer("seed", 1);
-  require(seed >= 0, s, "seed", "must not be negative");
-  p.seed = static_cast<std::uint64_t>(seed);
+  p.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   return p;
 }
 
@@ -74,8 +90,7 @@ ToolSpec read_tool(const ConfigSection& s, const dem::Material& material) {
           : shape == "blade" ? ToolShape::blade : ToolShape::stl;
   if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder) t.diameter_m = positive(s, "diameter_mm", t.diameter_m, mm);
   if (t.shape == ToolShape::roller) {
-    t.segments = static_cast<int>(s.integer("segments", t.segments));
-    require(t.segments >= 3, s, "segments", "must be at least 3");
+    t.segments = static_cast<int>(s.integer("segments", t.segments, 3, 10'000));
   }
   if (t.shape == ToolShape::blade) {
     t.blade_thickness_m = positive(s, "thickness_mm", t.blade_thickness_m, mm);
@@ -164,8 +179,7 @@ NumericsSpec read_numerics(const ConfigSection& s) {
   n.time_step_s = optional_positive(s, "time_step_s", 1.0);
   n.allow_unstable_time_step = s.boolean("allow_unstable_time_step", false);
   n.neighbour_skin_m = optional_positive(s, "neighbour_skin_m", 1.0);
-  n.resort_every_builds = static_cast<int>(s.integer("resort_every_builds", n.resort_every_builds));
-  require(n.resort_every_builds >= 0, s, "resort_every_builds", "must not be negative");
+  n.resort_every_builds = static_cast<int>(s.integer("resort_every_builds", n.resort_every_builds, 0, 1'000'000));
   n.max_particle_speed_m_s = positive(s, "max_particle_speed_m_s", n.max_particle_speed_m_s, 1.0);
   return n;
 }

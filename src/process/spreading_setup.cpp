@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "process/scenario_sections.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 
@@ -126,6 +127,32 @@ struct Resolution {
   ToolExtent extent;
 };
 
+// The analysis' grids over the evaluation window, at most this many cells each: beyond, the
+// allocation after the whole run would fail.
+constexpr double max_analysis_cells = 1e9;
+
+void require_analysis_grid(double cell_m, const char* key, const SpreadingScenario& sc) {
+  const double cells = std::ceil(sc.analysis.window_length_m / cell_m) * std::ceil(sc.bed.width_m / cell_m);
+  if (cells > max_analysis_cells)
+    throw Error(std::string("analysis.") + key + " = " + format_number(cell_m * 1e6) + " um makes " +
+                format_number(cells) + " cells over the evaluation window, more than " +
+                format_number(max_analysis_cells) + "; choose a larger one");
+}
+
+// Everything the run will need to hold or count, checked before it starts: the step and frame
+// counts and the analysis grids (errors naming the key).
+void require_feasible_run(const SpreadingScenario& sc) {
+  const auto& st = sc.stages;
+  const double end = *st.settle_s + *st.lift_s + (*st.tool_stop_x_m - *st.tool_start_x_m) / st.traverse_velocity_m_s + st.relax_s;
+  const std::int64_t steps = steps_for(end, *sc.numerics.time_step_s);
+  if (sc.output.frames_every_s) steps_between_frames(*sc.output.frames_every_s, *sc.numerics.time_step_s, steps);
+  if (sc.analysis.voxel_m > sc.analysis.bin_m)
+    throw Error("analysis.voxel_um = " + format_number(sc.analysis.voxel_m * 1e6) + " must not exceed analysis.bin_um = " +
+                format_number(sc.analysis.bin_m * 1e6));
+  require_analysis_grid(sc.analysis.voxel_m, "voxel_um", sc);
+  require_analysis_grid(sc.analysis.pixel_m, "pixel_um", sc);
+}
+
 Resolution resolve(const SpreadingScenario& scenario) {
   Resolution r{scenario, sample_diameters(scenario.powder), {}, 0.0, 0.0, 0.0, 0.0, geometry::Cylinder{}, {}};
   SpreadingScenario& sc = r.sc;
@@ -172,6 +199,7 @@ Resolution resolve(const SpreadingScenario& scenario) {
   if (!sc.stages.tool_stop_x_m) sc.stages.tool_stop_x_m = bed.bed_length_m + d_max;
   if (*sc.stages.tool_stop_x_m <= *sc.stages.tool_start_x_m)
     throw Error("spreading.tool_stop_x_mm must lie ahead of spreading.tool_start_x_mm");
+  require_feasible_run(sc);
   return r;
 }
 

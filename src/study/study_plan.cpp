@@ -51,8 +51,8 @@ std::vector<std::string> axis_values(const ConfigSection& axis, const toml::tabl
   }
   const ConfigSection range = axis.section("range");
   const double start = range.required_number("start"), stop = range.required_number("stop");
-  const long count = range.integer("count", 0);
-  if (count < 2) range.fail("count", "a range needs at least 2 values");
+  if (!range.has("count")) range.fail("count", "a range needs its count of values (at least 2)");
+  const long count = range.integer("count", 0, 2, static_cast<long>(kMaxStudyCases));
   for (long k = 0; k < count; ++k)
     values.push_back(float_text(start + (stop - start) * static_cast<double>(k) / (count - 1)));
   return values;
