@@ -1,6 +1,8 @@
 #pragma once
 // End-to-end tests of the spreadsim binary: a scratch folder, a command run with its output
 // captured there, and the particle state most of them start from.
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,12 +29,14 @@ class CliTest : public ScratchFolderTest {
     return file;
   }
 
-  // Runs `spreadsim arguments`, stdout and stderr into the folder; returns the exit status.
+  // Runs `spreadsim arguments`, stdout and stderr into the folder; returns the exit status (-1
+  // when it did not exit).
   int run(const std::string& arguments) const {
     const std::string command = std::string(SPREADSIM_BINARY) + " " + arguments + " >" +
                                 (dir_ / "stdout.txt").string() + " 2>" +
                                 (dir_ / "stderr.txt").string();
-    return std::system(command.c_str());
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   std::string stdout_text() const { return text_of(dir_ / "stdout.txt"); }
   std::string stderr_text() const { return text_of(dir_ / "stderr.txt"); }

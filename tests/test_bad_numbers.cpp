@@ -78,9 +78,9 @@ TEST_F(BadNumbersCli, AnExplicitRunThatBlowsUpFailsAndWritesNothing) {
   write("coincident.toml",
         "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
         "[simulation]\nduration_s = 1e-4\n[particles]\nfile = \"particles.csv\"\n");
-  EXPECT_NE(run("run " + (dir_ / "coincident.toml").string() + " --quiet --out " +
+  EXPECT_EQ(run("run " + (dir_ / "coincident.toml").string() + " --quiet --out " +
                 (dir_ / "out").string()),
-            0);
+            3);  // a run that failed
   EXPECT_NE(stderr_text().find("not finite"), std::string::npos) << stderr_text();
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
   for (const auto& entry : std::filesystem::directory_iterator(dir_))
@@ -90,9 +90,25 @@ TEST_F(BadNumbersCli, AnExplicitRunThatBlowsUpFailsAndWritesNothing) {
   write("long.toml",
         "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
         "[simulation]\nduration_s = 1e300\n[particles]\nfile = \"particles.csv\"\n");
-  EXPECT_NE(
-      run("run " + (dir_ / "long.toml").string() + " --quiet --out " + (dir_ / "out").string()), 0);
+  EXPECT_EQ(
+      run("run " + (dir_ / "long.toml").string() + " --quiet --out " + (dir_ / "out").string()), 1);
   EXPECT_NE(stderr_text().find("simulation.time_step_s"), std::string::npos) << stderr_text();
+}
+
+TEST_F(BadNumbersCli, ExitStatusesFollowTheReadmesTable) {
+  const std::string mini = test::mini_spread_file.string();
+  EXPECT_EQ(run("--version"), 0);
+  EXPECT_EQ(run("run --no-such-flag"), 2);
+  EXPECT_EQ(run("kinematics equivalent --rpm nan --amplitude-mm 0.1"), 2);
+  EXPECT_NE(stderr_text().find("finite"), std::string::npos) << stderr_text();
+  EXPECT_EQ(run("xray simulate " + mini + " --window-mm 0,inf,0,1 --out " + (dir_ / "x").string()), 2);
+  EXPECT_EQ(run("run " + mini + " --set powder.particles=0 --quiet --out " + (dir_ / "none").string()), 1);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "none.partial")) << "a run that could not start left its folder";
+  // The falling powder passes 0.05 m/s within the settle: the guard stops the run.
+  EXPECT_EQ(run("run " + mini + " --set simulation.max_particle_speed_m_s=0.05 --quiet --threads 1 --out " +
+                (dir_ / "unstable").string()),
+            3);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "unstable.partial" / "scenario.toml"));
 }
 
 TEST_F(BadNumbersCli, AKilledRunsHiddenFolderIsRemovedByTheNextRun) {

@@ -2,6 +2,8 @@
 // with two and three ranks gives the same summary (timings aside), and `--status` reads it back.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -61,7 +63,7 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
 TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
   write_tiny_base(dir_, "2e-4");
   write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 2.0]\n");
-  EXPECT_NE(run_study("", "out"), 0);
+  EXPECT_EQ(WEXITSTATUS(run_study("", "out")), 3);  // a run failed
   EXPECT_NE(text_of(dir_ / "out.stderr").find("1 of 2 cases failed"), std::string::npos) << text_of(dir_ / "out.stderr");
   const auto summary = summary_of("out");
   EXPECT_EQ(summary["cases"][0]["state"], "done");

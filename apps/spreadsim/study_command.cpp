@@ -63,8 +63,8 @@ void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan&
             << "shared preparations: " << preparations.size() << "\n"
             << "summary: " << (store.folder() / "summary.csv").string() << "\n";
   if (report.stopped > 0 && report.failed == 0)
-    throw Error(std::to_string(report.stopped) + " cases were stopped before their end; run the study again to continue them");
-  if (report.failed > 0) throw Error(std::to_string(report.failed) + " of " + std::to_string(cases.size()) +
+    throw RunFailed(std::to_string(report.stopped) + " cases were stopped before their end; run the study again to continue them");
+  if (report.failed > 0) throw RunFailed(std::to_string(report.failed) + " of " + std::to_string(cases.size()) +
                                      " cases failed (their .failed files in " + (store.folder() / "cases").string() +
                                      " hold each error; --retry-failed runs them again)");
 }

@@ -11,6 +11,13 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A run that started but could not finish: it went unstable, or cases of a study failed. What
+// it had done (its work folder, its checkpoint) is kept.
+class RunFailed : public Error {
+ public:
+  using Error::Error;
+};
+
 // A configuration value that is missing, of the wrong type, unknown or impossible.
 class ConfigError : public Error {
  public:

@@ -25,7 +25,7 @@ namespace {
 void require_finite_state(const dem::Simulation& sim) {
   const auto bad = sim.find_instability(std::numeric_limits<double>::infinity());
   if (!bad) return;
-  throw Error("the run went unstable at t = " + format_number(sim.time()) + " s: particle " +
+  throw RunFailed("the run went unstable at t = " + format_number(sim.time()) + " s: particle " +
               std::to_string(bad->particle_id) +
               " has a position or velocity that is not finite (overlapping particles in the input, or too large a "
               "simulation.time_step_s); nothing was written");

@@ -195,7 +195,7 @@ class SpreadingRun {
     const auto bad = sim_.find_instability(setup_.resolved.numerics.max_particle_speed_m_s);
     if (!bad) return;
     const fs::path last = checkpoint_file();
-    throw Error("the run went unstable at t = " + format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
+    throw RunFailed("the run went unstable at t = " + format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
                 "): particle " + std::to_string(bad->particle_id) + " at (" + format_number(bad->position.x) + ", " +
                 format_number(bad->position.y) + ", " + format_number(bad->position.z) + ") m moves at " +
                 format_number(bad->speed_m_s) + " m/s (limit simulation.max_particle_speed_m_s = " +
