@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
+#include "core/binary_archive.hpp"
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "process/preparation.hpp"
@@ -108,6 +110,28 @@ TEST_F(Checkpoint, ARunFromAPreparationRefusesOneWhoseKeysWereEditedToFit) {
     EXPECT_NE(std::string(e.what()).find("edited since the checkpoint"), std::string::npos)
         << e.what();
   }
+}
+
+// A first-format file has no CRC: a damaged array length must be an error, not an allocation of
+// what the length claims (the checkpoint fuzz target's first finding: 36 GB for a 1 kB file).
+TEST(BinaryArchive, AnArrayLongerThanWhatIsLeftIsRefusedBeforeItIsAllocated) {
+  std::ostringstream bytes(std::ios::binary);
+  BinaryWriter writer(bytes);
+  writer.value(std::uint64_t{4'500'000'000});  // the length of an array of doubles
+  writer.value(1.0);
+  std::istringstream in(bytes.str(), std::ios::binary);
+  BinaryReader reader(in, "damaged.bin");
+  std::vector<double> values;
+  try {
+    reader.array(values);
+    FAIL() << "an array of 4.5e9 values was read from 16 bytes";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "damaged.bin: corrupt checkpoint (an array of 4500000000 values, 8 bytes left)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(values.empty());
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <sstream>
 
+#include "core/binary_archive.hpp"
+#include "core/error.hpp"
 #include "test_support.hpp"
 
 namespace spreadsim::dem {
@@ -119,6 +122,30 @@ TEST(NeighbourList, ResortOrdersParticlesByCellAndKeepsTheirData) {
   for (std::size_t k = 0; k < p.size(); ++k) {
     EXPECT_EQ(p.id[k], before.id[order[k]]);
     EXPECT_EQ(p.velocity[k], before.velocity[order[k]]);
+  }
+}
+
+// A loaded list is checked before its rows are used: rows that run backwards would send
+// refresh_owners() past the end of `owner` (the checkpoint fuzz target's second finding).
+TEST(NeighbourList, ALoadedListWhoseRowsRunBackwardsIsRefused) {
+  NeighbourList damaged;
+  damaged.row_start = {0, 3, 1, 2};
+  damaged.partner = {1, 2};
+  damaged.image = {13, 13};
+  damaged.touching = {0, 0};
+  damaged.history.resize(2);
+  std::stringstream bytes(std::ios::in | std::ios::out | std::ios::binary);
+  BinaryWriter writer(bytes);
+  damaged.save(writer);
+  BinaryReader reader(bytes, "rows.bin");
+  NeighbourList loaded;
+  try {
+    loaded.load(reader);
+    FAIL() << "rows 0..3, 3..1 were taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("rows.bin: inconsistent neighbour list"),
+              std::string::npos)
+        << e.what();
   }
 }
 

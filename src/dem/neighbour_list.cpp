@@ -276,8 +276,10 @@ void NeighbourList::load(BinaryReader& in) {
   in.value(shifts_);
   in.array(position_at_build_);
   in.value(builds_);
-  if (row_start.empty() || partner.size() != row_start.back() || image.size() != partner.size() ||
-      touching.size() != partner.size() || history.size() != partner.size())
+  if (row_start.empty() || row_start.front() != 0 ||
+      !std::is_sorted(row_start.begin(), row_start.end()) || partner.size() != row_start.back() ||
+      image.size() != partner.size() || touching.size() != partner.size() ||
+      history.size() != partner.size())
     throw Error(in.source() + ": inconsistent neighbour list");
 }
 
