@@ -2,6 +2,7 @@
 // files written here with libtiff directly (tiled, compressed, signed), and broken files that
 // must fail with the file named.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <tiffio.h>
 
 #include <cstdint>
@@ -136,6 +137,43 @@ TEST_F(XrayTiff, TruncatedFilesAreErrorsNamingThem) {
   fs::resize_file(dir_ / "cut-stack.tif", fs::file_size(dir_ / "stack.tif") - 100);
   expect_error_naming([&] { read_tiff(dir_ / "cut-stack.tif"); }, dir_ / "cut-stack.tif",
                       "page 2: unreadable");
+}
+
+// A page of 30000 x 30000 pixels (7 GB as doubles) that holds one row: refused before the pixels
+// are allocated, as the TIFF fuzz target's inputs of a few bytes claim the same.
+// An 8-bit page of `side` x `side` pixels that holds its first row only.
+void write_square_page_with_one_row(const fs::path& file, std::uint32_t side) {
+  TIFF* t = TIFFOpen(file.c_str(), "w");
+  ASSERT_NE(t, nullptr);
+  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, side);
+  TIFFSetField(t, TIFFTAG_IMAGELENGTH, side);
+  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
+  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 8);
+  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, 1);
+  std::vector<std::uint8_t> row(side, 7);
+  ASSERT_GE(TIFFWriteScanline(t, row.data(), 0, 0), 0);
+  TIFFClose(t);
+}
+
+long peak_resident_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// Headers of a few bytes can claim pages of gigabytes (the TIFF fuzz target's finding): a page
+// beyond the stack limit is refused at once, and one within it grows only as its rows are read.
+TEST_F(XrayTiff, AClaimedPageSizeAllocatesNothingTheFileDoesNotHold) {
+  write_square_page_with_one_row(dir_ / "huge.tif", 30000);
+  expect_error_naming(
+      [&] { read_tiff(dir_ / "huge.tif"); }, dir_ / "huge.tif",
+      "page 1: 30000 x 30000 pixels take the stack past spreadsim's limit of 536870912 pixels");
+  write_square_page_with_one_row(dir_ / "large.tif", 20000);  // 3.2 GB as doubles
+  const long before_kib = peak_resident_kib();
+  expect_error_naming([&] { read_tiff(dir_ / "large.tif"); }, dir_ / "large.tif",
+                      "page 1: cannot read row 1");
+  EXPECT_LT(peak_resident_kib() - before_kib, 100'000) << "the claimed pixels were allocated";
 }
 
 TEST_F(XrayTiff, NotATiffIsAnErrorNamingIt) {

@@ -141,6 +141,7 @@ void read_strips(TiffFile& tif, const PageLayout& layout, Image& image, const st
   for (std::uint32_t r = 0; r < layout.height; ++r) {
     if (TIFFReadScanline(tif.get(), row.data(), r, 0) < 0)
       tif.fail(page + ": cannot read row " + std::to_string(r) + " (truncated or corrupt file?)");
+    image.values.resize(std::size_t{r + 1} * layout.width);
     layout.decode(row.data(), layout.width, &image.at(0, r));
   }
 }
@@ -154,6 +155,9 @@ void read_tiles(TiffFile& tif, const PageLayout& layout, Image& image, const std
     tif.fail(page + ": inconsistent tile size");
   for (std::uint32_t y = 0; y < layout.height; y += tile_height)
     for (std::uint32_t x = 0; x < layout.width; x += tile_width) {
+      if (x == 0)
+        image.values.resize(std::size_t{std::min(layout.height - y, tile_height) + y} *
+                            layout.width);
       if (TIFFReadTile(tif.get(), tile.data(), x, y, 0, 0) < 0)
         tif.fail(page + ": cannot read the tile at (" + std::to_string(x) + ", " +
                  std::to_string(y) + ") (truncated or corrupt file?)");
@@ -164,9 +168,21 @@ void read_tiles(TiffFile& tif, const PageLayout& layout, Image& image, const std
     }
 }
 
-Image read_page(TiffFile& tif, const std::string& page) {
+// A header of a few bytes can claim 65535 x 65535 pixels, so a page grows as its rows are read
+// rather than being allocated first; and a stack may hold 32 pages of a 4096 x 4096 detector,
+// and no more.
+constexpr std::uint64_t max_stack_pixels = std::uint64_t{1} << 29;
+
+Image read_page(TiffFile& tif, const std::string& page, std::uint64_t& stack_pixels) {
   const PageLayout layout = page_layout(tif, page);
-  Image image(layout.width, layout.height);
+  stack_pixels += std::uint64_t{layout.width} * layout.height;
+  if (stack_pixels > max_stack_pixels)
+    tif.fail(page + ": " + std::to_string(layout.width) + " x " + std::to_string(layout.height) +
+             " pixels take the stack past spreadsim's limit of " +
+             std::to_string(max_stack_pixels) + " pixels (4 GiB as doubles)");
+  Image image;
+  image.width = layout.width;
+  image.height = layout.height;
   if (TIFFIsTiled(tif.get())) {
     read_tiles(tif, layout, image, page);
   } else {
@@ -250,8 +266,9 @@ void write_page(TiffFile& tif, const Image& image, const TiffWriteOptions& o, st
 std::vector<Image> read_tiff(const std::filesystem::path& file) {
   TiffFile tif(file, "r");
   std::vector<Image> pages;
+  std::uint64_t stack_pixels = 0;
   do {
-    pages.push_back(read_page(tif, "page " + std::to_string(pages.size() + 1)));
+    pages.push_back(read_page(tif, "page " + std::to_string(pages.size() + 1), stack_pixels));
     tif.message().clear();
   } while (TIFFReadDirectory(tif.get()));
   // TIFFReadDirectory also returns 0 for a damaged next directory: only an error says which.
