@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -129,6 +132,52 @@ TEST_F(Stl, BrokenFilesFailWithTheirName) {
   }
   EXPECT_THROW(read_stl(write("junk.stl", std::string(200, 'x'))), Error);
   EXPECT_THROW(read_stl(dir_ / "absent.stl"), Error);
+}
+
+std::string error_of_stl(const std::filesystem::path& file) {
+  try {
+    read_stl(file);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A binary STL whose 80-byte header begins with "solid", as some exporters write it.
+std::string binary_with_solid_header(const TriangleMesh& mesh,
+                                     const std::filesystem::path& scratch) {
+  write_stl_binary(scratch, mesh);
+  std::ifstream in(scratch, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes.replace(0, 12, "solid export");
+  return bytes;
+}
+
+TEST_F(Stl, TruncatedBinaryWithASolidHeaderIsNamedAsBinary) {
+  const TriangleMesh plate = make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  const std::string bytes = binary_with_solid_header(plate, dir_ / "scratch.stl");
+  EXPECT_EQ(read_stl(write("whole.stl", bytes)).size(),
+            plate.size());  // the header alone is no reason to refuse
+  const std::string message = error_of_stl(write("cut.stl", bytes.substr(0, bytes.size() - 7)));
+  EXPECT_NE(message.find("binary STL of 2 triangles should have 184 bytes but has 177"),
+            std::string::npos)
+      << message;
+}
+
+TEST_F(Stl, MeshesThatCannotBeAToolAreRefused) {
+  EXPECT_NE(error_of_stl(write("empty.stl", std::string(80, ' ') + std::string(4, '\0')))
+                .find("no triangles"),
+            std::string::npos);
+  const std::string point =
+      "solid p\nfacet normal 0 0 1\nouter loop\nvertex 1 1 1\nvertex 1 1 1\nvertex 1 1 1\n"
+      "endloop\nendfacet\nendsolid p\n";
+  EXPECT_NE(error_of_stl(write("point.stl", point)).find("zero area"), std::string::npos);
+  TriangleMesh poisoned = make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  poisoned.vertices[1].y = std::numeric_limits<double>::infinity();
+  write_stl_binary(dir_ / "inf.stl", poisoned);
+  EXPECT_NE(error_of_stl(dir_ / "inf.stl").find("has a coordinate that is not finite"),
+            std::string::npos)
+      << error_of_stl(dir_ / "inf.stl");
 }
 
 }  // namespace

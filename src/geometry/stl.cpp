@@ -1,5 +1,7 @@
 #include "geometry/stl.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -35,11 +37,34 @@ class MeshBuilder {
   std::map<std::tuple<double, double, double>, std::uint32_t> index_;
 };
 
-bool looks_binary(const std::string& bytes) {
-  if (bytes.size() < 84) return false;
+std::uint32_t binary_triangle_count(const std::string& bytes) {
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
-  return bytes.size() == 84 + 50ull * count;
+  return count;
+}
+
+bool looks_binary(const std::string& bytes) {
+  return bytes.size() >= 84 && bytes.size() == 84 + 50ull * binary_triangle_count(bytes);
+}
+
+// ASCII STL is text; the floats of a binary file almost always hold bytes no text has. A binary
+// header may itself begin with "solid", so the first word alone cannot tell the two apart.
+bool is_text(const std::string& bytes) {
+  return std::none_of(bytes.begin(), bytes.end(), [](char c) {
+    const auto b = static_cast<unsigned char>(c);
+    return b < 0x09 || (b > 0x0d && b < 0x20) || b == 0x7f;
+  });
+}
+
+void require_usable(const TriangleMesh& mesh, const std::string& file) {
+  if (mesh.triangles.empty()) throw Error(file + ": the STL holds no triangles");
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw Error(file + ": vertex " + std::to_string(v + 1) +
+                  " has a coordinate that is not finite");
+  }
+  if (!(mesh.area() > 0.0)) throw Error(file + ": every triangle of the STL has zero area");
 }
 
 TriangleMesh read_binary(const std::string& bytes, const std::string& file, double scale) {
@@ -81,9 +106,7 @@ TriangleMesh read_ascii(const std::string& bytes, const std::string& file, doubl
     corners[corner++] = scale * v;
     if (corner == 3) builder.add(corners);
   }
-  TriangleMesh mesh = builder.take();
-  if (mesh.triangles.empty()) throw Error(file + ": no triangles in ASCII STL");
-  return mesh;
+  return builder.take();
 }
 
 }  // namespace
@@ -92,10 +115,21 @@ TriangleMesh read_stl(const std::filesystem::path& file, double scale) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot open STL file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (looks_binary(bytes)) return read_binary(bytes, file.string(), scale);
-  if (bytes.rfind("solid", 0) != 0)
+  TriangleMesh mesh;
+  if (looks_binary(bytes)) {
+    mesh = read_binary(bytes, file.string(), scale);
+  } else if (bytes.size() >= 84 && !is_text(bytes)) {
+    throw Error(file.string() + ": binary STL of " + std::to_string(binary_triangle_count(bytes)) +
+                " triangles should have " +
+                std::to_string(84 + 50ull * binary_triangle_count(bytes)) + " bytes but has " +
+                std::to_string(bytes.size()) + " (truncated, or not an STL file)");
+  } else if (bytes.rfind("solid", 0) != 0) {
     throw Error(file.string() + ": neither binary STL (size does not match its triangle count) nor ASCII STL");
-  return read_ascii(bytes, file.string(), scale);
+  } else {
+    mesh = read_ascii(bytes, file.string(), scale);
+  }
+  require_usable(mesh, file.string());
+  return mesh;
 }
 
 void write_stl_ascii(const std::filesystem::path& file, const TriangleMesh& mesh) {
