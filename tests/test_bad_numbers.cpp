@@ -59,6 +59,18 @@ TEST(BadNumbers, AreRefusedBeforeTheRunNamingTheKey) {
   EXPECT_EQ(error_of({"powder.seed=8"}), "");  // the rules refuse only what is wrong
 }
 
+TEST(BadNumbers, AToolThatCannotReachThePowderNamesTheKeysBehindIt) {
+  const std::string above = error_of({"geometry.piston_end_height_um=-3000"});
+  EXPECT_NE(above.find("geometry.gap_um"), std::string::npos) << above;
+  EXPECT_NE(above.find("geometry.piston_end_height_um = -3000"), std::string::npos) << above;
+  const std::string behind = error_of({"spreading.tool_stop_x_mm=-50"});
+  EXPECT_NE(
+      behind.find("spreading.tool_stop_x_mm = -50 mm must lie ahead of spreading.tool_start_x_mm"),
+      std::string::npos)
+      << behind;
+  EXPECT_NE(behind.find("(its default)"), std::string::npos) << behind;
+}
+
 TEST(BadNumbers, IntegersAreParsedWithTheirRange) {
   ConfigDocument document =
       ConfigDocument::from_string("n = 4294967299\nf = 2.5\nok = 12\n", "test.toml");

@@ -194,11 +194,29 @@ Resolution resolve(const SpreadingScenario& scenario) {
   r.margin = bed.width_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
   r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
   r.pile_top = piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  if (r.pile_top <= bed.gap_m)
+    throw Error("geometry.gap_um = " + format_number(bed.gap_m * 1e6) +
+                " puts the tool's lowest point above the lifted pile (its top about " +
+                format_number(r.pile_top * 1e6) +
+                " um, from geometry.piston_end_height_um = " + format_number(piston_end * 1e6) +
+                " and the powder): the tool would spread nothing; lower the gap or raise the "
+                "piston's end height");
   r.extent = tool_extent(r.tool, r.pile_top - bed.gap_m);
-  if (!sc.stages.tool_start_x_m) sc.stages.tool_start_x_m = -bed.reservoir_length_m - r.extent.front_x_below - d_max;
-  if (!sc.stages.tool_stop_x_m) sc.stages.tool_stop_x_m = bed.bed_length_m + d_max;
+  const auto described = [](const char* key, double x_m, bool given) {
+    return std::string("spreading.") + key + " = " + format_number(x_m * 1e3) +
+           (given ? " mm" : " mm (its default)");
+  };
+  const bool start_given = sc.stages.tool_start_x_m.has_value(),
+             stop_given = sc.stages.tool_stop_x_m.has_value();
+  if (!start_given)
+    sc.stages.tool_start_x_m = -bed.reservoir_length_m - r.extent.front_x_below - d_max;
+  if (!stop_given) sc.stages.tool_stop_x_m = bed.bed_length_m + d_max;
   if (*sc.stages.tool_stop_x_m <= *sc.stages.tool_start_x_m)
-    throw Error("spreading.tool_stop_x_mm must lie ahead of spreading.tool_start_x_mm");
+    throw Error(described("tool_stop_x_mm", *sc.stages.tool_stop_x_m, stop_given) +
+                " must lie ahead of " +
+                described("tool_start_x_mm", *sc.stages.tool_start_x_m, start_given) +
+                (start_given ? "" : ", which puts the tool's front behind the reservoir") +
+                ": the tool moves in +x");
   require_feasible_run(sc);
   return r;
 }
