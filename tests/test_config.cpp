@@ -144,6 +144,10 @@ TEST(Config, ExtendsReadsTheBaseAndReplacesItsValuesTableByTable) {
   EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "loop.toml"); }).what(), "extends"));
   write(dir / "missing.toml", "extends = \"nowhere.toml\"\n");
   EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "missing.toml"); }).what(), "nowhere.toml"));
+  write(dir / "folder.toml", "extends = \"base\"\n");
+  EXPECT_TRUE(
+      mentions(config_error_of([&] { ConfigDocument::from_file(dir / "folder.toml"); }).what(),
+               "is a folder; name the base scenario's .toml file"));
   std::filesystem::remove_all(dir);
 }
 

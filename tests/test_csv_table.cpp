@@ -33,6 +33,17 @@ TEST_F(CsvTableTest, ReadsRowsAndColumnsSkippingRemarks) {
   EXPECT_EQ(table.where(1), file.string() + ":6");
 }
 
+TEST_F(CsvTableTest, AByteOrderMarkIsNoPartOfTheFirstColumnName) {
+  const auto file = write("bom.csv", "\xEF\xBB\xBFid,x\n7,0.5\n");
+  const CsvTable table = CsvTable::read(file);
+  EXPECT_EQ(table.numbers("id"), (std::vector<double>{7.0}));
+  const auto late = write("late.csv",
+                          "id,x\n\xEF\xBB\xBF"
+                          "7,0.5\n");  // only the file's first bytes are a mark
+  EXPECT_NE(message_of([&] { CsvTable::read(late).numbers("id"); }).find("late.csv:2"),
+            std::string::npos);
+}
+
 TEST_F(CsvTableTest, ErrorsNameTheFileLineAndColumn) {
   const auto bad_width = write("w.csv", "a,b\n1,2\n3\n");
   EXPECT_NE(message_of([&] { CsvTable::read(bad_width); }).find("w.csv:3"), std::string::npos);

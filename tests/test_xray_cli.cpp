@@ -132,6 +132,9 @@ TEST_F(XrayCli, BadImagesFailWithTheFileNamedAndNoFolder) {
   EXPECT_NE(stderr_text().find("give --energy-kev"), std::string::npos) << stderr_text();
   EXPECT_NE(analyze("powder.tif", "powder.tif", " --energy-kev 30 --roi 0,0,65,10"), 0);
   EXPECT_NE(stderr_text().find("outside the 64 x 64 image"), std::string::npos) << stderr_text();
+  EXPECT_EQ(analyze("powder.tif", "powder.tif", " --energy-kev 30 --roi 0,-1,60,10"), 2);
+  EXPECT_NE(stderr_text().find("--roi"), std::string::npos) << stderr_text();
+  EXPECT_EQ(stderr_text().find("18446744073709551615"), std::string::npos) << stderr_text();
   EXPECT_FALSE(fs::exists(out));
 }
 

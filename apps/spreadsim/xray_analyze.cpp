@@ -152,7 +152,8 @@ void add_xray_analyze_command(CLI::App& xray) {
   cmd->add_option("--roi", a->roi,
                   "Region of interest x0,y0,x1,y1 [image pixels, x1 and y1 excluded]")
       ->delimiter(',')
-      ->expected(4);
+      ->expected(4)
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option(
          "--spreading-axis", a->spreading_axis,
          "Image direction of spreading: x (left to right) or y (top to bottom) (default x)")

@@ -68,6 +68,8 @@ void merge_into(toml::table& base, const toml::table& over) {
 
 toml::table parse_with_bases(const std::filesystem::path& file, int depth) {
   if (!std::filesystem::exists(file)) throw Error(file.string() + ": no such file");
+  if (std::filesystem::is_directory(file))
+    throw Error(file.string() + ": is a folder, not a scenario file");
   toml::table table;
   try {
     table = toml::parse_file(file.string());
@@ -83,6 +85,9 @@ toml::table parse_with_bases(const std::filesystem::path& file, int depth) {
       std::filesystem::absolute(file).parent_path() / std::string(*extends->value<std::string>());
   if (!std::filesystem::exists(base_file))
     throw ConfigError(file.string(), line, "extends", "base scenario not found: " + base_file.string());
+  if (std::filesystem::is_directory(base_file))
+    throw ConfigError(file.string(), line, "extends",
+                      base_file.string() + " is a folder; name the base scenario's .toml file");
   toml::table merged = parse_with_bases(base_file, depth + 1);
   table.erase("extends");
   merge_into(merged, table);

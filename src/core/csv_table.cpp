@@ -25,6 +25,8 @@ std::vector<std::string> cells_of(const std::string& line) {
   return cells;
 }
 
+const std::string utf8_byte_order_mark = "\xEF\xBB\xBF";
+
 bool skipped(const std::string& line) {
   const auto first = line.find_first_not_of(" \t\r");
   return first == std::string::npos || line[first] == '#';
@@ -37,6 +39,9 @@ CsvTable::CsvTable(const std::filesystem::path& file) : file_(file) {
   if (!in) throw Error(file.string() + ": cannot open");
   std::string line;
   for (long number = 1; std::getline(in, line); ++number) {
+    // Spreadsheets often begin a UTF-8 file with a byte order mark; it is no part of the header.
+    if (number == 1 && line.rfind(utf8_byte_order_mark, 0) == 0)
+      line.erase(0, utf8_byte_order_mark.size());
     if (skipped(line)) continue;
     if (header_.empty()) {
       header_ = cells_of(line);
