@@ -14,6 +14,7 @@ option(SPREADSIM_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(SPREADSIM_TESTS "Build the test suite" ON)
 option(SPREADSIM_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" ON)
 option(SPREADSIM_MPI "Use MPI, when found, to run studies across machines" ON)
+option(SPREADSIM_FUZZ "Build the libFuzzer targets of the file readers (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
@@ -42,6 +43,15 @@ if(SPREADSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SPREADSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPREADSIM_FUZZ needs clang++ (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library is instrumented for coverage and the sanitizers; only the fuzz targets link
+  # libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Where the shared reference data and benchmark workloads live (beside the checkout).
 set(SPREADSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with bench/ (the shared workloads) and reference/")
@@ -65,6 +75,10 @@ add_subdirectory(apps/spreadsim)
 if(SPREADSIM_BENCHMARKS AND NOT SPREADSIM_SANITIZE)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench/micro)
+endif()
+
+if(SPREADSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SPREADSIM_TESTS)

@@ -94,7 +94,10 @@ template <typename Law>
 void PairBatch::evaluate(const ContactParameters& params, double dt) {
   const std::uint32_t padded = pad_to_lane_group();
   const ContactParameters p = params;  // a local copy, so that its loads leave the loop
+  // Only GCC builds are vectorised; clang builds (the fuzzers) are not timed.
+#if !defined(__clang__)
 #pragma GCC ivdep
+#endif
   for (std::uint32_t c = 0; c < padded; ++c) {
     const Vec3 d = offset_.at(c);
     const double distance = std::sqrt(norm_squared(d));
