@@ -215,8 +215,11 @@ TEST_F(Scenario, OtherImpossibleValues) {
             "material.density_kg_m3");
   EXPECT_EQ(error_reading(write_scenario(basic() + "[material]\nrolling_model = \"sticky\"\n")).key(),
             "material.rolling_model");
-  EXPECT_EQ(error_reading(write_scenario(basic() + "[output]\nfinal_state_csv = \"../x.csv\"\n")).key(),
-            "output.final_state_csv");
+  // The final state may not take the place of the run's own files, nor be the folder itself.
+  for (const char* name : {"../x.csv", ".", "metrics.json", "checkpoint.bin", "scenario.toml", "packing_field.csv"})
+    EXPECT_EQ(error_reading(write_scenario(basic() + "[output]\nfinal_state_csv = \"" + name + "\"\n")).key(),
+              "output.final_state_csv")
+        << name;
   EXPECT_EQ(error_reading(write_scenario(basic() + "[output]\nframes_every_s = 0\n")).key(),
             "output.frames_every_s");
   EXPECT_EQ(error_reading(write_scenario(std::string(kDomain) +

@@ -116,10 +116,7 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
     sc.walls.push_back(read_wall(wall, sc.simulation.material));
 
   const ConfigSection output = root.section("output");
-  sc.output.final_state_csv = output.string("final_state_csv", sc.output.final_state_csv);
-  require(!sc.output.final_state_csv.empty() &&
-              std::filesystem::path(sc.output.final_state_csv).filename() == sc.output.final_state_csv,
-          output, "final_state_csv", "must be a plain file name inside the run folder");
+  sc.output.final_state_csv = read_final_state_csv(output, sc.output.final_state_csv);
   if (output.has("frames_every_s")) {
     sc.output.frames_every_s = output.required_number("frames_every_s");
     require(*sc.output.frames_every_s > 0.0, output, "frames_every_s", "must be positive");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,6 +39,18 @@ std::int64_t steps_between_frames(double frames_every_s, double time_step, std::
     throw Error("output.frames_every_s = " + format_number(frames_every_s) + " s would write " + std::to_string(frames) +
                 " frames, more than " + std::to_string(kMaxFrames) + "; write them less often");
   return every;
+}
+
+std::string read_final_state_csv(const ConfigSection& output, const std::string& fallback) {
+  const std::string name = output.string("final_state_csv", fallback);
+  const std::filesystem::path path(name);
+  require(!name.empty() && path.filename() == name && name != "." && name != "..", output, "final_state_csv",
+          "must be a plain file name inside the run folder");
+  require(path.extension() == ".csv", output, "final_state_csv", "must end in .csv (it is a particle table)");
+  // The tables of the layer report share the run folder.
+  for (const char* own : {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv"})
+    require(name != own, output, "final_state_csv", "is the name of the run's own " + std::string(own) + "; choose another");
+  return name;
 }
 
 dem::Material read_material(const ConfigSection& s) {

@@ -41,6 +41,10 @@ std::int64_t steps_for(double duration, double time_step);
 // output.frames_every_s when a run of `total_steps` would write more than kMaxFrames.
 std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps);
 
+// output.final_state_csv: a plain .csv file name in the run folder that none of the run's own
+// files has (or `fallback`); throws ConfigError at the key otherwise.
+std::string read_final_state_csv(const ConfigSection& output, const std::string& fallback);
+
 // [material]: the contact law's parameters, defaults from the reference study.
 dem::Material read_material(const ConfigSection& section);
 toml::table material_table(const dem::Material& material);

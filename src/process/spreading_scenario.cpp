@@ -188,9 +188,7 @@ SpreadOutputSpec read_output(const ConfigSection& s) {
   SpreadOutputSpec o;
   o.frames_every_s = optional_positive(s, "frames_every_s", 1.0);
   o.checkpoint_every_min = positive(s, "checkpoint_every_min", o.checkpoint_every_min, 1.0);
-  o.final_state_csv = s.string("final_state_csv", o.final_state_csv);
-  require(!o.final_state_csv.empty() && std::filesystem::path(o.final_state_csv).filename() == o.final_state_csv,
-          s, "final_state_csv", "must be a plain file name inside the run folder");
+  o.final_state_csv = read_final_state_csv(s, o.final_state_csv);
   return o;
 }
 
