@@ -7,9 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_fixture.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "process/run_spreading.hpp"
-#include "cli_fixture.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
@@ -38,6 +39,40 @@ std::string text_of(const std::filesystem::path& file) {
 
 class SpreadingRun : public test::ScratchFolderTest {};
 
+// thermo.csv of a whole run: the tool, behind the reservoir until the spread stage, carries no
+// load before it; spreading, the powder it pushes resists its motion in +x; the piston rises by
+// the lift and then rests; the particle count only falls (removal).
+void expect_tool_loads_follow_the_stages(const std::filesystem::path& thermo) {
+  const CsvTable table = CsvTable::read(thermo);
+  const auto stage = table.texts("stage");
+  const auto tool_fx = table.numbers("tool_fx_n"), tool_x = table.numbers("tool_x_m");
+  const auto piston_z = table.numbers("piston_z_m"), particles = table.numbers("particles");
+  ASSERT_GT(table.row_count(), 400u);
+  double push_sum = 0.0;
+  std::size_t spreading = 0;
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    if (stage[r] == "settle" || stage[r] == "lift") {
+      EXPECT_EQ(tool_fx[r], 0.0) << table.where(r);
+    }
+    if (stage[r] == "settle") {
+      EXPECT_EQ(piston_z[r], piston_z[0]) << table.where(r);
+    }
+    if (stage[r] == "spread") {
+      push_sum += tool_fx[r];
+      ++spreading;
+      EXPECT_GT(piston_z[r], piston_z[0]) << table.where(r);
+      EXPECT_EQ(piston_z[r], piston_z.back()) << table.where(r);
+    }
+    if (r > 0) {
+      EXPECT_LE(particles[r], particles[r - 1]) << table.where(r);
+      EXPECT_GE(tool_x[r], tool_x[r - 1]) << table.where(r);
+    }
+  }
+  ASSERT_GT(spreading, 100u);
+  EXPECT_LT(push_sum / static_cast<double>(spreading), 0.0);
+  EXPECT_LT(particles.back(), particles.front());  // the mini spread removes what falls off the bed
+}
+
 TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   const SpreadingScenario scenario = read_mini();
   const SpreadingOutcome whole = run_spreading(scenario, options(dir_ / "whole"));
@@ -54,10 +89,12 @@ TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
   EXPECT_EQ(whole.metrics["packing_fraction_mean"], second_half.metrics["packing_fraction_mean"]);
   EXPECT_EQ(whole.metrics["frames"], second_half.metrics["frames"]);
+  EXPECT_EQ(text_of(dir_ / "whole" / "thermo.csv"), text_of(dir_ / "halves" / "thermo.csv"));
+  expect_tool_loads_follow_the_stages(dir_ / "whole" / "thermo.csv");
 
   // The run folder holds what DESIGN.md section 8 lists.
-  for (const char* file : {"scenario.toml", "metrics.json", "layer.json", "final.csv", "frames.pvd", "log.txt",
-                           "layer_top.png", "packing_field.png"})
+  for (const char* file : {"scenario.toml", "metrics.json", "layer.json", "final.csv", "frames.pvd",
+                           "log.txt", "thermo.csv", "layer_top.png", "packing_field.png"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "whole" / file)) << file;
   EXPECT_NE(text_of(dir_ / "whole" / "frames.pvd").find("tool_000001.vtp"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "whole" / "checkpoint.bin"));

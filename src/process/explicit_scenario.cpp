@@ -117,10 +117,8 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
 
   const ConfigSection output = root.section("output");
   sc.output.final_state_csv = read_final_state_csv(output, sc.output.final_state_csv);
-  if (output.has("frames_every_s")) {
-    sc.output.frames_every_s = output.required_number("frames_every_s");
-    require(*sc.output.frames_every_s > 0.0, output, "frames_every_s", "must be positive");
-  }
+  sc.output.frames_every_s = optional_positive(output, "frames_every_s");
+  sc.output.thermo_every_s = optional_positive(output, "thermo_every_s");
   document.reject_unknown_keys();
   return sc;
 }
@@ -145,6 +143,7 @@ toml::table ExplicitScenario::resolved() const {
                                     {"surface_energy_factor", w.surface_energy_factor}});
   toml::table output_out{{"final_state_csv", output.final_state_csv}};
   if (output.frames_every_s) output_out.insert("frames_every_s", *output.frames_every_s);
+  if (output.thermo_every_s) output_out.insert("thermo_every_s", *output.thermo_every_s);
   toml::table t{
       {"domain", toml::table{{"min_m", to_array(d.min)},
                              {"max_m", to_array(d.max)},

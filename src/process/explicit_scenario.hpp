@@ -16,6 +16,7 @@ namespace spreadsim::process {
 struct OutputSettings {
   std::string final_state_csv = "final.csv";
   std::optional<double> frames_every_s;
+  std::optional<double> thermo_every_s;  // thermo.csv rows; default about 500 over the run
 };
 
 struct ExplicitScenario {

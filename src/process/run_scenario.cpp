@@ -15,6 +15,7 @@
 #include "core/progress.hpp"
 #include "io/report_files.hpp"
 #include "io/run_folder.hpp"
+#include "io/thermo_log.hpp"
 #include "io/vtk_writer.hpp"
 #include "spreadsim/build_info.hpp"
 
@@ -64,7 +65,11 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   const std::int64_t steps = steps_for(scenario.duration_s, sim.time_step());
   const std::int64_t frame_every =
       scenario.output.frames_every_s ? steps_between_frames(*scenario.output.frames_every_s, sim.time_step(), steps) : 0;
+  const std::int64_t thermo_every =
+      io::thermo_every_steps(scenario.output.thermo_every_s, sim.time_step(), steps);
   io::RunFolder folder(options.out_dir);
+  io::ThermoLog thermo = io::ThermoLog::start(folder.file("thermo.csv"), sim.meshes());
+  thermo.write(sim, "run");
 
   std::optional<io::FrameSeries> frames;
   if (scenario.output.frames_every_s) {
@@ -77,6 +82,7 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   for (std::int64_t s = 1; s <= steps; ++s) {
     sim.step();
     if (frames && s % frame_every == 0) frames->write(sim.particles(), sim.time());
+    if (s % thermo_every == 0 || s == steps) thermo.write(sim, "run");
     if (s % guard_every_steps == 0 || s == steps) require_finite_state(sim);
     progress.update(s);
   }

@@ -17,6 +17,7 @@
 #include "io/particle_table.hpp"
 #include "io/report_files.hpp"
 #include "io/run_folder.hpp"
+#include "io/thermo_log.hpp"
 #include "io/vtk_writer.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/preparation.hpp"
@@ -70,9 +71,12 @@ class SpreadingRun {
       frames_.emplace(folder_.path());
       frame_every_ = steps_between_frames(*setup_.resolved.output.frames_every_s, sim_.time_step(), total_steps_);
     }
+    thermo_every_ = io::thermo_every_steps(setup_.resolved.output.thermo_every_s, sim_.time_step(),
+                                           total_steps_);
   }
 
   void start_fresh() {
+    start_thermo();
     if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
     log("fill: " + std::to_string(sim_.particles().size()) + " particles on the reservoir grid, reservoir depth " +
         format_number(setup_.reservoir_depth_m * 1e3) + " mm");
@@ -84,6 +88,7 @@ class SpreadingRun {
     const io::RunProgress saved = io::read_checkpoint(io::checkpoint_in(preparation), sim_, key);
     if (!saved.verified) log(unverified_note(io::checkpoint_in(preparation)));
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
+    start_thermo();
     if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
     log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
         " s (step " + std::to_string(sim_.counters().steps) + ")");
@@ -93,6 +98,7 @@ class SpreadingRun {
     const io::RunProgress saved = io::read_checkpoint(checkpoint_file(), sim_, key_);
     if (!saved.verified) log(unverified_note(checkpoint_file()));
     wall_before_ = saved.wall_time_s;
+    thermo_.emplace(io::ThermoLog::resume(folder_.file(thermo_file), sim_.meshes(), sim_.time()));
     if (frames_) {
       std::vector<std::string> names;
       for (const auto& body : sim_.meshes()) names.push_back(body.name);
@@ -119,6 +125,7 @@ class SpreadingRun {
         log(now + " begins at t = " + format_number(sim_.time()) + " s");
         stage = now;
       }
+      if (s % thermo_every_ == 0 || s == total_steps_) thermo_->write(sim_, stage);
       if (s % guard_every_steps == 0 || s == total_steps_) {
         guard();
         if (std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= checkpoint_every) {
@@ -174,7 +181,14 @@ class SpreadingRun {
   const fs::path& work_folder() const { return folder_.path(); }
 
  private:
+  static constexpr const char* thermo_file = "thermo.csv";
+
   fs::path checkpoint_file() const { return io::checkpoint_in(folder_.path()); }
+
+  void start_thermo() {
+    thermo_.emplace(io::ThermoLog::start(folder_.file(thermo_file), sim_.meshes()));
+    thermo_->write(sim_, stage_at(setup_.stages, sim_.time()));
+  }
 
   void log(const std::string& line) {
     if (options_.progress) *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;
@@ -251,6 +265,8 @@ class SpreadingRun {
   std::optional<PreparationUsed> preparation_;
   std::optional<io::FrameSeries> frames_;
   std::int64_t frame_every_ = 0;
+  std::optional<io::ThermoLog> thermo_;
+  std::int64_t thermo_every_ = 1;
   double wall_before_ = 0.0, wall_session_ = 0.0;
   std::int64_t particle_steps_ = 0;
 };

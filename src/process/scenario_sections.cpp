@@ -41,6 +41,14 @@ std::int64_t steps_between_frames(double frames_every_s, double time_step, std::
   return every;
 }
 
+std::optional<double> optional_positive(const ConfigSection& s, const std::string& key,
+                                        double unit) {
+  const auto value = s.optional_number(key);
+  if (!value) return std::nullopt;
+  require(*value > 0.0, s, key, "must be positive");
+  return *value * unit;
+}
+
 std::string read_final_state_csv(const ConfigSection& output, const std::string& fallback) {
   const std::string name = output.string("final_state_csv", fallback);
   const std::filesystem::path path(name);

@@ -3,6 +3,7 @@
 // readers (validation at a key, TOML arrays of vectors).
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -40,6 +41,10 @@ std::int64_t steps_for(double duration, double time_step);
 // Steps between frames written every `frames_every_s`; throws spreadsim::Error naming
 // output.frames_every_s when a run of `total_steps` would write more than kMaxFrames.
 std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps);
+
+// The value at `key` times `unit` when the key is there; throws ConfigError unless positive.
+std::optional<double> optional_positive(const ConfigSection& section, const std::string& key,
+                                        double unit = 1.0);
 
 // output.final_state_csv: a plain .csv file name in the run folder that none of the run's own
 // files has (or `fallback`); throws ConfigError at the key otherwise.

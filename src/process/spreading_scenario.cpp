@@ -29,13 +29,6 @@ double required_positive(const ConfigSection& s, const std::string& key, double 
   return value;
 }
 
-std::optional<double> optional_positive(const ConfigSection& s, const std::string& key, double unit) {
-  const auto value = s.optional_number(key);
-  if (!value) return std::nullopt;
-  require(*value > 0.0, s, key, "must be positive");
-  return *value * unit;
-}
-
 // What a spreading run holds per particle (its state, neighbour list, contact history, close
 // pairs and the analysis' share): about 2.6 kB on the paper's case (110 MB resident for 42,000
 // particles), rounded up.
@@ -187,6 +180,7 @@ NumericsSpec read_numerics(const ConfigSection& s) {
 SpreadOutputSpec read_output(const ConfigSection& s) {
   SpreadOutputSpec o;
   o.frames_every_s = optional_positive(s, "frames_every_s", 1.0);
+  o.thermo_every_s = optional_positive(s, "thermo_every_s", 1.0);
   o.checkpoint_every_min = positive(s, "checkpoint_every_min", o.checkpoint_every_min, 1.0);
   o.final_state_csv = read_final_state_csv(s, o.final_state_csv);
   return o;
@@ -308,6 +302,7 @@ toml::table scenario_table(const SpreadingScenario& sc) {
   insert_optional(simulation, "neighbour_skin_m", n.neighbour_skin_m, 1.0);
   toml::table output{{"checkpoint_every_min", sc.output.checkpoint_every_min}, {"final_state_csv", sc.output.final_state_csv}};
   insert_optional(output, "frames_every_s", sc.output.frames_every_s, 1.0);
+  insert_optional(output, "thermo_every_s", sc.output.thermo_every_s, 1.0);
   const auto& a = sc.analysis;
   toml::table table{
       {"spreading", spreading},

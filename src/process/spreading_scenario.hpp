@@ -88,6 +88,7 @@ struct NumericsSpec {
 
 struct SpreadOutputSpec {
   std::optional<double> frames_every_s;
+  std::optional<double> thermo_every_s;  // thermo.csv rows; default about 500 over the run
   double checkpoint_every_min = 10.0;
   std::string final_state_csv = "final.csv";
 };
