@@ -145,6 +145,29 @@ TEST_F(SpreadingCli, SigtermWritesACheckpointAndTheRunContinuesFromIt) {
   EXPECT_TRUE(std::filesystem::exists(dir_ / "stopped" / "metrics.json"));
 }
 
+TEST_F(SpreadingCli, CheckResolvesTheScenarioAndRunsNothing) {
+  const std::string mini = (data / "spreading_mini.toml").string();
+  const std::string out = (dir_ / "checked").string();
+  ASSERT_EQ(run("run " + mini + " --check --out " + out), 0) << stderr_text();
+  EXPECT_NE(stdout_text().find("mini: spreading run of 1000 particles"), std::string::npos)
+      << stdout_text();
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+  // The error the run would stop at, before anything is written.
+  EXPECT_EQ(run("run " + mini + " --check --set geometry.piston_end_height_um=-3000 --out " + out),
+            1);
+  EXPECT_NE(stderr_text().find("geometry.gap_um"), std::string::npos) << stderr_text();
+  // --unset removes a key so that its default applies; a key the scenario lacks is an error.
+  EXPECT_EQ(run("run " + mini + " --check --set kinematics.rpm=250"), 1);
+  EXPECT_NE(stderr_text().find("not both"), std::string::npos) << stderr_text();
+  EXPECT_EQ(
+      run("run " + mini + " --check --unset kinematics.frequency_hz --set kinematics.rpm=250"), 0)
+      << stderr_text();
+  EXPECT_EQ(run("run " + mini + " --check --unset kinematics.frequncy_hz"), 1);
+  EXPECT_NE(stderr_text().find("nothing to unset"), std::string::npos) << stderr_text();
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
   const std::string mini = (data / "spreading_mini.toml").string();
   const std::string out = (dir_ / "cli").string();

@@ -62,13 +62,41 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
 
 TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
   write_tiny_base(dir_, "2e-4");
-  write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 2.0]\n");
+  // Two particles at one point: the case starts, and its state turns NaN at the first step.
+  write("tiny/coincident.csv",
+        "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.5e-3,0.5e-3,0.1e-3,30e-6\n");
+  write("study.toml",
+        "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"particles.file\"\n"
+        "values = [\"particles.csv\", \"coincident.csv\"]\n");
   EXPECT_EQ(WEXITSTATUS(run_study("", "out")), 3);  // a run failed
   EXPECT_NE(text_of(dir_ / "out.stderr").find("1 of 2 cases failed"), std::string::npos) << text_of(dir_ / "out.stderr");
   const auto summary = summary_of("out");
   EXPECT_EQ(summary["cases"][0]["state"], "done");
   EXPECT_EQ(summary["cases"][1]["state"], "failed");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "cases" / "case_0001.failed"));
+}
+
+TEST_F(StudyCli, ACaseThatCannotStartStopsTheStudyBeforeAnyCaseRuns) {
+  write_tiny_base(dir_, "2e-4");
+  write("study.toml",
+        "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 2.0]\n"
+        "[[axis]]\nkey = \"simulation.duraton_s\"\nvalues = [1e-4]\n");  // misspelt
+  ASSERT_EQ(WEXITSTATUS(run_study("", "checked", "--check")), 1);
+  const std::string listed = text_of(dir_ / "checked.stderr");
+  EXPECT_NE(listed.find("case_0000: "), std::string::npos) << listed;
+  EXPECT_NE(listed.find("simulation.duraton_s"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("case_0001: "), std::string::npos) << listed;
+  EXPECT_NE(text_of(dir_ / "checked.stdout")
+                .find("checked 2 cases not done yet (of 2): 0 would start, 2 would not"),
+            std::string::npos)
+      << text_of(dir_ / "checked.stdout");
+  // Without --check the same check runs first, and nothing runs.
+  EXPECT_EQ(WEXITSTATUS(run_study("", "out")), 1);
+  EXPECT_NE(text_of(dir_ / "out.stderr").find("2 of 2 cases would fail at their start"),
+            std::string::npos)
+      << text_of(dir_ / "out.stderr");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "cases" / "case_0000"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "summary.csv"));
 }
 
 TEST_F(StudyCli, TwoRunnersOnOneStudyRunEachCaseOnce) {

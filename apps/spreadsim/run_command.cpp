@@ -6,12 +6,14 @@
 #include "commands.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/idle_cores.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_folder.hpp"
 #include "process/explicit_scenario.hpp"
 #include "process/run_scenario.hpp"
 #include "process/run_spreading.hpp"
+#include "process/scenario_check.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::cli {
@@ -29,10 +31,12 @@ struct RunArguments {
   bool quiet = false;
   bool overwrite = false;
   std::vector<std::string> overrides;
+  std::vector<std::string> unset;
   std::string restart;
   double pause_at_s = 0.0;
   std::string from_preparation;
   bool preparation_only = false;  // `spreadsim prepare`
+  bool check = false;
 };
 
 std::string default_scenario() {
@@ -89,9 +93,17 @@ void run_spreading(const process::SpreadingScenario& scenario, const std::filesy
   report(process::run_spreading(scenario, options));
 }
 
+void print_check(const process::ScenarioCheck& check) {
+  std::cout << check.name << ": " << check.kind << " run of " << check.particles << " particles, "
+            << format_number(check.simulated_s) << " s simulated in " << check.steps
+            << " steps; nothing was run\n";
+}
+
 void restart(const RunArguments& args) {
-  if (!args.scenario.empty() || !args.overrides.empty())
-    throw Error("--restart continues the run exactly as it was started: give no scenario and no --set");
+  if (!args.scenario.empty() || !args.overrides.empty() || !args.unset.empty())
+    throw Error(
+        "--restart continues the run exactly as it was started: give no scenario, --set or "
+        "--unset");
   const std::filesystem::path out = io::RunFolder::destination_of_partial(args.restart);
   run_spreading(process::scenario_of_work_folder(out.string() + ".partial"), out, args, true);
 }
@@ -100,11 +112,16 @@ void run(const RunArguments& args) {
   use_threads(args.threads);
   if (!args.restart.empty()) {
     if (!args.from_preparation.empty()) throw Error("--restart and --from-preparation exclude each other");
+    if (args.check)
+      throw Error(
+          "--check reads a scenario before a run; a restart continues one as it was checked");
     return restart(args);
   }
   const std::string file = args.scenario.empty() ? default_scenario() : args.scenario;
   ConfigDocument document = ConfigDocument::from_file(file);
+  for (const auto& key : args.unset) document.remove_key(key);
   for (const auto& assignment : args.overrides) document.apply_override(assignment);
+  if (args.check) return print_check(process::check_scenario(document));
   if (process::is_spreading_scenario(document)) {
     const process::SpreadingScenario scenario = process::read_spreading_scenario(document);
     const std::string suffix = args.preparation_only ? "-preparation" : "";
@@ -131,12 +148,20 @@ void add_common_options(CLI::App* cmd, RunArguments& args) {
   cmd->add_option("scenario", args.scenario, "Scenario TOML file");
   cmd->add_option("--threads", args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
+  cmd->add_option(
+      "--unset", args.unset,
+      "Remove a scenario key so that its default applies, before any --set, e.g. --unset "
+      "kinematics.frequency_hz --set kinematics.rpm=250 (repeatable)");
   cmd->add_flag("--quiet", args.quiet, "No progress lines on stderr");
   cmd->add_option("--restart", args.restart,
                   "Continue an unfinished spreading run or preparation from the checkpoint in DIR (its .partial folder)");
   cmd->add_option("--pause-at-s", args.pause_at_s,
                   "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--check", args.check,
+                "Read and resolve the scenario as the run would (particles, tool, steps, frames, "
+                "memory), print "
+                "what it would run and stop; an error is the one the run would stop at");
   cmd->add_flag("--overwrite", args.overwrite,
                 "Replace the output folder if it exists (an unfinished run's checkpoint is never replaced)");
 }

@@ -7,6 +7,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/idle_cores.hpp"
+#include "study/case_check.hpp"
 #include "study/mpi_session.hpp"
 #include "study/shared_preparation.hpp"
 #include "study/summary.hpp"
@@ -23,6 +24,7 @@ struct StudyArguments {
   bool retry_failed = false;
   bool quiet = false;
   bool no_shared_preparation = false;
+  bool check = false;
 };
 
 void print_status(const std::vector<study::StudyCase>& cases, const study::CaseStore& store) {
@@ -38,12 +40,32 @@ void print_status(const std::vector<study::StudyCase>& cases, const study::CaseS
     std::cout << state << ": " << counts[state] << "\n";
 }
 
+// Every case not done yet must start: each problem is printed with its case, and any is an error
+// (exit 1) before a single case runs.
+void require_startable_cases(const study::StudyPlan& plan,
+                             const std::vector<study::StudyCase>& cases,
+                             const study::CaseStore& store, bool list_each) {
+  std::vector<study::StudyCase> unfinished;
+  for (const auto& c : cases)
+    if (store.state(c) != study::CaseState::done) unfinished.push_back(c);
+  const auto problems = study::check_cases(plan, unfinished);
+  for (const auto& p : problems) std::cerr << p.case_name << ": " << p.error << "\n";
+  if (list_each)
+    std::cout << "checked " << unfinished.size() << " cases not done yet (of " << cases.size()
+              << "): " << unfinished.size() - problems.size() << " would start, " << problems.size()
+              << " would not\n";
+  if (!problems.empty())
+    throw Error(std::to_string(problems.size()) + " of " + std::to_string(unfinished.size()) +
+                " cases would fail at their start (each above); nothing was run");
+}
+
 // Rank 0 of an MPI run (or the only process) dispatches and writes the summary; other ranks serve.
 void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan& plan,
                              const std::vector<study::StudyCase>& cases, const study::CaseStore& store,
                              const study::RunnerSettings& settings,
                              const std::vector<study::SharedPreparation>& preparations, const study::MpiSession* mpi) {
   if (mpi && mpi->rank() > 0) return mpi->serve(plan, cases, store, settings);
+  require_startable_cases(plan, cases, store, false);
   const auto remote = mpi ? mpi->other_ranks() : nullptr;
   if (!args.quiet)
     std::cerr << "spreadsim study: " << args.study << " (" << cases.size() << " cases, " << args.workers << " workers x "
@@ -88,6 +110,7 @@ void run_study(StudyArguments args) {
   const auto cases = study::expand(plan);
   const study::CaseStore store(args.out.empty() ? "runs/" + plan.name : args.out);
   if (args.status) return print_status(cases, store);
+  if (args.check) return require_startable_cases(plan, cases, store, true);
   args.workers = workers_for(args);
   study::RunnerSettings settings{std::filesystem::read_symlink("/proc/self/exe"), args.workers,
                                  args.threads_per_case, args.retry_failed, args.quiet ? nullptr : &std::cerr, {}};
@@ -119,6 +142,10 @@ void add_study_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--status", args->status, "Print each case's state (done, running, partial, failed, pending) and stop");
   cmd->add_flag("--retry-failed", args->retry_failed, "Run failed cases again");
+  cmd->add_flag("--check", args->check,
+                "Read and resolve every case not done yet, print each problem and stop (a study "
+                "always does this "
+                "before its first case, and runs nothing when a case would fail)");
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   cmd->add_flag("--no-shared-preparation", args->no_shared_preparation,
                 "Prepare every spreading case's powder itself (default: cases that differ only in kinematics, "

@@ -155,6 +155,20 @@ void ConfigDocument::apply_override(const std::string& assignment) {
   table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
 
+void ConfigDocument::remove_key(const std::string& dotted_key) {
+  const std::string origin = "--unset " + dotted_key;
+  const auto parts = split_dotted(dotted_key);
+  toml::table* table = table_.get();
+  for (std::size_t i = 0; i + 1 < parts.size() && table; ++i) {
+    toml::node* next = table->get(parts[i]);
+    table = next ? next->as_table() : nullptr;
+  }
+  if (!table || !table->contains(parts.back()))
+    throw ConfigError(origin, 0, dotted_key,
+                      "the scenario does not set this key, so there is nothing to unset");
+  table->erase(parts.back());
+}
+
 ConfigSection ConfigDocument::root() { return ConfigSection(*this, table_.get(), ""); }
 
 void ConfigDocument::reject_unknown_keys() const {

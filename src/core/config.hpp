@@ -29,6 +29,9 @@ class ConfigDocument {
   // Applies `dotted.key=value`; the value is TOML (`1e-3`, `true`, `[0,0,1]`, `"x"`) and an
   // unquoted word is taken as a string. Intermediate tables are created as needed.
   void apply_override(const std::string& assignment);
+  // Removes `dotted.key` (a table key, not an array element), so that its default applies; a
+  // key the document does not hold is an error, as a misspelt one would be.
+  void remove_key(const std::string& dotted_key);
 
   ConfigSection root();
   // Throws ConfigError for the first key that no reader asked for.

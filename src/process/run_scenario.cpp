@@ -60,13 +60,19 @@ nlohmann::json state_metrics(const dem::Simulation& sim) {
           {"top_height_max_m", top_height_max}};
 }
 
+ExplicitRunPlan plan_explicit_run(const ExplicitScenario& scenario) {
+  const double dt = scenario.simulation.time_step;
+  ExplicitRunPlan plan;
+  plan.steps = steps_for(scenario.duration_s, dt);
+  if (scenario.output.frames_every_s)
+    plan.frame_every = steps_between_frames(*scenario.output.frames_every_s, dt, plan.steps);
+  plan.thermo_every = io::thermo_every_steps(scenario.output.thermo_every_s, dt, plan.steps);
+  return plan;
+}
+
 nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const RunOptions& options) {
+  const auto [steps, frame_every, thermo_every] = plan_explicit_run(scenario);
   dem::Simulation sim(scenario.simulation, scenario.particle_store(), scenario.walls);
-  const std::int64_t steps = steps_for(scenario.duration_s, sim.time_step());
-  const std::int64_t frame_every =
-      scenario.output.frames_every_s ? steps_between_frames(*scenario.output.frames_every_s, sim.time_step(), steps) : 0;
-  const std::int64_t thermo_every =
-      io::thermo_every_steps(scenario.output.thermo_every_s, sim.time_step(), steps);
   io::RunFolder folder(options.out_dir);
   io::ThermoLog thermo = io::ThermoLog::start(folder.file("thermo.csv"), sim.meshes());
   thermo.write(sim, "run");

@@ -142,9 +142,7 @@ void require_analysis_grid(double cell_m, const char* key, const SpreadingScenar
 // Everything the run will need to hold or count, checked before it starts: the step and frame
 // counts and the analysis grids (errors naming the key).
 void require_feasible_run(const SpreadingScenario& sc) {
-  const auto& st = sc.stages;
-  const double end = *st.settle_s + *st.lift_s + (*st.tool_stop_x_m - *st.tool_start_x_m) / st.traverse_velocity_m_s + st.relax_s;
-  const std::int64_t steps = steps_for(end, *sc.numerics.time_step_s);
+  const std::int64_t steps = steps_for(stage_times(sc).relax_end_s, *sc.numerics.time_step_s);
   if (sc.output.frames_every_s) steps_between_frames(*sc.output.frames_every_s, *sc.numerics.time_step_s, steps);
   if (sc.analysis.voxel_m > sc.analysis.bin_m)
     throw Error("analysis.voxel_um = " + format_number(sc.analysis.voxel_m * 1e6) + " must not exceed analysis.bin_um = " +
@@ -223,6 +221,17 @@ Resolution resolve(const SpreadingScenario& scenario) {
 
 }  // namespace
 
+StageTimes stage_times(const SpreadingScenario& resolved) {
+  const StageSpec& s = resolved.stages;
+  StageTimes st;
+  st.settle_end_s = *s.settle_s;
+  st.lift_end_s = st.settle_end_s + *s.lift_s;
+  st.spread_end_s =
+      st.lift_end_s + (*s.tool_stop_x_m - *s.tool_start_x_m) / s.traverse_velocity_m_s;
+  st.relax_end_s = st.spread_end_s + s.relax_s;
+  return st;
+}
+
 std::string stage_at(const StageTimes& s, double t) {
   if (t < s.settle_end_s) return "settle";
   if (t < s.lift_end_s) return "lift";
@@ -249,11 +258,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const ToolExtent& extent = r.extent;
   const dem::BodySurface tool = indexed(std::move(r.tool), query_radius);
   const double pile_top = r.pile_top;
-  StageTimes& st = setup.stages;
-  st.settle_end_s = *sc.stages.settle_s;
-  st.lift_end_s = st.settle_end_s + *sc.stages.lift_s;
-  st.spread_end_s = st.lift_end_s + (*sc.stages.tool_stop_x_m - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
-  st.relax_end_s = st.spread_end_s + sc.stages.relax_s;
+  const StageTimes& st = setup.stages = stage_times(sc);
 
   motion::BodyMotion tool_motion;
   tool_motion.origin = {*sc.stages.tool_start_x_m, 0.0, bed.gap_m - extent.lowest_z};

@@ -20,6 +20,8 @@ struct StageTimes {
   double relax_end_s = 0.0;
 };
 std::string stage_at(const StageTimes& stages, double t);
+// The stage end times of a resolved scenario (every stage duration and tool position set).
+StageTimes stage_times(const SpreadingScenario& resolved);
 
 struct SpreadingSetup {
   SpreadingScenario resolved;  // the scenario with every derived default filled in
