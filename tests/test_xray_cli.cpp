@@ -102,13 +102,38 @@ TEST_F(XrayCli, CalibrationCurveInsteadOfAnEnergy) {
 TEST_F(XrayCli, WritesThePlotsFromXrayJson) {
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-matplotlib is not installed";
-  write_tiff(dir_ / "powder.tif", {Image(64, 32, 8000.0)}, {TiffSampleFormat::uint16});
-  write_tiff(dir_ / "bare.tif", {Image(64, 32, 10000.0)}, {TiffSampleFormat::uint16});
+  write_tiff(dir_ / "powder.tif", {Image(64, 32, 8000.0)}, {TiffSampleFormat::uint16, 10e-6});
+  write_tiff(dir_ / "bare.tif", {Image(64, 32, 10000.0)}, {TiffSampleFormat::uint16, 10e-6});
   ASSERT_EQ(run("xray analyze --powder " + (dir_ / "powder.tif").string() + " --bare " +
                 (dir_ / "bare.tif").string() + " --energy-kev 40 --nominal-thickness-um 110"),
             0)
       << stderr_text();
   EXPECT_TRUE(fs::exists(dir_ / "xray" / "layer_plots.png")) << stderr_text();
+}
+
+// A 5 um image analysed as 10 um gives wavelengths twice too long: the size comes from the
+// TIFF, --pixel-um replaces it (saying so), and with neither the analysis refuses to guess.
+TEST_F(XrayCli, ThePixelSizeComesFromTheTiffUnlessGiven) {
+  write_tiff(dir_ / "powder.tif", {Image(64, 32, 8000.0)}, {TiffSampleFormat::uint16, 5e-6});
+  write_tiff(dir_ / "bare.tif", {Image(64, 32, 10000.0)}, {TiffSampleFormat::uint16, 5e-6});
+  const std::string images = "xray analyze --powder " + (dir_ / "powder.tif").string() +
+                             " --bare " + (dir_ / "bare.tif").string() +
+                             " --energy-kev 40 --nominal-thickness-um 110 --no-plots";
+  ASSERT_EQ(run(images + " --out " + (dir_ / "own").string()), 0) << stderr_text();
+  EXPECT_NEAR(json(dir_ / "own" / "xray.json")["pixel_um"].get<double>(), 5.0, 1e-6);
+  ASSERT_EQ(run(images + " --pixel-um 2.5 --out " + (dir_ / "given").string()), 0) << stderr_text();
+  EXPECT_NEAR(json(dir_ / "given" / "xray.json")["pixel_um"].get<double>(), 2.5, 1e-12);
+  EXPECT_NE(stderr_text().find("--pixel-um 2.5 replaces the 5 um"), std::string::npos)
+      << stderr_text();
+  write_tiff(dir_ / "plain.tif", {Image(64, 32, 8000.0)}, {TiffSampleFormat::uint16});
+  EXPECT_EQ(run("xray analyze --powder " + (dir_ / "plain.tif").string() + " --bare " +
+                (dir_ / "bare.tif").string() +
+                " --energy-kev 40 --nominal-thickness-um 110 --no-plots --out " +
+                (dir_ / "none").string()),
+            1);
+  EXPECT_NE(stderr_text().find("plain.tif gives no pixel size"), std::string::npos)
+      << stderr_text();
+  EXPECT_FALSE(fs::exists(dir_ / "none"));
 }
 
 TEST_F(XrayCli, BadImagesFailWithTheFileNamedAndNoFolder) {
@@ -119,8 +144,8 @@ TEST_F(XrayCli, BadImagesFailWithTheFileNamedAndNoFolder) {
   const auto analyze = [&](const std::string& powder, const std::string& bare,
                            const std::string& more) {
     return run("xray analyze --powder " + (dir_ / powder).string() + " --bare " +
-               (dir_ / bare).string() + " --nominal-thickness-um 110 --no-plots --out " +
-               out.string() + more);
+               (dir_ / bare).string() +
+               " --nominal-thickness-um 110 --pixel-um 10 --no-plots --out " + out.string() + more);
   };
   EXPECT_NE(analyze("powder.tif", "bare.tif", " --energy-kev 30"), 0);
   EXPECT_NE(stderr_text().find("bare.tif: image is 64 x 63 pixels"), std::string::npos)

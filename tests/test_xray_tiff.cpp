@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -174,6 +175,39 @@ TEST_F(XrayTiff, AClaimedPageSizeAllocatesNothingTheFileDoesNotHold) {
   expect_error_naming([&] { read_tiff(dir_ / "large.tif"); }, dir_ / "large.tif",
                       "page 1: cannot read row 1");
   EXPECT_LT(peak_resident_kib() - before_kib, 100'000) << "the claimed pixels were allocated";
+}
+
+// ImageJ writes no TIFF unit but "unit=micron" in its description, the resolution in pixels per
+// micron.
+void write_imagej_page(const fs::path& file, float pixels_per_unit, const char* unit_line) {
+  TIFF* t = TIFFOpen(file.c_str(), "w");
+  ASSERT_NE(t, nullptr);
+  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, 4u);
+  TIFFSetField(t, TIFFTAG_IMAGELENGTH, 1u);
+  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
+  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 8);
+  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(t, TIFFTAG_RESOLUTIONUNIT, RESUNIT_NONE);
+  TIFFSetField(t, TIFFTAG_XRESOLUTION, pixels_per_unit);
+  TIFFSetField(t, TIFFTAG_YRESOLUTION, pixels_per_unit);
+  const std::string description = std::string("ImageJ=1.54f\n") + unit_line + "\n";
+  TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, description.c_str());
+  std::vector<std::uint8_t> row(4, 7);
+  ASSERT_GE(TIFFWriteScanline(t, row.data(), 0, 0), 0);
+  TIFFClose(t);
+}
+
+TEST_F(XrayTiff, ThePixelSizeIsReadFromTheResolutionTags) {
+  write_tiff(dir_ / "cm.tif", {ramp(4, 2, 1.0)}, {TiffSampleFormat::uint16, 5e-6});
+  ASSERT_TRUE(read_tiff(dir_ / "cm.tif").front().pixel_m);
+  EXPECT_NEAR(*read_tiff(dir_ / "cm.tif").front().pixel_m, 5e-6, 1e-12);
+  write_imagej_page(dir_ / "imagej.tif", 0.4f, "unit=micron");
+  ASSERT_TRUE(read_tiff(dir_ / "imagej.tif").front().pixel_m);
+  EXPECT_NEAR(*read_tiff(dir_ / "imagej.tif").front().pixel_m, 2.5e-6, 1e-12);
+  write_imagej_page(dir_ / "pixel.tif", 1.0f, "unit=pixel");  // no length: no size
+  EXPECT_FALSE(read_tiff(dir_ / "pixel.tif").front().pixel_m);
+  write_tiff(dir_ / "plain.tif", {ramp(4, 2, 1.0)}, {TiffSampleFormat::uint16});
+  EXPECT_FALSE(read_tiff(dir_ / "plain.tif").front().pixel_m);
 }
 
 TEST_F(XrayTiff, NotATiffIsAnErrorNamingIt) {

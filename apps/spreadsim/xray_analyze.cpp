@@ -1,5 +1,6 @@
 // spreadsim xray analyze: a measured layer from its TIFF images to xray.json, the effective-depth
 // map (TIFF and PNG), the CDF and PSD tables and their plots.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -22,7 +23,7 @@ constexpr double um = 1e6;
 
 struct XrayAnalyzeArguments {
   std::string powder, bare, dark;
-  double pixel_um = 10.0;
+  double pixel_um = 0.0;  // 0: the powder TIFF's own
   double nominal_thickness_um = 0.0;
   ConversionArguments conversion;
   std::vector<std::size_t> roi;
@@ -34,10 +35,26 @@ struct XrayAnalyzeArguments {
   std::string out;
 };
 
-xray::XraySettings settings_from(const XrayAnalyzeArguments& a) {
+// --pixel-um where given (a TIFF's own size that differs is named on stderr), else the powder
+// TIFF's resolution; neither is an error: a guessed size would scale every wavelength.
+double pixel_m_of(const XrayAnalyzeArguments& a, const xray::Exposures& e) {
+  const std::optional<double> stored = e.powder.image.pixel_m;
+  if (a.pixel_um > 0.0) {
+    if (stored && std::abs(*stored * um - a.pixel_um) > 1e-6 * a.pixel_um)
+      std::cerr << "spreadsim xray analyze: --pixel-um " << a.pixel_um << " replaces the "
+                << *stored * um << " um of " << a.powder << "'s resolution tags\n";
+    return a.pixel_um * 1e-6;
+  }
+  if (!stored)
+    throw Error(a.powder +
+                " gives no pixel size (no resolution tags with a unit): give --pixel-um");
+  return *stored;
+}
+
+xray::XraySettings settings_from(const XrayAnalyzeArguments& a, const xray::Exposures& e) {
   xray::XraySettings s;
   static_cast<analysis::MapStatisticsSettings&>(s) = statistics_settings(a.statistics);
-  s.pixel_m = a.pixel_um * 1e-6;
+  s.pixel_m = pixel_m_of(a, e);
   s.nominal_thickness_m = a.nominal_thickness_um * 1e-6;
   if (!a.roi.empty()) s.region = xray::PixelRegion{a.roi[0], a.roi[1], a.roi[2], a.roi[3]};
   s.spreading_axis =
@@ -59,7 +76,8 @@ nlohmann::json xray_metrics(const XrayAnalyzeArguments& a, const xray::Exposures
   m.update({{"variance_um2", layer.depth.statistics.variance * um * um},
             {"packing_fraction_mean", layer.packing_fraction_mean},
             {"nominal_thickness_um", a.nominal_thickness_um},
-            {"pixel_um", a.pixel_um},
+            {"pixel_um", s.pixel_m * um},
+            {"pixel_from", a.pixel_um > 0.0 ? "--pixel-um" : "the powder TIFF's resolution tags"},
             {"pixels", {layer.effective_depth.nx, layer.effective_depth.ny}},
             {"roi_px", a.roi.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.roi)},
             {"spreading_axis", a.spreading_axis},
@@ -103,11 +121,11 @@ void warn_about_clamps(const xray::XrayLayer& layer) {
 }
 
 void analyze(const XrayAnalyzeArguments& a) {
-  const auto settings = settings_from(a);
   const auto conversion = resolve_conversion(a.conversion, "analyze");
   const auto exposures = xray::load_exposures(
       a.powder, a.bare, a.dark.empty() ? std::nullopt : std::optional<fs::path>(a.dark),
       a.stack == "sum" ? xray::StackMode::sum : xray::StackMode::mean);
+  const auto settings = settings_from(a, exposures);
   const auto layer = xray::analyse_xray_layer(exposures, conversion.conversion, settings);
   const fs::path out = a.out.empty() ? fs::path(a.powder).parent_path() / "xray" : fs::path(a.out);
   io::RunFolder folder(out);
@@ -142,7 +160,10 @@ void add_xray_analyze_command(CLI::App& xray) {
   cmd->add_option("--dark", a->dark,
                   "TIFF of the dark current, subtracted from both (default: none)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--pixel-um", a->pixel_um, "Pixel size on the layer [um] (default 10)")
+  cmd->add_option("--pixel-um", a->pixel_um,
+                  "Pixel size on the layer [um] (default: from the powder TIFF's resolution tags; "
+                  "without them, "
+                  "required)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--nominal-thickness-um", a->nominal_thickness_um,
                   "Nominal layer thickness: packing fraction = mean depth / thickness [um]")

@@ -35,6 +35,7 @@ void check_same_size(const Frame& a, const Frame& b) {
 Frame load_frame(const std::filesystem::path& file, StackMode mode) {
   const auto pages = read_tiff(file);
   Frame frame{file, Image(pages.front().width, pages.front().height), pages.size()};
+  frame.image.pixel_m = pages.front().pixel_m;
   for (std::size_t k = 0; k < pages.size(); ++k) {
     if (pages[k].width != frame.image.width || pages[k].height != frame.image.height)
       throw Error(file.string() + ": page " + std::to_string(k + 1) + " is " + size_text(pages[k]) +

@@ -3,6 +3,7 @@
 // stores it. Analysis maps (analysis::Map2D) have y upwards; xray/transmission.hpp turns one into
 // the other.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace spreadsim::xray {
@@ -10,6 +11,8 @@ namespace spreadsim::xray {
 struct Image {
   std::size_t width = 0, height = 0;
   std::vector<double> values;  // values[row * width + column]
+  // The size of a (square) pixel on the object, where the file that held the image gives it.
+  std::optional<double> pixel_m;
 
   Image() = default;
   Image(std::size_t width_, std::size_t height_, double fill = 0.0)

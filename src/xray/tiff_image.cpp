@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -173,6 +176,39 @@ void read_tiles(TiffFile& tif, const PageLayout& layout, Image& image, const std
 // and no more.
 constexpr std::uint64_t max_stack_pixels = std::uint64_t{1} << 29;
 
+// Metres per unit of ImageJ's description line "unit=...", the unit it gives resolutions in when
+// the TIFF's own unit is none; 0 for none or an unknown one.
+double imagej_unit_m(TiffFile& tif) {
+  char* description = nullptr;
+  if (!TIFFGetField(tif.get(), TIFFTAG_IMAGEDESCRIPTION, &description) || !description) return 0.0;
+  std::istringstream lines(description);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("unit=", 0) != 0) continue;
+    const std::string unit = line.substr(5);
+    if (unit == "micron" || unit == "um" || unit == "\xC2\xB5m" || unit == "\\u00B5m") return 1e-6;
+    if (unit == "nm") return 1e-9;
+    if (unit == "mm") return 1e-3;
+    if (unit == "cm") return 1e-2;
+  }
+  return 0.0;
+}
+
+std::optional<double> pixel_size(TiffFile& tif) {
+  float x = 0.0f, y = 0.0f;
+  std::uint16_t unit = RESUNIT_INCH;
+  if (!TIFFGetField(tif.get(), TIFFTAG_XRESOLUTION, &x) || !(x > 0.0f) || !std::isfinite(x))
+    return std::nullopt;
+  if (!TIFFGetField(tif.get(), TIFFTAG_YRESOLUTION, &y)) y = x;
+  if (y != x)
+    return std::nullopt;  // not square: the maps need square pixels, so --pixel-um decides
+  TIFFGetFieldDefaulted(tif.get(), TIFFTAG_RESOLUTIONUNIT, &unit);
+  const double unit_m = unit == RESUNIT_CENTIMETER ? 1e-2
+                        : unit == RESUNIT_INCH     ? 0.0254
+                                                   : imagej_unit_m(tif);
+  if (unit_m == 0.0) return std::nullopt;
+  return unit_m / x;
+}
+
 Image read_page(TiffFile& tif, const std::string& page, std::uint64_t& stack_pixels) {
   const PageLayout layout = page_layout(tif, page);
   stack_pixels += std::uint64_t{layout.width} * layout.height;
@@ -183,6 +219,7 @@ Image read_page(TiffFile& tif, const std::string& page, std::uint64_t& stack_pix
   Image image;
   image.width = layout.width;
   image.height = layout.height;
+  image.pixel_m = pixel_size(tif);
   if (TIFFIsTiled(tif.get())) {
     read_tiles(tif, layout, image, page);
   } else {

@@ -12,7 +12,9 @@
 namespace spreadsim::xray {
 
 // One sample per pixel (grey, min-is-black), 8/16/32-bit unsigned or signed integers or 32/64-bit
-// floats, in strips or tiles, with any compression libtiff decodes.
+// floats, in strips or tiles, with any compression libtiff decodes. Each page's pixel size comes
+// from its resolution tags when they give a unit (inch or centimetre, or ImageJ's "unit=" in the
+// description with no TIFF unit) and equal x and y resolutions.
 std::vector<Image> read_tiff(const std::filesystem::path& file);
 
 enum class TiffSampleFormat { uint8, uint16, float32 };
