@@ -43,4 +43,29 @@ TEST_F(AnalyzeCli, BadWindowFailsWithoutWritingAFolder) {
   EXPECT_NE(text.find("--window-mm"), std::string::npos) << text;
 }
 
+// The lattice covers 1 x 0.5 mm; a window given in metres (1e-3 mm wide) holds no centre.
+TEST_F(AnalyzeCli, AWindowWithoutParticlesIsAnErrorAndAdjustedBinsAreSaid) {
+  const fs::path state = write_lattice();
+  const fs::path out = dir_ / "analysis";
+  EXPECT_EQ(
+      run("analyze " + state.string() + " --window-mm 2,3,0,0.5 --no-plots --out " + out.string()),
+      1);
+  EXPECT_NE(stderr_text().find("no particle centre of " + state.string() +
+                               " lies in it (the particles span x"),
+            std::string::npos)
+      << stderr_text();
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_EQ(run("analyze " + state.string() +
+                " --window-mm 0,1,0,0.5 --bin-um 150 --no-plots --out " + out.string()),
+            0)
+      << stderr_text();
+  EXPECT_NE(
+      stderr_text().find("--bin-um 150 does not divide the window; bins of 142.857 x 166.667 um"),
+      std::string::npos)
+      << stderr_text();
+  const auto m = nlohmann::json::parse(std::ifstream(out / "layer.json"));
+  EXPECT_NEAR(m["bin_um_used"][0].get<double>(), 1000.0 / 7.0, 1e-9);
+  EXPECT_NEAR(m["bin_um_used"][1].get<double>(), 500.0 / 3.0, 1e-9);
+}
+
 }  // namespace

@@ -1,8 +1,14 @@
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "analysis/layer_quality.hpp"
+#include "analysis/packing_field.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/layer_report.hpp"
 #include "io/particle_state.hpp"
 #include "io/run_folder.hpp"
@@ -33,9 +39,46 @@ analysis::LayerAnalysisSettings settings_from(const AnalyzeArguments& a) {
   return s;
 }
 
+// A window no particle centre lies in is a mistake (often metres given for millimetres), not a
+// layer of packing fraction 0.
+void require_particles_in(const std::vector<analysis::Sphere>& spheres,
+                          const analysis::LayerWindow& w, const std::string& state) {
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  for (const auto& s : analysis::with_periodic_images(spheres, w)) {
+    const Vec3& c = s.centre;
+    if (c.x >= w.x0 && c.x < w.x1 && c.y >= w.y0 && c.y < w.y1) return;
+    x_min = std::min(x_min, c.x), x_max = std::max(x_max, c.x), y_min = std::min(y_min, c.y),
+    y_max = std::max(y_max, c.y);
+  }
+  throw Error("--window-mm " + format_number(w.x0 * 1e3) + "," + format_number(w.x1 * 1e3) + "," +
+              format_number(w.y0 * 1e3) + "," + format_number(w.y1 * 1e3) +
+              ": no particle centre of " + state + " lies in it" +
+              (spheres.empty()
+                   ? std::string(" (the state holds no particles)")
+                   : " (the particles span x " + format_number(x_min * 1e3) + " to " +
+                         format_number(x_max * 1e3) + " mm, y " + format_number(y_min * 1e3) +
+                         " to " + format_number(y_max * 1e3) + " mm)"));
+}
+
+// The bins a window holds are whole: a size that does not divide it is adjusted, and said so.
+nlohmann::json bins_used(const analysis::LayerAnalysisSettings& s) {
+  const double bx = s.window.length() /
+                    static_cast<double>(analysis::bin_count(s.window.length(), s.packing.bin_m));
+  const double by = s.window.width() /
+                    static_cast<double>(analysis::bin_count(s.window.width(), s.packing.bin_m));
+  if (std::abs(bx - s.packing.bin_m) > 1e-9 * s.packing.bin_m ||
+      std::abs(by - s.packing.bin_m) > 1e-9 * s.packing.bin_m)
+    std::cerr << "spreadsim analyze: --bin-um " << format_number(s.packing.bin_m * 1e6)
+              << " does not divide the window; bins of " << format_number(bx * 1e6) << " x "
+              << format_number(by * 1e6) << " um are used\n";
+  return {bx * 1e6, by * 1e6};
+}
+
 void analyze(const AnalyzeArguments& args) {
   const auto spheres = io::read_spheres(args.state);
   const auto settings = settings_from(args);
+  require_particles_in(spheres, settings.window, args.state);
+  const nlohmann::json bins_um = bins_used(settings);
   const auto quality = analysis::analyse_layer(spheres, settings);
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path(args.state).parent_path() / "analysis"
@@ -43,7 +86,8 @@ void analyze(const AnalyzeArguments& args) {
   io::RunFolder folder(out);
   io::write_layer_report(folder.path(), quality, settings,
                          {{"state", std::filesystem::absolute(args.state).string()},
-                          {"particles", spheres.size()}});
+                          {"particles", spheres.size()},
+                          {"bin_um_used", bins_um}});
   if (!args.no_plots) plot_depth_statistics(folder.path(), "analyze");
   folder.commit();
   const auto m = io::layer_metrics(quality, settings);
