@@ -176,6 +176,8 @@ TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
   // A restart continues the run as it was started: no scenario, no overrides.
   EXPECT_NE(run("run --restart " + out + ".partial --set powder.seed=2"), 0);
   EXPECT_NE(stderr_text().find("--restart"), std::string::npos) << stderr_text();
+  EXPECT_EQ(run("run --restart " + out + ".partial --out " + (dir_ / "elsewhere").string()), 1);
+  EXPECT_NE(stderr_text().find("names another"), std::string::npos) << stderr_text();
   ASSERT_EQ(run("run --restart " + out + ".partial --quiet --pause-at-s 0.008"), 0) << stderr_text();
   EXPECT_NE(stdout_text().find("paused"), std::string::npos);
   EXPECT_NE(text_of(dir_ / "cli.partial" / "log.txt").find("restart from the checkpoint at t = "), std::string::npos);

@@ -82,7 +82,9 @@ TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
   write_summary(summary, store);
   const auto csv = lines_of(dir_ / "out" / "summary.csv");
   ASSERT_EQ(csv.size(), 3u);
-  EXPECT_EQ(csv[0].rfind("case,state,kinematics.amplitude_mm,kinematics.type,equivalent_rpm,", 0), 0u) << csv[0];
+  EXPECT_EQ(csv[0].rfind("case,state,kinematics.amplitude_mm,kinematics.type,kinematics_type,", 0),
+            0u)
+      << csv[0];
   EXPECT_EQ(csv[1].rfind("case_0000,pending,,none,", 0), 0u) << csv[1];
   EXPECT_EQ(csv[2].rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << csv[2];
 }

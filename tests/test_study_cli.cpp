@@ -142,6 +142,23 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   for (const auto& row : shared["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
   EXPECT_NE(shared["cases"][0]["packing_fraction_mean"], shared["cases"][1]["packing_fraction_mean"]);
   EXPECT_EQ(summary_of("alone"), shared);
+  // summary.csv says how each case's tool moved, and gives the transverse oscillation's layer
+  // wavelength where xray fit-wavelength reads it.
+  const auto summary = lines_of(dir_ / "shared" / "summary.csv");
+  ASSERT_EQ(summary.size(), 3u);
+  EXPECT_NE(
+      summary[0].find(",kinematics_type,frequency_hz,amplitude_mm,amplitude_um,amplitude_deg,rpm,"
+                      "traverse_velocity_mm_s,wavelength_mm,equivalent_rpm,"),
+      std::string::npos)
+      << summary[0];
+  EXPECT_NE(summary[0].find(",effective_depth_mean_um,psd_peak_wavelength_mm_total,"),
+            std::string::npos)
+      << summary[0];
+  EXPECT_NE(summary[1].find(",none,,,,,,100.0,,0.0,"), std::string::npos) << summary[1];
+  EXPECT_NE(summary[2].find(",transverse_oscillation,477.0,0.087,87.0,,,100.0,"), std::string::npos)
+      << summary[2];
+  EXPECT_EQ(shared["cases"][1]["wavelength_mm"],
+            shared["cases"][1]["psd_peak_wavelength_mm_total"]);
 
   // tools/validation_report.py tabulates and draws the finished cases.
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)

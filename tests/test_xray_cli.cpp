@@ -164,8 +164,11 @@ TEST_F(XrayCli, BadImagesFailWithTheFileNamedAndNoFolder) {
 }
 
 TEST_F(XrayCli, FitWavelengthPrintsTheConstant) {
-  const fs::path runs =
-      write("runs.csv", "frequency_hz,amplitude_um,wavelength_mm\n1,1,1\n1,0.5,3\n");
+  // As a study's summary.csv: rows of other kinematics have no frequency or amplitude, and are
+  // skipped.
+  const fs::path runs = write("runs.csv",
+                              "case,frequency_hz,amplitude_um,wavelength_mm\ncase_0000,,,2.5\n"
+                              "case_0001,1,1,1\ncase_0002,1,0.5,3\ncase_0003,,,\n");
   ASSERT_EQ(run("xray fit-wavelength " + runs.string()), 0) << stderr_text();
   const std::string text = stdout_text();
   for (const char* line :

@@ -105,6 +105,11 @@ void restart(const RunArguments& args) {
         "--restart continues the run exactly as it was started: give no scenario, --set or "
         "--unset");
   const std::filesystem::path out = io::RunFolder::destination_of_partial(args.restart);
+  if (!args.out.empty() && std::filesystem::absolute(args.out).lexically_normal() !=
+                               std::filesystem::absolute(out).lexically_normal())
+    throw Error("--restart " + args.restart + " finishes into " + out.string() +
+                ", its folder when it was started; --out " + args.out +
+                " names another (move the finished folder afterwards)");
   run_spreading(process::scenario_of_work_folder(out.string() + ".partial"), out, args, true);
 }
 

@@ -26,6 +26,27 @@ nlohmann::json equivalent_rpm(const nlohmann::json& scenario) {
   return 0.0;
 }
 
+nlohmann::json motion_of(const nlohmann::json& metrics) {
+  const nlohmann::json scenario = metrics.value("scenario", nlohmann::json::object());
+  if (!scenario.contains("kinematics")) return nlohmann::json::object();
+  const auto& k = scenario["kinematics"];
+  const std::string type = k.value("type", "none");
+  nlohmann::json motion{{"kinematics_type", type}};
+  if (type == "transverse_oscillation" || type == "angular_oscillation")
+    motion["frequency_hz"] = k.value("frequency_hz", 0.0);
+  if (type == "transverse_oscillation") {
+    motion["amplitude_mm"] = k.value("amplitude_mm", 0.0);
+    motion["amplitude_um"] = 1e3 * k.value("amplitude_mm", 0.0);
+    motion["wavelength_mm"] = metrics.value("psd_peak_wavelength_mm_total", nlohmann::json());
+  }
+  if (type == "angular_oscillation") motion["amplitude_deg"] = k.value("amplitude_deg", 0.0);
+  if (type == "counter_rotation") motion["rpm"] = k.value("rpm", 0.0);
+  if (scenario.contains("spreading"))
+    motion["traverse_velocity_mm_s"] =
+        scenario["spreading"].value("traverse_velocity_mm_s", nlohmann::json());
+  return motion;
+}
+
 // A TOML value for reading: strings without their quotes.
 std::string plain(const std::string& toml_value) {
   const bool quoted = toml_value.size() >= 2 && (toml_value.front() == '"' || toml_value.front() == '\'') &&
@@ -53,6 +74,7 @@ nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& ca
       const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
       for (const char* key : summary_metrics) row[key] = metrics.value(key, nlohmann::json());
       row["equivalent_rpm"] = equivalent_rpm(metrics.value("scenario", nlohmann::json::object()));
+      row.update(motion_of(metrics));
     }
     rows.push_back(row);
   }
@@ -69,6 +91,7 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   for (const auto& row : rows)
     for (const auto& [key, value] : row["parameters"].items()) keys.insert(key);
   for (const auto& key : keys) out << "," << csv_field(key);
+  for (const char* key : summary_motion) out << "," << key;
   out << ",equivalent_rpm";
   for (const char* key : summary_metrics) out << "," << key;
   out << "\n";
@@ -80,6 +103,10 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
     const auto& parameters = row["parameters"];
     for (const auto& key : keys)
       out << "," << (parameters.contains(key) ? csv_field(parameters[key].get<std::string>()) : std::string());
+    for (const char* key : summary_motion) {
+      const nlohmann::json value = row.value(key, nlohmann::json());
+      out << "," << (value.is_string() ? csv_field(value.get<std::string>()) : number(value));
+    }
     out << "," << number(row.value("equivalent_rpm", nlohmann::json()));
     for (const char* key : summary_metrics) out << "," << number(row.value(key, nlohmann::json()));
     out << "\n";

@@ -8,8 +8,25 @@
 namespace spreadsim::study {
 
 // Layer metrics a summary carries for each finished case.
-inline constexpr const char* summary_metrics[] = {"packing_fraction_mean", "packing_fraction_std", "mean_layer_height_um",
-                                                  "coverage", "particles", "kinetic_energy_j", "wall_time_s", "particle_steps_per_s"};
+inline constexpr const char* summary_metrics[] = {"packing_fraction_mean",
+                                                  "packing_fraction_std",
+                                                  "mean_layer_height_um",
+                                                  "coverage",
+                                                  "effective_depth_mean_um",
+                                                  "psd_peak_wavelength_mm_total",
+                                                  "psd_peak_wavelength_mm_spreading",
+                                                  "psd_peak_wavelength_mm_transverse",
+                                                  "particles",
+                                                  "kinetic_energy_j",
+                                                  "wall_time_s",
+                                                  "particle_steps_per_s"};
+// What a spreading case's resolved scenario says of its tool's motion, in summary columns:
+// kinematics_type, frequency_hz, amplitude_mm and amplitude_um (transverse), amplitude_deg
+// (angular), rpm (counter-rotation), traverse_velocity_mm_s; and wavelength_mm, the peak of the
+// layer's total PSD, so that `xray fit-wavelength summary.csv` reads the study as it is.
+inline constexpr const char* summary_motion[] = {
+    "kinematics_type", "frequency_hz", "amplitude_mm",           "amplitude_um",
+    "amplitude_deg",   "rpm",          "traverse_velocity_mm_s", "wavelength_mm"};
 
 nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store);
 void write_summary(const nlohmann::json& summary, const CaseStore& store);

@@ -10,7 +10,9 @@ namespace spreadsim::xray {
 struct WavelengthRun {
   double frequency_hz = 0.0, amplitude_um = 0.0, wavelength_mm = 0.0;
 };
-// Columns frequency_hz, amplitude_um, wavelength_mm (others ignored); all must be positive.
+// Columns frequency_hz, amplitude_um, wavelength_mm (others ignored). A row without one of the
+// three is skipped (a study's summary.csv holds other kinematics); the values given must be
+// positive.
 std::vector<WavelengthRun> read_wavelength_runs(const std::filesystem::path& file);
 
 struct WavelengthFit {
