@@ -60,7 +60,7 @@ TEST_F(AnalyzeCli, AWindowWithoutParticlesIsAnErrorAndAdjustedBinsAreSaid) {
             0)
       << stderr_text();
   EXPECT_NE(
-      stderr_text().find("--bin-um 150 does not divide the window; bins of 142.857 x 166.667 um"),
+      stderr_text().find("--bin-um 150 does not divide the window; bins of 142.9 x 166.7 um"),
       std::string::npos)
       << stderr_text();
   const auto m = nlohmann::json::parse(std::ifstream(out / "layer.json"));
