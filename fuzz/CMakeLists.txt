@@ -1,6 +1,6 @@
 # libFuzzer targets for every reader of user files, built with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer (SPREADSIM_FUZZ; scripts/fuzz.sh builds and runs them).
-set(fuzz_targets scenario particle_table stl tiff actuator_trace checkpoint)
+set(fuzz_targets scenario particle_table vtp_frame stl tiff actuator_trace checkpoint)
 set(fuzz_libraries spreadsim_process spreadsim_xray spreadsim_actuator)
 foreach(name ${fuzz_targets})
   add_executable(fuzz_${name} fuzz_${name}.cpp)

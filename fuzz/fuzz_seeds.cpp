@@ -14,6 +14,7 @@
 #include "geometry/stl.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_table.hpp"
+#include "io/vtk_writer.hpp"
 #include "xray/tiff_image.hpp"
 
 namespace fs = std::filesystem;
@@ -37,6 +38,14 @@ void write_checkpoints(const fs::path& folder) {
       << std::string("spreadsim-ckpt1") << '\0' << current.substr(header);
   io::write_particle_csv(folder.parent_path() / "particle_table" / "fixture.csv",
                          simulation->particles());
+  // A frame as runs write it, for the frame reader of `analyze`.
+  const fs::path frames = folder.parent_path() / "frame_series";
+  io::FrameSeries series(frames);
+  series.write(simulation->particles(), simulation->time());
+  for (const auto& entry : fs::recursive_directory_iterator(frames))
+    if (entry.path().extension() == ".vtp")
+      fs::copy_file(entry.path(), folder.parent_path() / "vtp_frame" / entry.path().filename());
+  fs::remove_all(frames);
 }
 
 void write_tiffs(const fs::path& folder) {
@@ -74,7 +83,7 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1];
   for (const char* target :
-       {"checkpoint", "particle_table", "tiff", "stl", "actuator_trace", "scenario"})
+       {"checkpoint", "particle_table", "vtp_frame", "tiff", "stl", "actuator_trace", "scenario"})
     fs::create_directories(out / target);
   write_checkpoints(out / "checkpoint");
   write_tiffs(out / "tiff");

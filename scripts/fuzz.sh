@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario particle_table stl tiff actuator_trace checkpoint)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario particle_table vtp_frame stl tiff actuator_trace checkpoint)
 seconds_each=${SECONDS_EACH:-30}
 runs=${RUNS:--1}
 [ "$runs" = -1 ] || seconds_each=0
