@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/grid_limit.hpp"
 #include "analysis/layer_quality.hpp"
 #include "analysis/packing_field.hpp"
 #include "commands.hpp"
@@ -75,8 +76,12 @@ nlohmann::json bins_used(const analysis::LayerAnalysisSettings& s) {
 }
 
 void analyze(const AnalyzeArguments& args) {
-  const auto spheres = io::read_spheres(args.state);
   const auto settings = settings_from(args);
+  const auto& w = settings.window;
+  analysis::require_grid_within_limit(w.length(), w.width(), settings.pixel_m, "--pixel-um");
+  analysis::require_grid_within_limit(w.length(), w.width(), settings.packing.voxel_m,
+                                      "--voxel-um");
+  const auto spheres = io::read_spheres(args.state);
   require_particles_in(spheres, settings.window, args.state);
   const nlohmann::json bins_um = bins_used(settings);
   const auto quality = analysis::analyse_layer(spheres, settings);

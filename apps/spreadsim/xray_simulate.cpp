@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "analysis/effective_depth.hpp"
+#include "analysis/grid_limit.hpp"
 #include "analysis/map_statistics.hpp"
 #include "core/error.hpp"
 #include "io/particle_state.hpp"
@@ -58,6 +59,8 @@ void write_images(const fs::path& folder, const xray::SimulatedExposures& images
 
 void simulate(const XraySimulateArguments& a) {
   const auto window = layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
+  analysis::require_grid_within_limit(window.length(), window.width(), a.pixel_um * 1e-6,
+                                      "--pixel-um");
   const auto conversion = resolve_conversion(a.conversion, "simulate");
   const auto spheres = io::read_spheres(a.state);
   const auto depth = analysis::effective_depth_map(spheres, window, a.pixel_um * 1e-6);

@@ -6,11 +6,12 @@
 #include <numbers>
 #include <random>
 
+#include "analysis/grid_limit.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "process/scenario_sections.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
+#include "process/scenario_sections.hpp"
 
 namespace spreadsim::process {
 namespace {
@@ -127,16 +128,9 @@ struct Resolution {
   ToolExtent extent;
 };
 
-// The analysis' grids over the evaluation window, at most this many cells each: beyond, the
-// allocation after the whole run would fail.
-constexpr double max_analysis_cells = 1e9;
-
 void require_analysis_grid(double cell_m, const char* key, const SpreadingScenario& sc) {
-  const double cells = std::ceil(sc.analysis.window_length_m / cell_m) * std::ceil(sc.bed.width_m / cell_m);
-  if (cells > max_analysis_cells)
-    throw Error(std::string("analysis.") + key + " = " + format_number(cell_m * 1e6) + " um makes " +
-                format_number(cells) + " cells over the evaluation window, more than " +
-                format_number(max_analysis_cells) + "; choose a larger one");
+  analysis::require_grid_within_limit(sc.analysis.window_length_m, sc.bed.width_m, cell_m,
+                                      std::string("analysis.") + key);
 }
 
 // Everything the run will need to hold or count, checked before it starts: the step and frame
