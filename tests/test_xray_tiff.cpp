@@ -31,18 +31,27 @@ Image ramp(std::size_t width, std::size_t height, double step, double offset = 0
   return image;
 }
 
+// A grey page opened with libtiff for writing: its size and sample width set, the rest to the
+// caller. Null when the file cannot be opened.
+TIFF* open_grey_page(const fs::path& file, std::uint32_t width, std::uint32_t height,
+                     std::uint16_t bits) {
+  TIFF* t = TIFFOpen(file.c_str(), "w");
+  if (!t) return nullptr;
+  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, width);
+  TIFFSetField(t, TIFFTAG_IMAGELENGTH, height);
+  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
+  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, bits);
+  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  return t;
+}
+
 // A 16-bit signed, LZW-compressed, tiled page written with libtiff's own calls, so the reader is
 // not only checked against the writer of this code base.
 void write_tiled_int16(const fs::path& file, std::uint32_t width, std::uint32_t height,
                        const std::vector<std::int16_t>& values) {
-  TIFF* t = TIFFOpen(file.c_str(), "w");
+  TIFF* t = open_grey_page(file, width, height, 16);
   ASSERT_NE(t, nullptr);
-  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, width);
-  TIFFSetField(t, TIFFTAG_IMAGELENGTH, height);
-  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
-  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 16);
   TIFFSetField(t, TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_INT);
-  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
   TIFFSetField(t, TIFFTAG_COMPRESSION, COMPRESSION_LZW);
   TIFFSetField(t, TIFFTAG_TILEWIDTH, 16);
   TIFFSetField(t, TIFFTAG_TILELENGTH, 16);
@@ -144,13 +153,8 @@ TEST_F(XrayTiff, TruncatedFilesAreErrorsNamingThem) {
 // are allocated, as the TIFF fuzz target's inputs of a few bytes claim the same.
 // An 8-bit page of `side` x `side` pixels that holds its first row only.
 void write_square_page_with_one_row(const fs::path& file, std::uint32_t side) {
-  TIFF* t = TIFFOpen(file.c_str(), "w");
+  TIFF* t = open_grey_page(file, side, side, 8);
   ASSERT_NE(t, nullptr);
-  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, side);
-  TIFFSetField(t, TIFFTAG_IMAGELENGTH, side);
-  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
-  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 8);
-  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
   TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, 1);
   std::vector<std::uint8_t> row(side, 7);
   ASSERT_GE(TIFFWriteScanline(t, row.data(), 0, 0), 0);
@@ -180,13 +184,8 @@ TEST_F(XrayTiff, AClaimedPageSizeAllocatesNothingTheFileDoesNotHold) {
 // ImageJ writes no TIFF unit but "unit=micron" in its description, the resolution in pixels per
 // micron.
 void write_imagej_page(const fs::path& file, float pixels_per_unit, const char* unit_line) {
-  TIFF* t = TIFFOpen(file.c_str(), "w");
+  TIFF* t = open_grey_page(file, 4, 1, 8);
   ASSERT_NE(t, nullptr);
-  TIFFSetField(t, TIFFTAG_IMAGEWIDTH, 4u);
-  TIFFSetField(t, TIFFTAG_IMAGELENGTH, 1u);
-  TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
-  TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, 8);
-  TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
   TIFFSetField(t, TIFFTAG_RESOLUTIONUNIT, RESUNIT_NONE);
   TIFFSetField(t, TIFFTAG_XRESOLUTION, pixels_per_unit);
   TIFFSetField(t, TIFFTAG_YRESOLUTION, pixels_per_unit);
