@@ -6,7 +6,6 @@
 
 #include "analysis/grid_limit.hpp"
 #include "analysis/layer_quality.hpp"
-#include "analysis/packing_field.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -48,7 +47,9 @@ void require_particles_in(const std::vector<analysis::Sphere>& spheres,
   for (const auto& s : analysis::with_periodic_images(spheres, w)) {
     const Vec3& c = s.centre;
     if (c.x >= w.x0 && c.x < w.x1 && c.y >= w.y0 && c.y < w.y1) return;
-    x_min = std::min(x_min, c.x), x_max = std::max(x_max, c.x), y_min = std::min(y_min, c.y),
+    x_min = std::min(x_min, c.x);
+    x_max = std::max(x_max, c.x);
+    y_min = std::min(y_min, c.y);
     y_max = std::max(y_max, c.y);
   }
   throw Error("--window-mm " + format_number(w.x0 * 1e3) + "," + format_number(w.x1 * 1e3) + "," +
@@ -62,14 +63,11 @@ void require_particles_in(const std::vector<analysis::Sphere>& spheres,
 }
 
 // The bins a window holds are whole: a size that does not divide it is adjusted, and said so.
-nlohmann::json bins_used(const analysis::LayerAnalysisSettings& s) {
-  const double bx = s.window.length() /
-                    static_cast<double>(analysis::bin_count(s.window.length(), s.packing.bin_m));
-  const double by = s.window.width() /
-                    static_cast<double>(analysis::bin_count(s.window.width(), s.packing.bin_m));
-  if (std::abs(bx - s.packing.bin_m) > 1e-9 * s.packing.bin_m ||
-      std::abs(by - s.packing.bin_m) > 1e-9 * s.packing.bin_m)
-    std::cerr << "spreadsim analyze: --bin-um " << format_number(s.packing.bin_m * 1e6)
+nlohmann::json bins_used(const analysis::PackingField& field, double requested_m) {
+  const double bx = field.packing_fraction.pixel_x_m, by = field.packing_fraction.pixel_y_m;
+  if (std::abs(bx - requested_m) > 1e-9 * requested_m ||
+      std::abs(by - requested_m) > 1e-9 * requested_m)
+    std::cerr << "spreadsim analyze: --bin-um " << format_number(requested_m * 1e6)
               << " does not divide the window; bins of " << format_number(bx * 1e6) << " x "
               << format_number(by * 1e6) << " um are used\n";
   return {bx * 1e6, by * 1e6};
@@ -83,8 +81,8 @@ void analyze(const AnalyzeArguments& args) {
                                       "--voxel-um");
   const auto spheres = io::read_spheres(args.state);
   require_particles_in(spheres, settings.window, args.state);
-  const nlohmann::json bins_um = bins_used(settings);
   const auto quality = analysis::analyse_layer(spheres, settings);
+  const nlohmann::json bins_um = bins_used(quality.field, settings.packing.bin_m);
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path(args.state).parent_path() / "analysis"
                        : std::filesystem::path(args.out);

@@ -11,8 +11,7 @@ std::vector<CaseProblem> check_cases(const StudyPlan& plan, const std::vector<St
   std::vector<CaseProblem> problems;
   for (const StudyCase& c : cases) {
     try {
-      ConfigDocument document = ConfigDocument::from_file(plan.base_scenario);
-      for (const auto& assignment : c.assignments()) document.apply_override(assignment);
+      ConfigDocument document = case_document(plan, c);
       process::check_scenario(document);
     } catch (const std::exception& e) {
       problems.push_back({c.name, e.what()});

@@ -24,8 +24,7 @@ namespace fs = std::filesystem;
 // The case's preparation id, or nothing for a case that is no spreading run or cannot be read.
 std::optional<std::string> preparation_id_of(const StudyPlan& plan, const StudyCase& c) {
   try {
-    ConfigDocument document = ConfigDocument::from_file(plan.base_scenario);
-    for (const auto& assignment : c.assignments()) document.apply_override(assignment);
+    ConfigDocument document = case_document(plan, c);
     if (!process::is_spreading_scenario(document)) return std::nullopt;
     return process::preparation_id(process::read_spreading_scenario(document));
   } catch (const std::exception&) {

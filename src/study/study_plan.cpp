@@ -183,4 +183,10 @@ std::vector<StudyCase> expand(const StudyPlan& plan) {
   return cases;
 }
 
+ConfigDocument case_document(const StudyPlan& plan, const StudyCase& c) {
+  ConfigDocument document = ConfigDocument::from_file(plan.base_scenario);
+  for (const auto& assignment : c.assignments()) document.apply_override(assignment);
+  return document;
+}
+
 }  // namespace spreadsim::study

@@ -47,4 +47,7 @@ StudyPlan read_study(ConfigDocument& document);
 // The cases of the plan in axis order, exclusions dropped.
 std::vector<StudyCase> expand(const StudyPlan& plan);
 
+// The scenario a case runs: the base scenario with the case's overrides applied.
+ConfigDocument case_document(const StudyPlan& plan, const StudyCase& c);
+
 }  // namespace spreadsim::study
