@@ -104,6 +104,62 @@ TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
   EXPECT_GT(found, 50);
 }
 
+// A step up by h at x = 0 (a raised plate edge): floor z = 0 for x < 0, riser facing -x, top
+// z = h for x > 0; solid below. Its edge at the floor is concave, the one at the top convex.
+TriangleMesh make_step(double h) {
+  TriangleMesh step = make_rectangle({-1e-3, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  step.append(make_rectangle({0, 0, 0}, {0, 0, h}, {0, 1e-3, 0}));
+  step.append(make_rectangle({0, 0, h}, {1e-3, 0, 0}, {0, 1e-3, 0}));
+  return step;
+}
+
+// Whether p is behind the surface by the sign of the pseudo-normal at its closest point, for
+// random points within the query radius; `inside` is the solid's own test.
+template <typename Inside>
+int expect_sides_right(const TriangleMesh& mesh, const Vec3& lo, const Vec3& hi, Inside inside) {
+  const MeshIndex index(mesh, 0.1e-3);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int near_edges = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const Vec3 p{lo.x + u(rng) * (hi.x - lo.x), lo.y + u(rng) * (hi.y - lo.y),
+                 lo.z + u(rng) * (hi.z - lo.z)};
+    const auto hit = index.closest(p, 0.1e-3);
+    if (!hit || hit->distance < 1e-12) continue;
+    EXPECT_EQ(dot(p - hit->point, hit->outward) < 0.0, inside(p))
+        << p.x << " " << p.y << " " << p.z;
+    near_edges += hit->feature != Feature::face;
+  }
+  return near_edges;
+}
+
+TEST(PseudoNormals, TellInsideFromOutsideAtConcaveAndConvexEdges) {
+  const double h = 0.1e-3;
+  const auto solid = [&](const Vec3& p) { return p.x < 0.0 ? p.z < 0.0 : p.z < h; };
+  EXPECT_GT(
+      expect_sides_right(make_step(h), {-0.3e-3, 0.2e-3, -0.2e-3}, {0.3e-3, 0.8e-3, 0.3e-3}, solid),
+      150);
+  // Just below the concave edge, in the solid: its closest point is the edge itself, where
+  // neither face's normal alone says "behind".
+  const MeshIndex index(make_step(h), 0.1e-3);
+  const auto hit = index.closest({1e-6, 0.5e-3, -1e-6}, 0.1e-3);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->feature, Feature::edge);
+  EXPECT_NEAR(hit->outward.x, -std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(hit->outward.z, std::sqrt(0.5), 1e-12);
+}
+
+TEST(PseudoNormals, TellInsideFromOutsideAroundAClosedBoxOfSeparateFaces) {
+  // The blade is six rectangles appended without shared corners: welding by position joins them.
+  const double t = 0.2e-3, h = 0.5e-3;
+  const auto solid = [&](const Vec3& p) {
+    return p.x > -t && p.x < 0.0 && p.y > 0.0 && p.y < 1e-3 && p.z > 0.0 && p.z < h;
+  };
+  EXPECT_GT(expect_sides_right(make_blade(t, h, 0.0, 1e-3), {-0.35e-3, -0.1e-3, -0.1e-3},
+                               {0.1e-3, 1.1e-3, 0.6e-3}, solid),
+            500);
+}
+
 class Stl : public test::ScratchFolderTest {};
 
 TEST_F(Stl, AsciiAndBinaryRoundTripsKeepTrianglesAndShareVertices) {

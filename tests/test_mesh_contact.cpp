@@ -169,6 +169,45 @@ TEST(MeshContact, ParticleBouncesOffTheCylinderAsOffAPlane) {
   EXPECT_NEAR(on_cylinder.x, 0.0, 1e-15);
 }
 
+TEST(MeshContact, CentreSqueezedThroughTheRollerDeeperThanItsReachIsPushedBackOut) {
+  // Under a roller a crowded layer can press a fine particle's centre through the surface,
+  // deeper than its own radius: it must still be pushed out below, not left to cross the roller.
+  Material m = test::plain_material(0.3);
+  const double r = 0.5e-3, small = 8e-6, depth = 12e-6;
+  const auto roller = std::make_shared<const geometry::MeshIndex>(
+      geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
+  const double face_angle =
+      -std::numbers::pi / 2 + std::numbers::pi / 125 * 0.37;  // on the bottom, off-centre
+  const Vec3 bottom =
+      r * std::cos(std::numbers::pi / 125) * Vec3{std::cos(face_angle), 0.0, std::sin(face_angle)};
+  const Vec3 centre = Vec3{bottom.x, 0.5e-3, bottom.z} + Vec3{0.0, 0.0, depth};
+  const auto hit = surface_contact(*roller, centre, small);
+  ASSERT_TRUE(hit);
+  EXPECT_LT(hit->centre_distance, -small);
+  EXPECT_GT(hit->normal.z, 0.99);  // the law pushes along -normal: down, out of the roller
+
+  ParticleStore p;
+  p.add(1, centre, small, 4430.0);
+  Simulation sim(settings_around(m, centre), std::move(p), {}, {{"roller", roller, {}, 0.0, 1.0}});
+  sim.run(3000);
+  const Vec3 end = sim.particles().position[0];
+  EXPECT_GT(std::hypot(end.x, end.z), r);  // outside the circle through the corners
+  EXPECT_LT(sim.particles().velocity[0].z, 0.0);
+}
+
+TEST(MeshContact, CentrePressedOntoAConcaveEdgeIsPushedOutOfTheCorner) {
+  // A floor meeting a riser (a raised plate edge): a centre just behind the corner line sees
+  // its closest point on the edge and must be pushed out into the open corner.
+  geometry::TriangleMesh step = geometry::make_rectangle({-1e-3, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  step.append(geometry::make_rectangle({0, 0, 0}, {0, 0, 0.2e-3}, {0, 1e-3, 0}));
+  const auto surface = std::make_shared<const geometry::MeshIndex>(step, 4 * radius);
+  const auto hit = surface_contact(*surface, {1e-6, 0.5e-3, -1e-6}, radius);
+  ASSERT_TRUE(hit);
+  EXPECT_LT(hit->centre_distance, 0.0);
+  EXPECT_NEAR(hit->normal.x, std::sqrt(0.5), 1e-12);  // pushed along -normal: to -x and +z
+  EXPECT_NEAR(hit->normal.z, -std::sqrt(0.5), 1e-12);
+}
+
 // A roller that traverses and spins through a gas of particles bouncing on a floor, run with and
 // without candidate lists: the lists must only skip particles that cannot touch it.
 struct RollerSweep {

@@ -1,17 +1,24 @@
 #include "dem/body_surface.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace spreadsim::dem {
 
 std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, const Vec3& centre, double reach) {
-  if (norm_squared(centre - mesh.centre()) > std::pow(mesh.radius() + reach, 2)) return std::nullopt;
-  const auto hit = mesh.closest(centre, reach);
+  // Behind the surface, look as deep as the index answers: a centre squeezed through a tool
+  // deeper than its contact reach must still be pushed back, or it crosses the tool unseen.
+  const double depth = mesh.query_radius();
+  if (norm_squared(centre - mesh.centre()) > std::pow(mesh.radius() + std::max(reach, depth), 2))
+    return std::nullopt;
+  const auto hit = mesh.closest(centre, depth);
   if (!hit) return std::nullopt;
-  // A centre behind a face has gone through it: push it back out along the face normal.
-  const Vec3& face_normal = mesh.normal(hit->triangle);
-  const bool behind = hit->feature == geometry::Feature::face && dot(centre - hit->point, face_normal) < 0.0;
-  const Vec3 normal = (behind || hit->distance == 0.0) ? -face_normal : (1.0 / hit->distance) * (hit->point - centre);
+  // The pseudo-normal tells the side on edges and corners as the face normal does on faces.
+  const bool behind = dot(centre - hit->point, hit->outward) < 0.0;
+  if (!behind && hit->distance > reach) return std::nullopt;
+  const Vec3 normal = (behind || hit->distance == 0.0)
+                          ? -hit->outward
+                          : (1.0 / hit->distance) * (hit->point - centre);
   return SurfaceContact{hit->point, normal, behind ? -hit->distance : hit->distance};
 }
 

@@ -20,8 +20,9 @@ struct SurfaceContact {
   double centre_distance;  // signed: negative when the centre has gone through the surface
 };
 
-// The contact of a centre within `reach` of the surface, if any. A mesh gives the closest point
-// of all its triangles, so a sphere on a shared edge gets one contact, not two.
+// The contact of a centre within `reach` in front of the surface, or behind it at any depth the
+// shape answers (reach_limit), if any. A mesh gives the closest point of all its triangles, so a
+// sphere on a shared edge gets one contact, not two.
 std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, const Vec3& centre, double reach);
 std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder, const Vec3& centre, double reach);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "geometry/pseudo_normals.hpp"
 
 namespace spreadsim::geometry {
 namespace {
@@ -42,6 +43,7 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   inverse_cell_size_ = 1.0 / cell_size_;
   normals_.reserve(mesh_.size());
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
+  feature_normals_ = feature_normals(mesh_);
 
   // Each triangle is listed in every cell its box, grown by the query radius, overlaps; a point's
   // own cell then lists every triangle within the query radius of it.
@@ -83,6 +85,7 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
   const long cell = cell_index(p);
   if (cell < 0) return std::nullopt;
   std::optional<MeshPoint> best;
+  int best_index = 0;
   double best_squared = max_distance * max_distance;
   for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
     const std::uint32_t t = cell_triangles_[k];
@@ -93,9 +96,22 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     const double d2 = norm_squared(q.point - p);
     if (d2 > best_squared) continue;
     best_squared = d2;
-    best = MeshPoint{q.point, 0.0, t, q.feature};
+    best = MeshPoint{q.point, 0.0, t, q.feature, {}};
+    best_index = q.index;
   }
-  if (best) best->distance = std::sqrt(best_squared);
+  if (!best) return best;
+  best->distance = std::sqrt(best_squared);
+  switch (best->feature) {
+    case Feature::face:
+      best->outward = normals_[best->triangle];
+      break;
+    case Feature::edge:
+      best->outward = edge_normal(best->triangle, best_index);
+      break;
+    case Feature::vertex:
+      best->outward = corner_normal(best->triangle, best_index);
+      break;
+  }
   return best;
 }
 

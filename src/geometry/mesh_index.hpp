@@ -14,6 +14,9 @@ struct MeshPoint {
   double distance = 0.0;
   std::uint32_t triangle = 0;
   Feature feature = Feature::face;
+  // The outward pseudo-normal of the feature the point lies on: a point p is behind the surface
+  // when dot(p - point, outward) < 0, on faces, edges and corners alike.
+  Vec3 outward;
 };
 
 class MeshIndex {
@@ -26,6 +29,13 @@ class MeshIndex {
   std::optional<MeshPoint> closest(const Vec3& p, double max_distance) const;
   const TriangleMesh& mesh() const { return mesh_; }
   const Vec3& normal(std::uint32_t triangle) const { return normals_[triangle]; }
+  // The outward pseudo-normal of a triangle's edge k (corners k, k+1) or corner k.
+  const Vec3& edge_normal(std::uint32_t triangle, int k) const {
+    return feature_normals_[triangle][k];
+  }
+  const Vec3& corner_normal(std::uint32_t triangle, int k) const {
+    return feature_normals_[triangle][3 + k];
+  }
   // Centre and radius of a sphere enclosing the mesh, for a quick rejection.
   const Vec3& centre() const { return centre_; }
   double radius() const { return radius_; }
@@ -36,6 +46,8 @@ class MeshIndex {
   long cell_index(const Vec3& p) const;  // -1 outside the grid
   TriangleMesh mesh_;
   std::vector<Vec3> normals_;  // unit, per triangle
+  std::vector<std::array<Vec3, 6>>
+      feature_normals_;  // per triangle: its 3 edges, then its 3 corners
   Box3 box_;
   double cell_size_ = 0.0, inverse_cell_size_ = 0.0;
   std::array<long, 3> cells_{1, 1, 1};
