@@ -149,6 +149,15 @@ TEST(PseudoNormals, TellInsideFromOutsideAtConcaveAndConvexEdges) {
   EXPECT_NEAR(hit->outward.z, std::sqrt(0.5), 1e-12);
 }
 
+TEST(PseudoNormals, NothingIsBehindTheRimOfAnOpenSheet) {
+  // A floor of 1 x 1 mm: behind it only where the point lies over the floor itself; beyond its
+  // rim edges and corners, below the plane or not, a point is outside.
+  const auto behind = [](const Vec3& p) { return p.z < 0.0 && p.x > 0.0 && p.x < 1e-3 && p.y > 0.0 && p.y < 1e-3; };
+  EXPECT_GT(expect_sides_right(make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}), {0.8e-3, -0.1e-3, -0.1e-3},
+                               {1.1e-3, 0.5e-3, 0.1e-3}, behind),
+            500);
+}
+
 TEST(PseudoNormals, TellInsideFromOutsideAroundAClosedBoxOfSeparateFaces) {
   // The blade is six rectangles appended without shared corners: welding by position joins them.
   const double t = 0.2e-3, h = 0.5e-3;

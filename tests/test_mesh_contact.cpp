@@ -208,6 +208,20 @@ TEST(MeshContact, CentrePressedOntoAConcaveEdgeIsPushedOutOfTheCorner) {
   EXPECT_NEAR(hit->normal.z, -std::sqrt(0.5), 1e-12);
 }
 
+TEST(MeshContact, ParticleOverTheTopEdgeOfAWallIsNotInsideIt) {
+  // The reservoir's back wall faces the powder (+x) and ends at z = 0.1 mm. Powder on the frame
+  // behind it, over its top edge, touches that edge from outside or not at all.
+  const auto wall = std::make_shared<const geometry::MeshIndex>(
+      geometry::make_rectangle({0, 0, -1e-3}, {0, 1e-3, 0}, {0, 0, 1.1e-3}), 4 * radius);
+  ASSERT_NEAR(wall->normal(0).x, 1.0, 1e-12);
+  EXPECT_FALSE(surface_contact(*wall, {-10e-6, 0.5e-3, 0.13e-3}, radius));
+  const auto touching = surface_contact(*wall, {-5e-6, 0.5e-3, 0.105e-3}, radius);
+  ASSERT_TRUE(touching);
+  EXPECT_NEAR(touching->centre_distance, std::sqrt(50.0) * 1e-6, 1e-12);
+  EXPECT_NEAR(touching->normal.x, std::sqrt(0.5), 1e-9);  // from the centre to the edge: pushed back
+  EXPECT_NEAR(touching->normal.z, -std::sqrt(0.5), 1e-9);
+}
+
 // A roller that traverses and spins through a gas of particles bouncing on a floor, run with and
 // without candidate lists: the lists must only skip particles that cannot touch it.
 struct RollerSweep {

@@ -16,9 +16,9 @@ std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, c
   // The pseudo-normal tells the side on edges and corners as the face normal does on faces.
   const bool behind = dot(centre - hit->point, hit->outward) < 0.0;
   if (!behind && hit->distance > reach) return std::nullopt;
-  const Vec3 normal = (behind || hit->distance == 0.0)
-                          ? -hit->outward
-                          : (1.0 / hit->distance) * (hit->point - centre);
+  const Vec3 normal = behind                 ? -hit->outward
+                      : hit->distance == 0.0 ? -mesh.normal(hit->triangle)
+                                             : (1.0 / hit->distance) * (hit->point - centre);
   return SurfaceContact{hit->point, normal, behind ? -hit->distance : hit->distance};
 }
 

@@ -15,7 +15,8 @@ struct MeshPoint {
   std::uint32_t triangle = 0;
   Feature feature = Feature::face;
   // The outward pseudo-normal of the feature the point lies on: a point p is behind the surface
-  // when dot(p - point, outward) < 0, on faces, edges and corners alike.
+  // when dot(p - point, outward) < 0, on faces, edges and corners alike (zero on the rim of an
+  // open sheet, where nothing is behind).
   Vec3 outward;
 };
 

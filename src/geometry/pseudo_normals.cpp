@@ -36,7 +36,7 @@ Vec3 unit_or(const Vec3& sum, const Vec3& fallback) {
 
 std::vector<std::array<Vec3, 6>> feature_normals(const TriangleMesh& mesh) {
   const std::vector<std::uint32_t> id = weld_by_position(mesh);
-  std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3> edge_sum;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<Vec3, int>> edge_sum;  // normal sum, faces
   std::vector<Vec3> corner_sum(mesh.vertices.size(), Vec3{});
   const auto edge_key = [&](std::size_t t, int k) {
     const std::uint32_t a = id[mesh.triangles[t][k]], b = id[mesh.triangles[t][(k + 1) % 3]];
@@ -45,16 +45,29 @@ std::vector<std::array<Vec3, 6>> feature_normals(const TriangleMesh& mesh) {
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     const Vec3 n = mesh.normal(t);
     for (int k = 0; k < 3; ++k) {
-      edge_sum[edge_key(t, k)] += n;
+      auto& [sum, faces] = edge_sum[edge_key(t, k)];
+      sum += n;
+      ++faces;
       corner_sum[id[mesh.triangles[t][k]]] += corner_angle(mesh, t, k) * n;
     }
   }
+  // The rim of an open sheet has no other side: a point beyond it is outside whatever its side of
+  // the sheet's plane (above the top edge of a wall, just behind its plane, it is not in the wall).
+  std::vector<std::uint8_t> on_rim(mesh.vertices.size(), 0);
+  for (std::size_t t = 0; t < mesh.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (edge_sum[edge_key(t, k)].second == 1) {
+        on_rim[id[mesh.triangles[t][k]]] = 1;
+        on_rim[id[mesh.triangles[t][(k + 1) % 3]]] = 1;
+      }
   std::vector<std::array<Vec3, 6>> normals(mesh.size());
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     const Vec3 n = mesh.normal(t);
     for (int k = 0; k < 3; ++k) {
-      normals[t][k] = unit_or(edge_sum[edge_key(t, k)], n);
-      normals[t][3 + k] = unit_or(corner_sum[id[mesh.triangles[t][k]]], n);
+      const auto& [sum, faces] = edge_sum[edge_key(t, k)];
+      normals[t][k] = faces == 1 ? Vec3{} : unit_or(sum, n);
+      const std::uint32_t corner = id[mesh.triangles[t][k]];
+      normals[t][3 + k] = on_rim[corner] ? Vec3{} : unit_or(corner_sum[corner], n);
     }
   }
   return normals;
