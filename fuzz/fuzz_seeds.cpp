@@ -41,11 +41,18 @@ void write_checkpoints(const fs::path& folder) {
   // A frame as runs write it, for the frame reader of `analyze`.
   const fs::path frames = folder.parent_path() / "frame_series";
   io::FrameSeries series(frames);
-  series.write(simulation->particles(), simulation->time());
+  series.write(simulation->particles(), simulation->contact_counts(), simulation->time());
   for (const auto& entry : fs::recursive_directory_iterator(frames))
     if (entry.path().extension() == ".vtp")
       fs::copy_file(entry.path(), folder.parent_path() / "vtp_frame" / entry.path().filename());
   fs::remove_all(frames);
+  // The ASCII frames of earlier versions, which analyze still reads.
+  std::ofstream(folder.parent_path() / "vtp_frame" / "ascii.vtp")
+      << "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"2\"><Points>"
+         "<DataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\" format=\"ascii\">"
+         "0 0 1e-5 2e-5 0 1e-5</DataArray></Points><PointData>"
+         "<DataArray type=\"Float64\" Name=\"diameter\" format=\"ascii\">2e-5 2e-5</DataArray>"
+         "</PointData></Piece></PolyData></VTKFile>\n";
 }
 
 void write_tiffs(const fs::path& folder) {

@@ -2,7 +2,7 @@
 # Installs the Debian packages spreadsim builds with, only those that are missing (idempotent).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpng-dev zlib1g-dev libtiff-dev libfftw3-dev python3 python3-matplotlib
+          libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpng-dev zlib1g-dev libtiff-dev libfftw3-dev python3 python3-matplotlib python3-numpy python3-vtk9
           clang libclang-rt-dev libomp-dev)
 missing=()
 for p in "${packages[@]}"; do

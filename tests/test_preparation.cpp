@@ -94,8 +94,9 @@ TEST_F(Preparation, RunFromItIsTheRunFromScratchBitForBitAndAKilledOneContinues)
   EXPECT_NE(text_of(dir_ / "from_preparation" / "log.txt").find("from the preparation"),
             std::string::npos);
   // Its frames begin where it began.
-  EXPECT_NE(text_of(dir_ / "from_preparation" / "frames.pvd").find("frames/frame_000000.vtp"),
-            std::string::npos);
+  EXPECT_NE(
+      text_of(dir_ / "from_preparation" / "particles.pvd").find("frames/particles_000000.vtp"),
+      std::string::npos);
 }
 
 TEST_F(Preparation, RefusesAScenarioPreparedOtherwiseNamingTheKey) {

@@ -402,7 +402,7 @@ TEST_F(Scenario, RunWritesMetricsScenarioAndFinalState) {
   ASSERT_TRUE(fs::is_directory(out));
   for (const char* name : {"metrics.json", "scenario.toml", "final.csv"})
     EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
-  EXPECT_FALSE(fs::exists(out / "frames.pvd"));
+  EXPECT_FALSE(fs::exists(out / "particles.pvd"));
   EXPECT_EQ(entries_containing(out.parent_path(), "incomplete"), 0);
   EXPECT_EQ(entries_containing(out.parent_path(), "previous"), 0);
 
@@ -447,15 +447,16 @@ TEST_F(Scenario, RunWritesFramesWhenAsked) {
   const nlohmann::json metrics = run_explicit_scenario(sc, {out, nullptr});
   EXPECT_TRUE(fs::is_regular_file(out / "end.csv"));
   EXPECT_FALSE(fs::exists(out / "final.csv"));
-  ASSERT_TRUE(fs::is_regular_file(out / "frames.pvd"));
+  ASSERT_TRUE(fs::is_regular_file(out / "particles.pvd"));
   ASSERT_TRUE(fs::is_directory(out / "frames"));
   std::vector<std::string> vtp;
   for (const auto& entry : fs::directory_iterator(out / "frames"))
-    if (entry.path().extension() == ".vtp") vtp.push_back(entry.path().filename().string());
+    if (entry.path().filename().string().starts_with("particles_"))
+      vtp.push_back(entry.path().filename().string());
   // Frames at t = 0, 5 and 10 us.
   EXPECT_EQ(vtp.size(), 3u);
   EXPECT_EQ(metrics["frames"], 3);
-  const std::string pvd = read_text(out / "frames.pvd");
+  const std::string pvd = read_text(out / "particles.pvd");
   for (const auto& name : vtp) EXPECT_TRUE(mentions(pvd, name)) << name << " not in\n" << pvd;
   for (const auto& name : vtp) EXPECT_TRUE(mentions(read_text(out / "frames" / name), "VTKFile"));
 }

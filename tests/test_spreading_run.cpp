@@ -93,10 +93,11 @@ TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   expect_tool_loads_follow_the_stages(dir_ / "whole" / "thermo.csv");
 
   // The run folder holds what DESIGN.md section 8 lists.
-  for (const char* file : {"scenario.toml", "metrics.json", "layer.json", "final.csv", "frames.pvd",
-                           "log.txt", "thermo.csv", "layer_top.png", "packing_field.png"})
+  for (const char* file :
+       {"scenario.toml", "metrics.json", "layer.json", "final.csv", "particles.pvd", "tool.pvd",
+        "log.txt", "thermo.csv", "layer_top.png", "packing_field.png"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "whole" / file)) << file;
-  EXPECT_NE(text_of(dir_ / "whole" / "frames.pvd").find("tool_000001.vtp"), std::string::npos);
+  EXPECT_NE(text_of(dir_ / "whole" / "tool.pvd").find("frames/tool_000001.vtp"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "whole" / "checkpoint.bin"));
 
   // Regression: the layer's metrics within the tolerances stated beside them.

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Side views (x-z) of a spreading run's frames: particles as circles coloured by their speed,
-the bed, piston and tool as outlines. Reads RUN/frames.pvd and the .vtp files it lists; writes
-RUN/side_view.png with one panel per requested time (default: four frames spread over the run).
+the bed, piston and tool as outlines. Reads RUN/particles.pvd, each surface's .pvd and the .vtp
+files they list; writes RUN/side_view.png with one panel per requested time (default: four
+frames spread over the run).
 Usage: python3 tools/plot_side_view.py RUN [TIME_S ...]    (needs Debian's python3-matplotlib)"""
 import re
+import struct
 import sys
+import zlib
 from pathlib import Path
 
 import matplotlib
@@ -15,20 +18,65 @@ from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 
+TYPES = {"Float32": "f", "Float64": "d", "Int8": "b", "UInt8": "B", "Int16": "h", "UInt16": "H",
+         "Int32": "i", "UInt32": "I", "Int64": "q", "UInt64": "Q"}
+
+
+def appended_values(data, offset, kind, header64, compressed):
+    """The values of one appended array: zlib blocks after a block header, or raw bytes."""
+    word = "Q" if header64 else "I"
+    size = struct.calcsize(word)
+    at = offset
+    if compressed:
+        blocks, _, _ = struct.unpack_from("<3" + word, data, at)
+        at += 3 * size
+        packed = struct.unpack_from(f"<{blocks}{word}", data, at)
+        at += blocks * size
+        raw = b""
+        for length in packed:
+            raw += zlib.decompress(data[at:at + length])
+            at += length
+    else:
+        (length,) = struct.unpack_from("<" + word, data, at)
+        raw = data[at + size:at + size + length]
+    code = TYPES[kind]
+    return list(struct.unpack(f"<{len(raw) // struct.calcsize(code)}{code}", raw))
+
+
 def data_arrays(path):
-    """Name -> list of numbers of every DataArray of an ASCII .vtp written by spreadsim."""
-    text = Path(path).read_text()
+    """Name -> list of numbers of every DataArray of a .vtp written by spreadsim (compressed
+    binary, or the ASCII of earlier versions)."""
+    data = Path(path).read_bytes()
+    marker = data.find(b"<AppendedData")
+    head = data[:marker if marker >= 0 else len(data)].decode("latin-1")
+    start = data.find(b"_", marker) + 1 if marker >= 0 else -1
+    header64 = 'header_type="UInt64"' in head
+    compressed = "vtkZLibDataCompressor" in head
     arrays = {}
-    for name, body in re.findall(r'<DataArray[^>]*Name="([^"]+)"[^>]*>(.*?)</DataArray>', text, re.S):
-        arrays[name] = [float(v) for v in body.split()]
+    for tag in re.finditer(r"<DataArray([^>]*?)(/?)>", head):
+        attrs = dict(re.findall(r'(\w+)="([^"]*)"', tag.group(1)))
+        if attrs.get("format") == "appended":
+            arrays[attrs["Name"]] = appended_values(data, start + int(attrs["offset"]), attrs["type"], header64,
+                                                    compressed)
+        else:
+            body = head[tag.end():head.index("</DataArray>", tag.end())]
+            arrays[attrs["Name"]] = [float(v) for v in body.split()]
+    if "radius" in arrays:
+        arrays["diameter"] = [2.0 * r for r in arrays["radius"]]
     return arrays
 
 
 def frames_of(run):
-    """(time, part, file) of every data set in frames.pvd."""
-    pvd = (run / "frames.pvd").read_text()
-    return [(float(t), int(p), run / f)
-            for t, p, f in re.findall(r'timestep="([^"]+)" part="(\d+)" file="([^"]+)"', pvd)]
+    """(time, part, file) of every frame: particles.pvd is part 0, each surface's .pvd a part
+    after it (or the single frames.pvd of earlier versions)."""
+    if (run / "frames.pvd").exists() and not (run / "particles.pvd").exists():
+        pvd = (run / "frames.pvd").read_text()
+        return [(float(t), int(p), run / f)
+                for t, p, f in re.findall(r'timestep="([^"]+)" part="(\d+)" file="([^"]+)"', pvd)]
+    series = [run / "particles.pvd"] + sorted(p for p in run.glob("*.pvd") if p.name != "particles.pvd")
+    return [(float(t), part, run / f)
+            for part, pvd in enumerate(series)
+            for t, f in re.findall(r'timestep="([^"]+)" file="([^"]+)"', pvd.read_text())]
 
 
 def draw(ax, parts, time):

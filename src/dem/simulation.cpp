@@ -690,6 +690,22 @@ std::size_t Simulation::touching_pairs() const {
       std::count(neighbours_.touching.begin(), neighbours_.touching.end(), std::uint8_t{1}));
 }
 
+std::vector<std::uint16_t> Simulation::contact_counts() const {
+  std::vector<std::uint32_t> count(particles_.size(), 0);
+  const auto& nl = neighbours_;
+  for (std::size_t k = 0; k < nl.pair_count(); ++k)
+    if (nl.touching[k]) {
+      ++count[nl.owner[k]];
+      ++count[nl.partner[k]];
+    }
+  for (const auto& boundary : wall_touching_)
+    for (std::size_t i = 0; i < boundary.size() && i < count.size(); ++i) count[i] += boundary[i];
+  std::vector<std::uint16_t> out(count.size());
+  for (std::size_t i = 0; i < count.size(); ++i)
+    out[i] = static_cast<std::uint16_t>(std::min<std::uint32_t>(count[i], 65535));
+  return out;
+}
+
 std::size_t Simulation::close_pair_count() const {
   std::size_t count = 0;
   for (const auto& range : close_pairs_.per_range) count += range.size();

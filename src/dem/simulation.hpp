@@ -88,6 +88,8 @@ class Simulation {
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
   double elastic_energy() const;
   std::size_t touching_pairs() const;
+  // Per particle: how many other particles and boundaries it touches (saturating at 65,535).
+  std::vector<std::uint16_t> contact_counts() const;
   // How many particles a boundary (plane walls first, then bodies) checks at present (all of
   // them without candidate lists).
   std::size_t candidate_count(std::size_t boundary) const;

@@ -1,5 +1,6 @@
 #include "geometry/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -52,6 +53,46 @@ TriangleMesh make_blade(double thickness, double height, double y_begin, double 
   blade.append(make_rectangle(o, ez, ex));                    // side at y_begin, normal -y
   blade.append(make_rectangle(o + ey, ex, ez));               // side at y_end, normal +y
   return blade;
+}
+
+TriangleMesh plane_in_box(const Vec3& point, const Vec3& normal, const Box3& box) {
+  TriangleMesh mesh;
+  mesh.name = "plane";
+  const auto corner = [&](int k) {
+    return Vec3{(k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y,
+                (k & 4) ? box.max.z : box.min.z};
+  };
+  const auto height = [&](const Vec3& p) { return dot(p - point, normal); };
+  const double size = norm(box.max - box.min);
+  const auto add_unique = [&](const Vec3& p) {
+    for (const Vec3& q : mesh.vertices)
+      if (norm(p - q) <= 1e-12 * size) return;
+    mesh.vertices.push_back(p);
+  };
+  // The box's 12 edges join corners that differ in one bit.
+  for (int a = 0; a < 8; ++a)
+    for (int bit : {1, 2, 4}) {
+      if (a & bit) continue;
+      const Vec3 p = corner(a), q = corner(a | bit);
+      const double hp = height(p), hq = height(q);
+      if (hp == 0.0) add_unique(p);
+      if (hq == 0.0) add_unique(q);
+      if ((hp < 0.0 && hq > 0.0) || (hp > 0.0 && hq < 0.0))
+        add_unique(p + (hp / (hp - hq)) * (q - p));
+    }
+  if (mesh.vertices.size() < 3) return TriangleMesh{"plane", {}, {}};
+  // Counter-clockwise about the normal, then a fan from the first corner.
+  Vec3 centre{};
+  for (const Vec3& v : mesh.vertices)
+    centre += (1.0 / static_cast<double>(mesh.vertices.size())) * v;
+  const Vec3 u = mesh.vertices[0] - centre, w = cross(normal, u);
+  std::sort(mesh.vertices.begin(), mesh.vertices.end(), [&](const Vec3& l, const Vec3& r) {
+    return std::atan2(dot(l - centre, w), dot(l - centre, u)) <
+           std::atan2(dot(r - centre, w), dot(r - centre, u));
+  });
+  for (std::uint32_t k = 1; k + 1 < mesh.vertices.size(); ++k)
+    mesh.triangles.push_back({0, k, k + 1});
+  return mesh;
 }
 
 }  // namespace spreadsim::geometry

@@ -17,4 +17,8 @@ TriangleMesh make_rectangle(const Vec3& corner, const Vec3& edge_a, const Vec3& 
 // spanning y in [y_begin, y_end], its lower front edge at the origin. Outward normals.
 TriangleMesh make_blade(double thickness, double height, double y_begin, double y_end);
 
+// The part of the plane through `point` with unit `normal` that lies in `box`: a convex polygon of
+// 3 to 6 corners as a fan of triangles facing along the normal; empty where the plane misses it.
+TriangleMesh plane_in_box(const Vec3& point, const Vec3& normal, const Box3& box);
+
 }  // namespace spreadsim::geometry

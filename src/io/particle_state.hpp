@@ -1,6 +1,7 @@
 #pragma once
 // Reading a particle state for analysis: a CSV/benchmark table (io/particle_table.hpp) or a VTK
-// PolyData frame (.vtp, as spreadsim writes them: points plus a "diameter" point array).
+// PolyData frame (.vtp: points plus a "radius" point array, binary as spreadsim writes them, or a
+// "diameter" array, as its older ASCII frames had).
 #include <filesystem>
 #include <vector>
 

@@ -2,69 +2,63 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <numeric>
 
 #include "core/error.hpp"
+#include "io/vtk_xml.hpp"
 
 namespace spreadsim::io {
 namespace {
 
-void write_vectors(std::ofstream& out, const char* name, const std::vector<Vec3>& values) {
-  out << "        <DataArray type=\"Float64\" Name=\"" << name
-      << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  char line[96];
-  for (const Vec3& v : values) {
-    std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.x, v.y, v.z);
-    out << line;
+// Cells of one vertex each, or of the mesh's triangles: connectivity and offsets.
+std::vector<VtkArray> vertex_cells(std::size_t count) {
+  std::vector<std::int32_t> connectivity(count), offsets(count);
+  std::iota(connectivity.begin(), connectivity.end(), 0);
+  std::iota(offsets.begin(), offsets.end(), 1);
+  return {vtk_array("connectivity", connectivity), vtk_array("offsets", offsets)};
+}
+
+std::vector<VtkArray> triangle_cells(const geometry::TriangleMesh& mesh) {
+  std::vector<std::int32_t> connectivity, offsets;
+  for (const auto& t : mesh.triangles) {
+    for (const std::uint32_t v : t) connectivity.push_back(static_cast<std::int32_t>(v));
+    offsets.push_back(static_cast<std::int32_t>(connectivity.size()));
   }
-  out << "        </DataArray>\n";
+  return {vtk_array("connectivity", connectivity), vtk_array("offsets", offsets)};
 }
 
 }  // namespace
 
-void write_vtp(const std::filesystem::path& file, const dem::ParticleStore& p) {
-  std::ofstream out(file);
-  if (!out) throw Error(file.string() + ": cannot write");
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <PolyData>\n"
-      << "    <Piece NumberOfPoints=\"" << p.size()
-      << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-      << "      <Points>\n";
-  write_vectors(out, "position", p.position);
-  out << "      </Points>\n      <PointData Scalars=\"diameter\" Vectors=\"velocity\">\n"
-      << "        <DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
-  for (const auto id : p.id) out << id << "\n";
-  out << "        </DataArray>\n"
-      << "        <DataArray type=\"Float64\" Name=\"diameter\" format=\"ascii\">\n";
-  char line[32];
-  for (const double r : p.radius) {
-    std::snprintf(line, sizeof line, "%.9g\n", 2.0 * r);
-    out << line;
-  }
-  out << "        </DataArray>\n";
-  write_vectors(out, "velocity", p.velocity);
-  write_vectors(out, "angular_velocity", p.angular_velocity);
-  out << "      </PointData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  if (!out) throw Error(file.string() + ": write failed");
+void write_vtp(const std::filesystem::path& file, const dem::ParticleStore& p,
+               std::span<const std::uint16_t> contacts) {
+  if (p.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw Error(file.string() + ": too many particles for one VTK frame");
+  std::vector<float> radius(p.radius.begin(), p.radius.end());
+  std::vector<std::uint16_t> touching(p.size(), 0);
+  if (contacts.size() == p.size()) touching.assign(contacts.begin(), contacts.end());
+  VtkPolyData d;
+  d.points = d.verts = p.size();
+  d.position = vtk_vectors<float>("position", p.position);
+  d.point_data = {vtk_array("radius", radius),
+                  vtk_array("id", p.id),
+                  vtk_vectors<float>("velocity", p.velocity),
+                  vtk_vectors<float>("angular_velocity", p.angular_velocity),
+                  vtk_vectors<float>("force", p.force),
+                  vtk_array("contacts", touching)};
+  d.active_scalars = "radius";
+  d.active_vectors = "velocity";
+  d.cells = vertex_cells(p.size());
+  write_vtk_polydata(file, d);
 }
 
 void write_mesh_vtp(const std::filesystem::path& file, const geometry::TriangleMesh& mesh) {
-  std::ofstream out(file);
-  if (!out) throw Error(file.string() + ": cannot write");
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <PolyData>\n"
-      << "    <Piece NumberOfPoints=\"" << mesh.vertices.size()
-      << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << mesh.size() << "\">\n"
-      << "      <Points>\n";
-  write_vectors(out, "position", mesh.vertices);
-  out << "      </Points>\n      <Polys>\n"
-      << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& t : mesh.triangles) out << t[0] << " " << t[1] << " " << t[2] << "\n";
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 1; k <= mesh.size(); ++k) out << 3 * k << "\n";
-  out << "        </DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  if (!out) throw Error(file.string() + ": write failed");
+  VtkPolyData d;
+  d.points = mesh.vertices.size();
+  d.polys = mesh.size();
+  d.position = vtk_vectors<double>("position", mesh.vertices);
+  d.cells = triangle_cells(mesh);
+  write_vtk_polydata(file, d);
 }
 
 FrameSeries::FrameSeries(std::filesystem::path folder) : folder_(std::move(folder)) {
@@ -77,34 +71,40 @@ std::string FrameSeries::file_name(const std::string& series, std::size_t frame)
   return "frames/" + series + "_" + number + ".vtp";
 }
 
-void FrameSeries::write(const dem::ParticleStore& particles, double time,
-                        std::span<const geometry::TriangleMesh> bodies) {
+void FrameSeries::write(const dem::ParticleStore& particles,
+                        std::span<const std::uint16_t> contacts, double time,
+                        std::span<const geometry::TriangleMesh> surfaces) {
   const std::size_t frame = times_.size();
   if (frame == 0)
-    for (const auto& body : bodies) body_names_.push_back(body.name);
-  if (bodies.size() != body_names_.size()) throw Error("frame series: the bodies changed between frames");
-  write_vtp(folder_ / file_name("frame", frame), particles);
-  for (std::size_t b = 0; b < bodies.size(); ++b) write_mesh_vtp(folder_ / file_name(body_names_[b], frame), bodies[b]);
+    for (const auto& surface : surfaces) surface_names_.push_back(surface.name);
+  if (surfaces.size() != surface_names_.size())
+    throw Error("frame series: the surfaces changed between frames");
+  write_vtp(folder_ / file_name(particle_series, frame), particles, contacts);
+  for (std::size_t s = 0; s < surfaces.size(); ++s)
+    write_mesh_vtp(folder_ / file_name(surface_names_[s], frame), surfaces[s]);
   times_.push_back(time);
 }
 
-void FrameSeries::resume(std::vector<double> times, std::vector<std::string> body_names) {
+void FrameSeries::resume(std::vector<double> times, std::vector<std::string> surface_names) {
   times_ = std::move(times);
-  body_names_ = std::move(body_names);
+  surface_names_ = std::move(surface_names);
+}
+
+void FrameSeries::write_collection(const std::string& series) const {
+  const std::filesystem::path file = folder_ / (series + ".pvd");
+  std::ofstream out(file);
+  out.precision(10);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (std::size_t frame = 0; frame < times_.size(); ++frame)
+    out << "    <DataSet timestep=\"" << times_[frame] << "\" file=\"" << file_name(series, frame)
+        << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  if (!out) throw Error(file.string() + ": write failed");
 }
 
 void FrameSeries::finish() const {
-  std::ofstream out(folder_ / "frames.pvd");
-  out.precision(10);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-  for (std::size_t frame = 0; frame < times_.size(); ++frame) {
-    out << "    <DataSet timestep=\"" << times_[frame] << "\" part=\"0\" file=\"" << file_name("frame", frame) << "\"/>\n";
-    for (std::size_t b = 0; b < body_names_.size(); ++b)
-      out << "    <DataSet timestep=\"" << times_[frame] << "\" part=\"" << b + 1 << "\" file=\""
-          << file_name(body_names_[b], frame) << "\"/>\n";
-  }
-  out << "  </Collection>\n</VTKFile>\n";
-  if (!out) throw Error((folder_ / "frames.pvd").string() + ": write failed");
+  write_collection(particle_series);
+  for (const std::string& surface : surface_names_) write_collection(surface);
 }
 
 }  // namespace spreadsim::io

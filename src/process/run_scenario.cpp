@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
+#include "geometry/shapes.hpp"
 #include "io/report_files.hpp"
 #include "io/run_folder.hpp"
 #include "io/thermo_log.hpp"
@@ -60,6 +61,23 @@ nlohmann::json state_metrics(const dem::Simulation& sim) {
           {"top_height_max_m", top_height_max}};
 }
 
+namespace {
+
+// The plane walls as they cut the domain now, for the frames: wall_0, wall_1, ...
+std::vector<geometry::TriangleMesh> wall_surfaces(const dem::Simulation& sim) {
+  const dem::Domain& domain = sim.settings().domain;
+  std::vector<geometry::TriangleMesh> surfaces;
+  for (std::size_t w = 0; w < sim.walls().size(); ++w) {
+    const dem::PlaneWall& wall = sim.walls()[w];
+    surfaces.push_back(
+        geometry::plane_in_box(wall.point_at(sim.time()), wall.normal, {domain.min, domain.max}));
+    surfaces.back().name = "wall_" + std::to_string(w);
+  }
+  return surfaces;
+}
+
+}  // namespace
+
 ExplicitRunPlan plan_explicit_run(const ExplicitScenario& scenario) {
   const double dt = scenario.simulation.time_step;
   ExplicitRunPlan plan;
@@ -78,16 +96,18 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   thermo.write(sim, "run");
 
   std::optional<io::FrameSeries> frames;
-  if (scenario.output.frames_every_s) {
-    frames.emplace(folder.path());
-    frames->write(sim.particles(), sim.time());
-  }
+  const auto write_frame = [&] {
+    if (frames)
+      frames->write(sim.particles(), sim.contact_counts(), sim.time(), wall_surfaces(sim));
+  };
+  if (scenario.output.frames_every_s) frames.emplace(folder.path());
+  write_frame();
 
   Progress progress(scenario.name, steps, options.progress);
   const auto start = std::chrono::steady_clock::now();
   for (std::int64_t s = 1; s <= steps; ++s) {
     sim.step();
-    if (frames && s % frame_every == 0) frames->write(sim.particles(), sim.time());
+    if (frames && s % frame_every == 0) write_frame();
     if (s % thermo_every == 0 || s == steps) thermo.write(sim, "run");
     if (s % guard_every_steps == 0 || s == steps) require_finite_state(sim);
     progress.update(s);

@@ -77,7 +77,7 @@ class SpreadingRun {
 
   void start_fresh() {
     start_thermo();
-    if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+    write_frame();
     log("fill: " + std::to_string(sim_.particles().size()) + " particles on the reservoir grid, reservoir depth " +
         format_number(setup_.reservoir_depth_m * 1e3) + " mm");
   }
@@ -89,7 +89,7 @@ class SpreadingRun {
     if (!saved.verified) log(unverified_note(io::checkpoint_in(preparation)));
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
     start_thermo();
-    if (frames_) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+    write_frame();
     log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
         " s (step " + std::to_string(sim_.counters().steps) + ")");
   }
@@ -108,6 +108,11 @@ class SpreadingRun {
         std::to_string(sim_.counters().steps) + ")");
   }
 
+  void write_frame() {
+    if (frames_)
+      frames_->write(sim_.particles(), sim_.contact_counts(), sim_.time(), bodies_.at(sim_.time()));
+  }
+
   // Steps to the end or to the pause time; true when the end was reached.
   bool advance() {
     const std::int64_t first = sim_.counters().steps;
@@ -120,7 +125,7 @@ class SpreadingRun {
       if (stop_before_s_ && sim_.time() + sim_.time_step() >= *stop_before_s_) break;
       sim_.step();
       particle_steps_ += static_cast<std::int64_t>(sim_.particles().size());
-      if (frames_ && s % frame_every_ == 0) frames_->write(sim_.particles(), sim_.time(), bodies_.at(sim_.time()));
+      if (frames_ && s % frame_every_ == 0) write_frame();
       if (const std::string now = stage_at(setup_.stages, sim_.time()); now != stage) {
         log(now + " begins at t = " + format_number(sim_.time()) + " s");
         stage = now;
