@@ -152,9 +152,11 @@ TEST(PseudoNormals, TellInsideFromOutsideAtConcaveAndConvexEdges) {
 TEST(PseudoNormals, NothingIsBehindTheRimOfAnOpenSheet) {
   // A floor of 1 x 1 mm: behind it only where the point lies over the floor itself; beyond its
   // rim edges and corners, below the plane or not, a point is outside.
-  const auto behind = [](const Vec3& p) { return p.z < 0.0 && p.x > 0.0 && p.x < 1e-3 && p.y > 0.0 && p.y < 1e-3; };
-  EXPECT_GT(expect_sides_right(make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}), {0.8e-3, -0.1e-3, -0.1e-3},
-                               {1.1e-3, 0.5e-3, 0.1e-3}, behind),
+  const auto behind = [](const Vec3& p) {
+    return p.z < 0.0 && p.x > 0.0 && p.x < 1e-3 && p.y > 0.0 && p.y < 1e-3;
+  };
+  EXPECT_GT(expect_sides_right(make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}),
+                               {0.8e-3, -0.1e-3, -0.1e-3}, {1.1e-3, 0.5e-3, 0.1e-3}, behind),
             500);
 }
 

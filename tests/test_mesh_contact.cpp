@@ -218,7 +218,8 @@ TEST(MeshContact, ParticleOverTheTopEdgeOfAWallIsNotInsideIt) {
   const auto touching = surface_contact(*wall, {-5e-6, 0.5e-3, 0.105e-3}, radius);
   ASSERT_TRUE(touching);
   EXPECT_NEAR(touching->centre_distance, std::sqrt(50.0) * 1e-6, 1e-12);
-  EXPECT_NEAR(touching->normal.x, std::sqrt(0.5), 1e-9);  // from the centre to the edge: pushed back
+  EXPECT_NEAR(touching->normal.x, std::sqrt(0.5),
+              1e-9);  // from the centre to the edge: pushed back
   EXPECT_NEAR(touching->normal.z, -std::sqrt(0.5), 1e-9);
 }
 

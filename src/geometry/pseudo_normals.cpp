@@ -36,7 +36,8 @@ Vec3 unit_or(const Vec3& sum, const Vec3& fallback) {
 
 std::vector<std::array<Vec3, 6>> feature_normals(const TriangleMesh& mesh) {
   const std::vector<std::uint32_t> id = weld_by_position(mesh);
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<Vec3, int>> edge_sum;  // normal sum, faces
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<Vec3, int>>
+      edge_sum;  // normal sum, faces
   std::vector<Vec3> corner_sum(mesh.vertices.size(), Vec3{});
   const auto edge_key = [&](std::size_t t, int k) {
     const std::uint32_t a = id[mesh.triangles[t][k]], b = id[mesh.triangles[t][(k + 1) % 3]];
