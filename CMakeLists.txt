@@ -57,6 +57,10 @@ endif()
 set(SPREADSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder with bench/ (the shared workloads) and reference/")
 # The reference study's tables, shipped with the sources (data/reference/README.md).
 set(SPREADSIM_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/data/reference" CACHE PATH "Folder with the reference tables")
+include(GNUInstallDirs)
+# What an installed spreadsim reads beside its binary (src/core/data_dir.hpp).
+install(DIRECTORY scenarios tools DESTINATION ${CMAKE_INSTALL_DATADIR}/spreadsim)
+install(DIRECTORY data/reference DESTINATION ${CMAKE_INSTALL_DATADIR}/spreadsim/data)
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/spreadsim/build_info.hpp @ONLY)
 
 add_subdirectory(src/core)

@@ -24,3 +24,6 @@ endforeach()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT SPREADSIM_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME ContactLawIsVectorised COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_vectorised.sh $<TARGET_FILE:spreadsim>)
 endif()
+
+# `cmake --install` gives a spreadsim that runs from any folder (src/core/data_dir.hpp).
+add_test(NAME InstalledBinaryRunsFromAnyFolder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_binary.sh ${CMAKE_BINARY_DIR})

@@ -15,10 +15,10 @@
 #include "actuator/frequency_sweep.hpp"
 #include "actuator/sampling.hpp"
 #include "commands.hpp"
-#include "plot_script.hpp"
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "io/run_folder.hpp"
-#include "spreadsim/build_info.hpp"
+#include "plot_script.hpp"
 
 namespace spreadsim::cli {
 namespace {
@@ -30,10 +30,10 @@ constexpr double kMicrometre = 1e-6;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string default_spring_sets() {
-  return std::string(build_info::source_dir) + "/scenarios/actuator/spring_sets.toml";
+  return (data_dir() / "scenarios/actuator/spring_sets.toml").string();
 }
 std::string default_measurements() {
-  return std::string(build_info::reference_dir) + "/camera_validation.csv";
+  return (reference_dir() / "camera_validation.csv").string();
 }
 
 struct OutputOptions {

@@ -3,13 +3,13 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "spreadsim/build_info.hpp"
+#include "core/data_dir.hpp"
 
 namespace spreadsim::cli {
 
 void run_plot_script(const std::string& script, const std::string& arguments,
                      const std::filesystem::path& folder, const std::string& who) {
-  const std::string path = std::string(build_info::source_dir) + "/tools/" + script;
+  const std::string path = (data_dir() / "tools" / script).string();
   // Debian's interpreter is the one python3-matplotlib installs into; fall back to PATH.
   const std::string python =
       std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "core/config.hpp"
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/idle_cores.hpp"
@@ -14,7 +15,6 @@
 #include "process/run_scenario.hpp"
 #include "process/run_spreading.hpp"
 #include "process/scenario_check.hpp"
-#include "spreadsim/build_info.hpp"
 
 namespace spreadsim::cli {
 
@@ -40,7 +40,7 @@ struct RunArguments {
 };
 
 std::string default_scenario() {
-  return std::string(build_info::source_dir) + "/scenarios/spreading_demo/spreading_demo.toml";
+  return (data_dir() / "scenarios/spreading_demo/spreading_demo.toml").string();
 }
 
 std::ostream* progress_stream(const RunArguments& args) { return args.quiet ? nullptr : &std::cerr; }
@@ -150,7 +150,8 @@ void run(const RunArguments& args) {
 
 // The options `run` and `prepare` share.
 void add_common_options(CLI::App* cmd, RunArguments& args) {
-  cmd->add_option("scenario", args.scenario, "Scenario TOML file");
+  cmd->add_option("scenario", args.scenario,
+                  "Scenario TOML file (default: the demo job, " + default_scenario() + ")");
   cmd->add_option("--threads", args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
   cmd->add_option(

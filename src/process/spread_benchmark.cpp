@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/progress.hpp"
@@ -9,7 +10,6 @@
 #include "process/preparation.hpp"
 #include "process/run_spreading.hpp"
 #include "process/spreading_setup.hpp"
-#include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
 namespace {
@@ -64,7 +64,7 @@ const std::vector<std::string>& spread_benchmark_names() {
 }
 
 fs::path spread_benchmark_scenario(const std::string& name) {
-  const fs::path root = build_info::source_dir;
+  const fs::path root = data_dir();
   if (name == "paper-spread") return root / "scenarios/paper/gamma_1_substrate_1/transverse_oscillation.toml";
   if (name == "demo-spread") return root / "scenarios/spreading_demo/spreading_demo.toml";
   throw Error("unknown spread workload '" + name + "' (paper-spread or demo-spread)");

@@ -4,10 +4,10 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/csv_table.hpp"
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "spreadsim/build_info.hpp"
-#include "core/csv_table.hpp"
 #include "xray/interpolation.hpp"
 
 namespace spreadsim::xray {
@@ -31,10 +31,10 @@ void check_energies(const CsvTable& csv, const std::vector<double>& energy) {
 }  // namespace
 
 std::filesystem::path default_attenuation_csv() {
-  return (std::filesystem::path(build_info::reference_dir) / "xray_mass_attenuation.csv").lexically_normal();
+  return (reference_dir() / "xray_mass_attenuation.csv").lexically_normal();
 }
 std::filesystem::path default_composition_csv() {
-  return (std::filesystem::path(build_info::reference_dir) / "ti64_composition.csv").lexically_normal();
+  return (reference_dir() / "ti64_composition.csv").lexically_normal();
 }
 
 MassAttenuationTable read_mass_attenuation_table(const std::filesystem::path& file) {
