@@ -61,6 +61,7 @@ include(GNUInstallDirs)
 # What an installed spreadsim reads beside its binary (src/core/data_dir.hpp).
 install(DIRECTORY scenarios tools DESTINATION ${CMAKE_INSTALL_DATADIR}/spreadsim)
 install(DIRECTORY data/reference DESTINATION ${CMAKE_INSTALL_DATADIR}/spreadsim/data)
+install(DIRECTORY bench/workloads DESTINATION ${CMAKE_INSTALL_DATADIR}/spreadsim/bench)
 configure_file(src/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/spreadsim/build_info.hpp @ONLY)
 
 add_subdirectory(src/core)

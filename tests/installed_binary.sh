@@ -15,4 +15,5 @@ printf 'id,x,y,z,diameter\n1,5e-5,5e-5,2e-5,4e-5\n' > one.csv
 test -f images/powder.tif
 test -f "$prefix/share/spreadsim/data/reference/xray_mass_attenuation.csv"
 test -f "$prefix/share/spreadsim/tools/plot_thermo.py"
+test -f "$prefix/share/spreadsim/bench/workloads/cohesive-pack/make_particles.py"
 echo "installed under $prefix: runs from $elsewhere"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "io/particle_table.hpp"
 #include "spreadsim/build_info.hpp"
@@ -14,7 +15,16 @@ const std::vector<std::string>& benchmark_workload_names() {
 }
 
 std::filesystem::path default_workload_particles(const std::string& name) {
-  return std::filesystem::path(build_info::shared_dir) / "bench" / name / "particles.txt";
+  const auto file = std::filesystem::path(build_info::shared_dir) / "bench" / name / "particles.txt";
+  if (std::filesystem::is_regular_file(file)) return file;
+  // Nothing is downloaded: say where the state goes, or how to make the pack's.
+  const std::string make =
+      name == "cohesive-pack"
+          ? "make it with `python3 " + (data_dir() / "bench/workloads/cohesive-pack/make_particles.py").string() +
+                "` (deterministic; writes particles.txt in the current folder) and pass --particles particles.txt"
+          : "copy the shared workload's particles.txt there (it is a settled state, not generated)";
+  throw Error("the " + name + " workload's state is not at " + file.string() + " (SPREADSIM_SHARED_DIR at configure time): " +
+              make + ", or pass --particles FILE");
 }
 
 BenchmarkWorkload load_benchmark_workload(const std::string& name,
