@@ -150,8 +150,7 @@ void run(const RunArguments& args) {
 
 // The options `run` and `prepare` share.
 void add_common_options(CLI::App* cmd, RunArguments& args) {
-  cmd->add_option("scenario", args.scenario,
-                  "Scenario TOML file (default: the demo job, " + default_scenario() + ")");
+  cmd->add_option("scenario", args.scenario, "Scenario TOML file");
   cmd->add_option("--threads", args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
   cmd->add_option(
@@ -176,8 +175,9 @@ void add_common_options(CLI::App* cmd, RunArguments& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run a scenario: a spreading process or explicit particles (default: the spreading demo "
-             "scenarios/spreading_demo/spreading_demo.toml)");
+      "run",
+      "Run a scenario: a spreading process or explicit particles (default: the spreading demo, " +
+          default_scenario() + ")");
   add_common_options(cmd, *args);
   cmd->add_option("--out", args->out, "Run folder to write (default: runs/<scenario name>)");
   cmd->add_option("--from-preparation", args->from_preparation,

@@ -15,7 +15,12 @@ const std::vector<std::string>& benchmark_workload_names() {
 }
 
 std::filesystem::path default_workload_particles(const std::string& name) {
-  const auto file = std::filesystem::path(build_info::shared_dir) / "bench" / name / "particles.txt";
+  return workload_particles_in(build_info::shared_dir, name);
+}
+
+std::filesystem::path workload_particles_in(const std::filesystem::path& shared,
+                                            const std::string& name) {
+  const auto file = shared / "bench" / name / "particles.txt";
   if (std::filesystem::is_regular_file(file)) return file;
   // Nothing is downloaded: say where the state goes, or how to make the pack's.
   const std::string make =
@@ -23,8 +28,9 @@ std::filesystem::path default_workload_particles(const std::string& name) {
           ? "make it with `python3 " + (data_dir() / "bench/workloads/cohesive-pack/make_particles.py").string() +
                 "` (deterministic; writes particles.txt in the current folder) and pass --particles particles.txt"
           : "copy the shared workload's particles.txt there (it is a settled state, not generated)";
-  throw Error("the " + name + " workload's state is not at " + file.string() + " (SPREADSIM_SHARED_DIR at configure time): " +
-              make + ", or pass --particles FILE");
+  throw Error("the " + name + " workload's state is not at " + file.string() +
+              " (the shared folder, SPREADSIM_SHARED_DIR at configure time): " + make +
+              ", or pass --particles FILE");
 }
 
 BenchmarkWorkload load_benchmark_workload(const std::string& name,

@@ -17,7 +17,11 @@ struct BenchmarkWorkload {
 };
 
 const std::vector<std::string>& benchmark_workload_names();
+// The workload's state in the shared folder this build was configured with; an error that says
+// where it goes and how to make or place it when it is missing (nothing is downloaded).
 std::filesystem::path default_workload_particles(const std::string& name);
+std::filesystem::path workload_particles_in(const std::filesystem::path& shared,
+                                            const std::string& name);
 BenchmarkWorkload load_benchmark_workload(const std::string& name,
                                           const std::filesystem::path& particles_file);
 
