@@ -18,17 +18,20 @@ std::filesystem::path installed_data_dir() {
                                                                    : std::filesystem::path{};
 }
 
+const std::filesystem::path& installed() {
+  static const std::filesystem::path folder = installed_data_dir();
+  return folder;
+}
+
 }  // namespace
 
 std::filesystem::path data_dir() {
-  static const std::filesystem::path installed = installed_data_dir();
-  return installed.empty() ? std::filesystem::path(build_info::source_dir) : installed;
+  return installed().empty() ? std::filesystem::path(build_info::source_dir) : installed();
 }
 
 std::filesystem::path reference_dir() {
-  const std::filesystem::path installed = data_dir() / "data" / "reference";
-  return data_dir() == build_info::source_dir ? std::filesystem::path(build_info::reference_dir)
-                                              : installed;
+  return installed().empty() ? std::filesystem::path(build_info::reference_dir)
+                             : installed() / "data" / "reference";
 }
 
 }  // namespace spreadsim

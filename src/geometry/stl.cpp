@@ -5,36 +5,28 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
-#include <tuple>
 
 #include "core/error.hpp"
 
 namespace spreadsim::geometry {
 namespace {
 
-// Collects triangles, giving identical corner coordinates one shared vertex.
+// Collects triangles as they are read, each with its own three corners; take() gives identical
+// corners one shared vertex.
 class MeshBuilder {
  public:
-  explicit MeshBuilder(std::string name) { mesh_.name = std::move(name); }
+  explicit MeshBuilder(std::string name) { soup_.name = std::move(name); }
   void add(const std::array<Vec3, 3>& corners) {
-    std::array<std::uint32_t, 3> t{};
-    for (int k = 0; k < 3; ++k) t[k] = vertex(corners[k]);
-    mesh_.triangles.push_back(t);
+    const auto first = static_cast<std::uint32_t>(soup_.vertices.size());
+    soup_.vertices.insert(soup_.vertices.end(), corners.begin(), corners.end());
+    soup_.triangles.push_back({first, first + 1, first + 2});
   }
-  TriangleMesh take() { return std::move(mesh_); }
+  TriangleMesh take() const { return with_shared_corners(soup_); }
 
  private:
-  std::uint32_t vertex(const Vec3& v) {
-    const auto key = std::make_tuple(v.x, v.y, v.z);
-    const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(mesh_.vertices.size()));
-    if (inserted) mesh_.vertices.push_back(v);
-    return it->second;
-  }
-  TriangleMesh mesh_;
-  std::map<std::tuple<double, double, double>, std::uint32_t> index_;
+  TriangleMesh soup_;
 };
 
 std::uint32_t binary_triangle_count(const std::string& bytes) {

@@ -22,6 +22,10 @@ struct TriangleMesh {
   void append(const TriangleMesh& other);
 };
 
+// The mesh with corners at identical positions merged into one vertex (kept in the order they
+// first appear), so that parts appended separately or an STL file's facets share their edges.
+TriangleMesh with_shared_corners(const TriangleMesh& mesh);
+
 struct Box3 {
   Vec3 min, max;
 };

@@ -34,9 +34,11 @@ void write_vtp(const std::filesystem::path& file, const dem::ParticleStore& p,
                std::span<const std::uint16_t> contacts) {
   if (p.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(file.string() + ": too many particles for one VTK frame");
+  if (contacts.size() != p.size())
+    throw Error(file.string() + ": " + std::to_string(contacts.size()) + " contact counts for " +
+                std::to_string(p.size()) + " particles");
   std::vector<float> radius(p.radius.begin(), p.radius.end());
-  std::vector<std::uint16_t> touching(p.size(), 0);
-  if (contacts.size() == p.size()) touching.assign(contacts.begin(), contacts.end());
+  const std::vector<std::uint16_t> touching(contacts.begin(), contacts.end());
   VtkPolyData d;
   d.points = d.verts = p.size();
   d.position = vtk_vectors<float>("position", p.position);

@@ -12,10 +12,10 @@
 namespace spreadsim::io {
 
 // Particles as vertex cells at their centres (Float32, SI units) with point data radius, id,
-// velocity, angular_velocity, force and contacts (how many particles and surfaces each touches;
-// empty `contacts`: all zero). About 36 bytes per particle on the paper's bed.
+// velocity, angular_velocity, force and contacts (how many particles and surfaces each touches,
+// one count per particle).
 void write_vtp(const std::filesystem::path& file, const dem::ParticleStore& particles,
-               std::span<const std::uint16_t> contacts = {});
+               std::span<const std::uint16_t> contacts);
 
 // The triangles of a surface (already placed in the world frame) as polygons.
 void write_mesh_vtp(const std::filesystem::path& file, const geometry::TriangleMesh& mesh);
