@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/body_surface.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/spreading_setup.hpp"
 #include "spreadsim/build_info.hpp"
@@ -164,6 +165,23 @@ TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
   EXPECT_NEAR(piston_top(st.settle_end_s), -setup.reservoir_depth_m, 1e-12);
   EXPECT_NEAR(piston_top(st.lift_end_s), bed.gap_m, 1e-12);
   EXPECT_EQ(setup.bodies[1].motion.at(st.lift_end_s).velocity.z, 0.0);
+}
+
+TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini());
+  const auto& bed = std::get<0>(setup.bodies[0].surface);
+  const double length = setup.resolved.bed.bed_length_m, r = 10e-6, y = 0.5 * setup.resolved.bed.width_m;
+  // Just under the substrate's level and a little back over the bed: out through the end face.
+  const auto under_the_rim = dem::surface_contact(*bed, {length - 1e-6, y, -5e-6}, r);
+  ASSERT_TRUE(under_the_rim);
+  EXPECT_NEAR(under_the_rim->centre_distance, -1e-6, 1e-12);
+  EXPECT_NEAR(under_the_rim->normal.x, -1.0, 1e-12);
+  // Beside the end face on its way down: pushed away from it, horizontally.
+  const auto beside = dem::surface_contact(*bed, {length + 0.5 * r, y, -0.5 * setup.reservoir_depth_m}, r);
+  ASSERT_TRUE(beside);
+  EXPECT_NEAR(beside->centre_distance, 0.5 * r, 1e-12);
+  EXPECT_NEAR(beside->normal.x, -1.0, 1e-12);
+  EXPECT_NEAR(beside->normal.z, 0.0, 1e-12);
 }
 
 TEST(SpreadingSetup, ImpossibleSetUpsNameTheirKeys) {

@@ -268,11 +268,14 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
     tool_motion.translations.push_back(motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, spreading});
 
   // The bed: substrate, reservoir walls and the frame behind the reservoir, one rigid body.
+  // The substrate is a block's top with a face at its far end: powder falling off the end meets
+  // that face, never the underside of an open sheet, which would shoot it up through the bed.
   const double y0 = -margin, wide = bed.width_m + 2.0 * margin;
   const double floor_z = -depth - 2.0 * d_max;
   const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) - 0.5 * sc.tool.diameter_m - 1e-3;
   geometry::TriangleMesh frame;
   frame.append(geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));            // substrate
+  frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0}, {0, 0, -floor_z}));  // far end
   frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));             // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, piston_end - floor_z}));                                  // back wall
