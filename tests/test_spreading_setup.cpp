@@ -170,14 +170,16 @@ TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
 TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {
   const SpreadingSetup setup = build_spreading_setup(read_mini());
   const auto& bed = std::get<0>(setup.bodies[0].surface);
-  const double length = setup.resolved.bed.bed_length_m, r = 10e-6, y = 0.5 * setup.resolved.bed.width_m;
+  const double length = setup.resolved.bed.bed_length_m, r = 10e-6,
+               y = 0.5 * setup.resolved.bed.width_m;
   // Just under the substrate's level and a little back over the bed: out through the end face.
   const auto under_the_rim = dem::surface_contact(*bed, {length - 1e-6, y, -5e-6}, r);
   ASSERT_TRUE(under_the_rim);
   EXPECT_NEAR(under_the_rim->centre_distance, -1e-6, 1e-12);
   EXPECT_NEAR(under_the_rim->normal.x, -1.0, 1e-12);
   // Beside the end face on its way down: pushed away from it, horizontally.
-  const auto beside = dem::surface_contact(*bed, {length + 0.5 * r, y, -0.5 * setup.reservoir_depth_m}, r);
+  const auto beside =
+      dem::surface_contact(*bed, {length + 0.5 * r, y, -0.5 * setup.reservoir_depth_m}, r);
   ASSERT_TRUE(beside);
   EXPECT_NEAR(beside->centre_distance, 0.5 * r, 1e-12);
   EXPECT_NEAR(beside->normal.x, -1.0, 1e-12);

@@ -275,7 +275,8 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) - 0.5 * sc.tool.diameter_m - 1e-3;
   geometry::TriangleMesh frame;
   frame.append(geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));            // substrate
-  frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0}, {0, 0, -floor_z}));  // far end
+  frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0},
+                                        {0, 0, -floor_z}));  // far end
   frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));             // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, piston_end - floor_z}));                                  // back wall
