@@ -75,6 +75,7 @@ add_subdirectory(src/dem)
 add_subdirectory(src/io)
 add_subdirectory(src/process)
 add_subdirectory(src/study)
+add_subdirectory(src/keys)
 add_subdirectory(apps/spreadsim)
 
 if(SPREADSIM_BENCHMARKS AND NOT SPREADSIM_SANITIZE)

@@ -10,6 +10,7 @@ cmake --install "$1" --prefix "$prefix" >/dev/null
 cd "$elsewhere"
 "$prefix/bin/spreadsim" run --help | grep -q "$prefix/share/spreadsim/scenarios/spreading_demo/spreading_demo.toml"
 "$prefix/bin/spreadsim" run --check >/dev/null
+"$prefix/bin/spreadsim" keys study | grep -q '^### `\[\[axis\]\]`'
 printf 'id,x,y,z,diameter\n1,5e-5,5e-5,2e-5,4e-5\n' > one.csv
 "$prefix/bin/spreadsim" xray simulate one.csv --window-mm 0,0.1,0,0.1 --energy-kev 30 --out images >/dev/null
 test -f images/powder.tif

@@ -6,6 +6,7 @@ namespace spreadsim::cli {
 
 void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_keys_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_xray_command(CLI::App& app);
 void add_actuator_command(CLI::App& app);

@@ -94,6 +94,27 @@ toml::table parse_with_bases(const std::filesystem::path& file, int depth) {
   return merged;
 }
 
+// A key of an array's element without its index: "walls[2].normal" is "walls[].normal".
+std::string without_indices(const std::string& key) {
+  std::string out;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    out += key[i];
+    if (key[i] == '[')
+      while (i + 1 < key.size() && key[i + 1] != ']') ++i;
+  }
+  return out;
+}
+
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
+
+std::string quoted(const std::string& text) {
+  return text.empty() ? "" : "\"" + text + "\"";
+}
+
 }  // namespace
 
 ConfigDocument ConfigDocument::from_file(const std::filesystem::path& file) {
@@ -192,6 +213,13 @@ void ConfigSection::fail(const std::string& key, const std::string& why) const {
   throw ConfigError(file, line, full_key(key), why);
 }
 
+void ConfigSection::note(const std::string& key, const char* type, std::string fallback,
+                         bool required, std::string allowed) const {
+  if (doc_->key_log_)
+    doc_->key_log_->note(
+        {without_indices(full_key(key)), type, std::move(fallback), required, std::move(allowed)});
+}
+
 const toml::node* ConfigSection::lookup(const std::string& key) const {
   if (!table_) return nullptr;
   const toml::node* node = table_->get(key);
@@ -222,22 +250,27 @@ double ConfigSection::as_number(const std::string& key, const toml::node& node) 
 }
 
 double ConfigSection::number(const std::string& key, double fallback) const {
+  note(key, "number", number_text(fallback), false);
   return optional_number(key).value_or(fallback);
 }
 
 std::optional<double> ConfigSection::optional_number(const std::string& key) const {
+  note(key, "number", "", false);
   const toml::node* node = lookup(key);
   if (!node) return std::nullopt;
   return as_number(key, *node);
 }
 
 double ConfigSection::required_number(const std::string& key) const {
+  note(key, "number", "", true);
   const toml::node* node = lookup(key);
   if (!node) fail(key, "required number is missing");
   return as_number(key, *node);
 }
 
 long ConfigSection::integer(const std::string& key, long fallback, long min, long max) const {
+  note(key, "integer", std::to_string(fallback), false,
+       "from " + std::to_string(min) + " to " + std::to_string(max));
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   if (!node->is_integer()) fail(key, std::string("expected an integer, got ") + type_name(*node));
@@ -248,7 +281,14 @@ long ConfigSection::integer(const std::string& key, long fallback, long min, lon
   return static_cast<long>(value);
 }
 
+long ConfigSection::required_integer(const std::string& key, long min, long max) const {
+  note(key, "integer", "", true, "from " + std::to_string(min) + " to " + std::to_string(max));
+  if (!has(key)) fail(key, "required integer is missing");
+  return integer(key, 0, min, max);
+}
+
 bool ConfigSection::boolean(const std::string& key, bool fallback) const {
+  note(key, "boolean", fallback ? "true" : "false", false);
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   if (!node->is_boolean()) fail(key, std::string("expected true or false, got ") + type_name(*node));
@@ -256,6 +296,7 @@ bool ConfigSection::boolean(const std::string& key, bool fallback) const {
 }
 
 std::string ConfigSection::string(const std::string& key, const std::string& fallback) const {
+  note(key, "string", quoted(fallback), false);
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   if (!node->is_string()) fail(key, std::string("expected a string, got ") + type_name(*node));
@@ -264,14 +305,19 @@ std::string ConfigSection::string(const std::string& key, const std::string& fal
 
 std::string ConfigSection::choice(const std::string& key, const std::string& fallback,
                                   const std::vector<std::string>& choices) const {
-  const std::string value = string(key, fallback);
-  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+  note(key, "choice", quoted(fallback), false, list);
+  const std::string value = string(key, fallback);
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
   fail(key, "\"" + value + "\" is not one of " + list);
 }
 
 Vec3 ConfigSection::vec3(const std::string& key, const Vec3& fallback) const {
+  note(key, "vec3",
+       "[" + number_text(fallback.x) + ", " + number_text(fallback.y) + ", " +
+           number_text(fallback.z) + "]",
+       false);
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   const auto* array = node->as_array();
@@ -286,12 +332,16 @@ Vec3 ConfigSection::vec3(const std::string& key, const Vec3& fallback) const {
 }
 
 Vec3 ConfigSection::required_vec3(const std::string& key) const {
+  note(key, "vec3", "", true);
   if (!has(key)) fail(key, "required array of three numbers is missing");
   return vec3(key, {});
 }
 
 std::array<bool, 3> ConfigSection::bool3(const std::string& key,
                                          const std::array<bool, 3>& fallback) const {
+  const auto text = [](bool b) { return b ? std::string("true") : std::string("false"); };
+  note(key, "bool3",
+       "[" + text(fallback[0]) + ", " + text(fallback[1]) + ", " + text(fallback[2]) + "]", false);
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   const auto* array = node->as_array();
@@ -304,6 +354,7 @@ std::array<bool, 3> ConfigSection::bool3(const std::string& key,
 
 std::filesystem::path ConfigSection::path(const std::string& key,
                                           const std::string& fallback) const {
+  note(key, "path", quoted(fallback), false);
   const std::filesystem::path value = string(key, fallback);
   if (value.is_absolute()) return value;
   // Relative to the file the value was written in (a base scenario may live elsewhere).
@@ -315,13 +366,23 @@ std::filesystem::path ConfigSection::path(const std::string& key,
 }
 
 std::filesystem::path ConfigSection::existing_file(const std::string& key) const {
+  note(key, "file", "", true);
   if (!has(key)) fail(key, "required file name is missing");
   const auto file = path(key, "");
   if (!std::filesystem::is_regular_file(file)) fail(key, "file not found: " + file.string());
   return file;
 }
 
+const toml::array* ConfigSection::array(const std::string& key) const {
+  note(key, "array", "", false);
+  const toml::node* node = lookup(key);
+  if (node && !node->is_array())
+    fail(key, std::string("expected an array, got ") + type_name(*node));
+  return node ? node->as_array() : nullptr;
+}
+
 ConfigSection ConfigSection::section(const std::string& key) const {
+  note(key, "table", "", false);
   const toml::node* node = lookup(key);
   if (node && !node->is_table()) fail(key, std::string("expected a table, got ") + type_name(*node));
   return ConfigSection(*doc_, node ? const_cast<toml::table*>(node->as_table()) : nullptr,
@@ -329,6 +390,7 @@ ConfigSection ConfigSection::section(const std::string& key) const {
 }
 
 std::vector<ConfigSection> ConfigSection::table_array(const std::string& key) const {
+  note(key, "array of tables", "", false);
   const toml::node* node = lookup(key);
   std::vector<ConfigSection> sections;
   if (!node) return sections;

@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "core/key_log.hpp"
 #include "core/vec3.hpp"
 
 namespace spreadsim {
@@ -36,6 +37,8 @@ class ConfigDocument {
   ConfigSection root();
   // Throws ConfigError for the first key that no reader asked for.
   void reject_unknown_keys() const;
+  // Records every key the readers ask for, with its type and default, into `log`.
+  void log_reads(std::shared_ptr<KeyLog> log) { key_log_ = std::move(log); }
   // Folder that relative paths in the file are relative to.
   const std::filesystem::path& base_dir() const { return base_dir_; }
   const std::string& source_name() const { return source_name_; }
@@ -45,6 +48,7 @@ class ConfigDocument {
   ConfigDocument() = default;
   std::shared_ptr<toml::table> table_;
   std::shared_ptr<std::set<std::string>> used_keys_;
+  std::shared_ptr<KeyLog> key_log_;  // null unless the reads are listed
   std::filesystem::path base_dir_;
   std::string source_name_;
 };
@@ -60,6 +64,7 @@ class ConfigSection {
   // An integer from `min` to `max`; anything else (a float, a value out of range) is an error
   // naming the range.
   long integer(const std::string& key, long fallback, long min, long max) const;
+  long required_integer(const std::string& key, long min, long max) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback) const;
   // One of `choices`; anything else is an error listing them.
@@ -71,6 +76,8 @@ class ConfigSection {
   // A path relative to the document's folder; must name an existing file.
   std::filesystem::path existing_file(const std::string& key) const;
   std::filesystem::path path(const std::string& key, const std::string& fallback) const;
+  // An array of any values, or null when absent.
+  const toml::array* array(const std::string& key) const;
 
   // A sub-table (empty if absent) and an array of tables (empty if absent).
   ConfigSection section(const std::string& key) const;
@@ -91,6 +98,9 @@ class ConfigSection {
       : doc_(&doc), table_(table), prefix_(std::move(prefix)) {}
   const toml::node* lookup(const std::string& key) const;
   double as_number(const std::string& key, const toml::node& node) const;
+  // Tells the document's key log, if any, what this reader asks of `key`.
+  void note(const std::string& key, const char* type, std::string fallback, bool required,
+            std::string allowed = "") const;
 
   const ConfigDocument* doc_;
   toml::table* table_;  // null for an absent section

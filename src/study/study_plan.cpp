@@ -44,15 +44,14 @@ std::vector<std::string> axis_values(const ConfigSection& axis, const toml::tabl
   const bool listed = table.contains("values"), ranged = table.contains("range");
   if (listed == ranged) axis.fail("values", "an axis has either values = [...] or range = {start, stop, count}");
   if (listed) {
-    const auto* array = table.get("values")->as_array();
-    if (!array || array->empty()) axis.fail("values", "expected a non-empty array");
+    const toml::array* array = axis.array("values");
+    if (array->empty()) axis.fail("values", "expected a non-empty array");
     for (const auto& v : *array) values.push_back(toml_text(v));
     return values;
   }
   const ConfigSection range = axis.section("range");
   const double start = range.required_number("start"), stop = range.required_number("stop");
-  if (!range.has("count")) range.fail("count", "a range needs its count of values (at least 2)");
-  const long count = range.integer("count", 0, 2, static_cast<long>(kMaxStudyCases));
+  const long count = range.required_integer("count", 2, static_cast<long>(kMaxStudyCases));
   for (long k = 0; k < count; ++k)
     values.push_back(float_text(start + (stop - start) * static_cast<double>(k) / (count - 1)));
   return values;
