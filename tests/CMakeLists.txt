@@ -27,3 +27,6 @@ endif()
 
 # `cmake --install` gives a spreadsim that runs from any folder (src/core/data_dir.hpp).
 add_test(NAME InstalledBinaryRunsFromAnyFolder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_binary.sh ${CMAKE_BINARY_DIR})
+
+# The kernels shared by every backend compile for the device (tests/device/).
+add_subdirectory(device)

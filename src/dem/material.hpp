@@ -3,6 +3,8 @@
 // per run (parameters apart from per-contact state).
 #include <string>
 
+#include "dem/kernels/contact_parameters.hpp"
+
 namespace spreadsim::dem {
 
 enum class RollingModel { coulomb, viscous, none };
@@ -25,26 +27,6 @@ struct Material {
   double adhesion_cutoff_relative = 0.01;  // g_cut = value * R*
   double adhesion_cutoff_m = 0.0;          // > 0: absolute cut-off instead of the relative one
   bool tension_cutoff = true;
-};
-
-// Constants of one kind of contact (particle-particle, or particle and one wall).
-struct ContactParameters {
-  double normal_stiffness = 0.0;      // k_n [N/m]
-  double tangential_stiffness = 0.0;  // k_t = kappa k_n
-  double rolling_stiffness = 0.0;     // k_r = kappa k_n
-  double damping_factor = 0.0;        // d_n = damping_factor * sqrt(m*)
-  double friction = 0.0;              // mu
-  double rolling_friction = 0.0;      // mu_r
-  double rolling_reference_speed = 1e-3;
-  double surface_energy = 0.0;        // gamma [J/m^2]
-  double hamaker = 0.0;               // A [J]
-  double saturation_gap = 0.0;        // g0 = sqrt(A / (24 pi gamma))
-  double cutoff_relative = 0.0;       // g_cut = cutoff_relative * R* + cutoff_absolute
-  double cutoff_absolute = 0.0;
-
-  double adhesion_cutoff(double effective_radius) const {
-    return cutoff_relative * effective_radius + cutoff_absolute;
-  }
 };
 
 // Particle-particle constants. Walls use `with_wall(friction, surface_energy_factor)`.

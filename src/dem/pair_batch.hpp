@@ -99,16 +99,13 @@ void PairBatch::evaluate(const ContactParameters& params, double dt) {
 #pragma GCC ivdep
 #endif
   for (std::uint32_t c = 0; c < padded; ++c) {
-    const Vec3 d = offset_.at(c);
-    const double distance = std::sqrt(norm_squared(d));
-    const double gap = distance - (radius_i_[c] + radius_j_[c]);
-    const ContactGeometry geometry{(1.0 / distance) * d, gap, effective_radius_[c], root_effective_mass_[c],
-                                   radius_i_[c] + 0.5 * gap, radius_j_[c] + 0.5 * gap};
+    const ContactGeometry geometry = sphere_pair_geometry(
+        offset_.at(c), radius_i_[c], radius_j_[c], effective_radius_[c], root_effective_mass_[c]);
     const ContactMotion motion{velocity_i_.at(c), velocity_j_.at(c), angular_velocity_i_.at(c),
                                angular_velocity_j_.at(c)};
     ContactHistory history{tangential_.at(c), rolling_.at(c)};
     const ContactResult r = Law::evaluate(geometry, motion, history, p, dt);
-    gap_[c] = gap;
+    gap_[c] = geometry.gap;
     tangential_.set(c, history.tangential_spring);
     rolling_.set(c, history.rolling_spring);
     force_.set(c, r.force_i);

@@ -128,7 +128,7 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
     // then read again for every particle: pack +2 % at 2 threads, +6 % at 1; pile +1.7 %).
     int suspect = !check_margin, margin = 0;
     const auto kick_and_drift_one = [=, &margin, &suspect](long i, int times) {
-      const Vec3 x = position[i] + dt * kick(i, times);
+      const Vec3 x = drifted(position[i], kick(i, times), dt);
       position[i] = x;
       if (!check_margin) return;
       const double moved = norm_squared(x - refreshed[i]);

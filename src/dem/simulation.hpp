@@ -10,6 +10,7 @@
 #include "dem/close_pairs.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
+#include "dem/kernels/verlet.hpp"
 #include "dem/material.hpp"
 #include "dem/mesh_wall.hpp"
 #include "dem/neighbour_list.hpp"
@@ -182,14 +183,9 @@ class Simulation {
     // sums), and returns the new velocity. The values stay in registers: through the pointers,
     // which could alias, every kick re-read what the last had stored.
     Vec3 operator()(long i, int times = 1) const {
-      const Vec3 acceleration = inverse_mass[i] * force[i] + gravity;
-      const double angular_step = half_step * inverse_inertia[i];
       const Vec3 t = torque[i];
       Vec3 v = velocity[i], w = angular_velocity[i];
-      for (int k = 0; k < times; ++k) {
-        v += half_step * acceleration;
-        w += angular_step * t;
-      }
+      half_kicks(v, w, force[i], t, inverse_mass[i], inverse_inertia[i], gravity, half_step, times);
       velocity[i] = v;
       angular_velocity[i] = w;
       return v;

@@ -7,25 +7,19 @@
 #include <concepts>
 #include <numbers>
 
+#include "core/kernel.hpp"
 #include "core/vec3.hpp"
-#include "dem/material.hpp"
+#include "dem/kernels/contact_parameters.hpp"
 
 namespace spreadsim::dem {
 
 // The roles are written without branches (a choice is a select of two computed values), so that
-// a loop over contacts vectorises: every lane computes both sides and keeps one. They are forced
-// inline: one call left in PairBatch::evaluate stops its loop from vectorising, and the compiler's
-// own budget gives up on them as the translation unit grows (it did: the pile ran at half speed).
-#if defined(__GNUC__)
-#define SPREADSIM_LAW_INLINE [[gnu::always_inline]] inline
-#else
-#define SPREADSIM_LAW_INLINE inline
-#endif
+// a loop over contacts vectorises: every lane computes both sides and keeps one.
 
 // Rotates a history spring into the tangent plane with normal n, keeping its length, so that a
 // spring accumulated in an older contact frame does not grow or shrink when the frame turns.
 // A spring along n (or none) has no in-plane part and becomes zero.
-SPREADSIM_LAW_INLINE Vec3 project_keeping_length(const Vec3& spring, const Vec3& n) {
+SPREADSIM_KERNEL Vec3 project_keeping_length(const Vec3& spring, const Vec3& n) {
   const double length_squared = norm_squared(spring);
   const Vec3 in_plane = spring - dot(spring, n) * n;
   const double in_plane_squared = norm_squared(in_plane);
@@ -39,13 +33,13 @@ struct CappedForce {
   Vec3 force;
   bool slipping;
 };
-SPREADSIM_LAW_INLINE CappedForce cap_length(const Vec3& f, double limit) {
+SPREADSIM_KERNEL CappedForce cap_length(const Vec3& f, double limit) {
   const double f_squared = norm_squared(f);
   const bool slipping = f_squared > limit * limit;
   const double scale = limit / std::sqrt(slipping ? f_squared : 1.0);
   return {f * (slipping ? scale : 1.0), slipping};
 }
-SPREADSIM_LAW_INLINE Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
+SPREADSIM_KERNEL Vec3 select(bool condition, const Vec3& a, const Vec3& b) {
   return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
 }
 
@@ -55,8 +49,8 @@ struct LinearSpringDashpot {
   static constexpr bool tension_cutoff = TensionCutoff;
   // Positive pushes the bodies apart. With the cut-off the contact force is never attractive;
   // attraction then comes only from the adhesion role.
-  SPREADSIM_LAW_INLINE static double force(double overlap, double approach_speed, double damping,
-                      const ContactParameters& p) {
+  SPREADSIM_KERNEL static double force(double overlap, double approach_speed, double damping,
+                                       const ContactParameters& p) {
     const double f = p.normal_stiffness * overlap + damping * approach_speed;
     return TensionCutoff ? std::max(f, 0.0) : f;
   }
@@ -67,12 +61,14 @@ struct LinearSpringDashpot {
 // -k_t xi - d_t v_t is capped at mu F_n, and on slip the spring is reset to the length that
 // reproduces the capped force (Luding 2008, Granular Matter 10:235, eqs. 13-16).
 struct CoulombTangential {
-  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3& n, const Vec3& tangential_velocity, double normal_force,
-                    double damping, Vec3& spring, const ContactParameters& p, double dt) {
+  SPREADSIM_KERNEL static Vec3 force(const Vec3& n, const Vec3& tangential_velocity,
+                                     double normal_force, double damping, Vec3& spring,
+                                     const ContactParameters& p, double dt) {
     const Vec3 stretched = project_keeping_length(spring, n) + dt * tangential_velocity;
     const Vec3 trial = -p.tangential_stiffness * stretched - damping * tangential_velocity;
     const auto [f, slipping] = cap_length(trial, p.friction * std::max(normal_force, 0.0));
-    spring = select(slipping, (-1.0 / p.tangential_stiffness) * (f + damping * tangential_velocity), stretched);
+    spring = select(slipping, (-1.0 / p.tangential_stiffness) * (f + damping * tangential_velocity),
+                    stretched);
     return f;
   }
 };
@@ -81,11 +77,12 @@ struct CoulombTangential {
 // "rolling force" F_r, whose moment on body i is R* F_r x n (and the opposite on body j). --------
 struct CoulombRolling {  // elastic-plastic spring, moment limit mu_r F_n R*
   static constexpr bool has_history = true;
-  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3& n, const Vec3& rolling_velocity, double normal_force,
-                    Vec3& spring, const ContactParameters& p, double dt) {
+  SPREADSIM_KERNEL static Vec3 force(const Vec3& n, const Vec3& rolling_velocity,
+                                     double normal_force, Vec3& spring, const ContactParameters& p,
+                                     double dt) {
     const Vec3 stretched = project_keeping_length(spring, n) + dt * rolling_velocity;
-    const auto [f, slipping] =
-        cap_length(-p.rolling_stiffness * stretched, p.rolling_friction * std::max(normal_force, 0.0));
+    const auto [f, slipping] = cap_length(-p.rolling_stiffness * stretched,
+                                          p.rolling_friction * std::max(normal_force, 0.0));
     spring = select(slipping, (-1.0 / p.rolling_stiffness) * f, stretched);
     return f;
   }
@@ -95,8 +92,8 @@ struct CoulombRolling {  // elastic-plastic spring, moment limit mu_r F_n R*
 // v_r below the reference speed and the Coulomb value above it, so it never reverses a roll.
 struct ViscousRolling {
   static constexpr bool has_history = false;
-  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3&, const Vec3& rolling_velocity, double normal_force, Vec3&,
-                    const ContactParameters& p, double) {
+  SPREADSIM_KERNEL static Vec3 force(const Vec3&, const Vec3& rolling_velocity, double normal_force,
+                                     Vec3&, const ContactParameters& p, double) {
     const double limit = p.rolling_friction * std::max(normal_force, 0.0);
     const double v_ref = p.rolling_reference_speed;
     return (-limit / std::sqrt(norm_squared(rolling_velocity) + v_ref * v_ref)) * rolling_velocity;
@@ -105,7 +102,8 @@ struct ViscousRolling {
 
 struct NoRolling {
   static constexpr bool has_history = false;
-  SPREADSIM_LAW_INLINE static Vec3 force(const Vec3&, const Vec3&, double, Vec3&, const ContactParameters&, double) {
+  SPREADSIM_KERNEL static Vec3 force(const Vec3&, const Vec3&, double, Vec3&,
+                                     const ContactParameters&, double) {
     return {};
   }
 };
@@ -115,7 +113,8 @@ struct NoRolling {
 // g0 = sqrt(A / (24 pi gamma)) makes the two branches meet (Meier et al. 2019, Powder Technol.).
 struct DmtAdhesion {
   static constexpr bool enabled = true;
-  SPREADSIM_LAW_INLINE static double force(double gap, double effective_radius, const ContactParameters& p) {
+  SPREADSIM_KERNEL static double force(double gap, double effective_radius,
+                                       const ContactParameters& p) {
     // No surface energy, no adhesion: a factor rather than a branch (the same for every contact
     // of a kind, so the compiler hoists it; a branch would stop AVX2 vectorisation).
     const double on = p.surface_energy > 0.0 ? 1.0 : 0.0;
@@ -123,14 +122,15 @@ struct DmtAdhesion {
     const bool saturated = gap <= p.saturation_gap;
     const double free_gap = saturated ? 1.0 : gap;  // keeps the unused branch finite
     const double van_der_waals = p.hamaker * effective_radius / (6.0 * free_gap * free_gap);
-    const double f = saturated ? 4.0 * std::numbers::pi * p.surface_energy * effective_radius : van_der_waals;
+    const double f =
+        saturated ? 4.0 * std::numbers::pi * p.surface_energy * effective_radius : van_der_waals;
     return (acts ? f : 0.0) * on;
   }
 };
 
 struct NoAdhesion {
   static constexpr bool enabled = false;
-  SPREADSIM_LAW_INLINE static double force(double, double, const ContactParameters&) { return 0.0; }
+  SPREADSIM_KERNEL static double force(double, double, const ContactParameters&) { return 0.0; }
 };
 
 // ---- Concepts naming what each role must offer. -----------------------------------------------
