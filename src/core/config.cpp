@@ -111,6 +111,10 @@ std::string number_text(double value) {
   return text;
 }
 
+std::string range_text(long min, long max) {
+  return "from " + std::to_string(min) + " to " + std::to_string(max);
+}
+
 std::string quoted(const std::string& text) {
   return text.empty() ? "" : "\"" + text + "\"";
 }
@@ -269,8 +273,7 @@ double ConfigSection::required_number(const std::string& key) const {
 }
 
 long ConfigSection::integer(const std::string& key, long fallback, long min, long max) const {
-  note(key, "integer", std::to_string(fallback), false,
-       "from " + std::to_string(min) + " to " + std::to_string(max));
+  note(key, "integer", std::to_string(fallback), false, range_text(min, max));
   const toml::node* node = lookup(key);
   if (!node) return fallback;
   if (!node->is_integer()) fail(key, std::string("expected an integer, got ") + type_name(*node));
@@ -282,7 +285,7 @@ long ConfigSection::integer(const std::string& key, long fallback, long min, lon
 }
 
 long ConfigSection::required_integer(const std::string& key, long min, long max) const {
-  note(key, "integer", "", true, "from " + std::to_string(min) + " to " + std::to_string(max));
+  note(key, "integer", "", true, range_text(min, max));
   if (!has(key)) fail(key, "required integer is missing");
   return integer(key, 0, min, max);
 }

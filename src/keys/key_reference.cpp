@@ -43,6 +43,9 @@ constexpr DocumentKind kinds[] = {
      "scenarios/actuator/spring_sets.toml)"},
 };
 
+// A path as a TOML literal string.
+std::string literal(const fs::path& path) { return "'" + path.string() + "'"; }
+
 // An STL tool for the probe that reads the stl tool's keys; removed when done.
 class ProbeStl {
  public:
@@ -57,15 +60,11 @@ class ProbeStl {
   }
   ProbeStl(const ProbeStl&) = delete;
   ProbeStl& operator=(const ProbeStl&) = delete;
-  std::string literal() const { return "'" + path_.string() + "'"; }
+  const fs::path& path() const { return path_; }
 
  private:
   fs::path path_;
 };
-
-std::string literal(const fs::path& path) {
-  return "'" + path.string() + "'";
-}
 
 using Reader = std::function<void(ConfigDocument&)>;
 
@@ -87,7 +86,7 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   std::map<std::string, std::vector<KeyRead>> reads;
   reads["scenario"] = reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
                                {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
-                                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + stl.literal()});
+                                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path())});
   reads["explicit"] = reads_of([](ConfigDocument& d) { process::read_explicit_scenario(d); },
                                {"[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
                                 "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +
@@ -267,15 +266,14 @@ std::string markdown(const KeyReference& reference, const std::string& section) 
       if (is_table(e.read)) write_table(out, entries, &e);
   }
   if (!found) {
-    std::string tables;
+    std::vector<std::string> tables;
     for (const KeyEntry& e : reference.entries)
       if (is_table(e.read) && parent_of(e.read.key).empty() &&
-          tables.find(" " + e.read.key + ",") == std::string::npos)
-        tables += " " + e.read.key + ",";
-    tables.pop_back();
-    throw Error("no section '" + section +
-                "': the kinds of file are scenario, explicit, study and spring-sets; the tables" +
-                tables);
+          std::find(tables.begin(), tables.end(), e.read.key) == tables.end())
+        tables.push_back(e.read.key);
+    std::string list;
+    for (const std::string& t : tables) list += (list.empty() ? " " : ", ") + t;
+    throw Error("no section '" + section + "': the kinds of file are scenario, explicit, study and spring-sets; the tables" + list);
   }
   return out.str();
 }
