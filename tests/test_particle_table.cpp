@@ -158,6 +158,20 @@ TEST_F(ParticleTable, DuplicateIdNamesTheSecondLine) {
   EXPECT_TRUE(mentions(what, "4")) << what;
 }
 
+TEST_F(ParticleTable, IdThatIsNotAnExactIntegerNamesLineAndColumn) {
+  for (const std::string id : {"1.5", "5.0294e+68", "-1e300", "9007199254740993e3"}) {
+    fs::path file;
+    const std::string what = error_of("id,x,y,z,diameter\n1,1e-4,1e-4,1e-4,3e-5\n" + id + ",2e-4,1e-4,1e-4,3e-5\n", &file);
+    EXPECT_TRUE(mentions(what, file.string() + ":3")) << id << ": " << what;
+    EXPECT_TRUE(mentions(what, "'id'")) << id << ": " << what;
+  }
+}
+
+TEST_F(ParticleTable, LargestExactIdIsRead) {
+  const auto file = write("p.csv", "id,x,y,z,diameter\n-9007199254740992,1e-4,1e-4,1e-4,3e-5\n");
+  EXPECT_EQ(read_particle_table(file).at(0).id, -9007199254740992LL);
+}
+
 TEST_F(ParticleTable, NonPositiveDiameter) {
   for (const std::string d : {"0", "-3e-5", "-0"}) {
     fs::path file;

@@ -34,6 +34,14 @@ std::vector<std::string> split(const std::string& line, bool csv) {
   return fields;
 }
 
+// Ids beyond 2^53 are no longer exact in a double; the range check also keeps the cast defined.
+std::int64_t particle_id(double value, const std::string& where) {
+  constexpr double kLargestExactId = 9007199254740992.0;
+  if (!(std::abs(value) <= kLargestExactId) || std::trunc(value) != value)
+    throw Error(where + ": column 'id' must be an integer of at most 2^53 in magnitude");
+  return static_cast<std::int64_t>(value);
+}
+
 // Column positions of the known names in a header; only the prefixes listed above are valid.
 std::vector<int> header_columns(const std::vector<std::string>& names, const std::string& where) {
   std::vector<int> index(kColumns.size(), -1);
@@ -94,8 +102,7 @@ std::vector<ParticleRecord> read_particle_table(const std::filesystem::path& fil
     for (std::size_t k = 0; k < kColumns.size(); ++k)
       if (column[k] >= 0) v[k] = parse_number(fields[column[k]], where, kColumns[k]);
     ParticleRecord r;
-    r.id = static_cast<std::int64_t>(v[0]);
-    if (static_cast<double>(r.id) != v[0]) throw Error(where + ": column 'id' must be an integer");
+    r.id = particle_id(v[0], where);
     if (!ids.insert(r.id).second) throw Error(where + ": duplicate particle id " + std::to_string(r.id));
     r.position = {v[1], v[2], v[3]};
     r.diameter = v[4];
