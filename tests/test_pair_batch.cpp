@@ -11,7 +11,7 @@
 namespace spreadsim::dem {
 namespace {
 
-using Law = SpringDashpotLaw<true, CoulombRolling, DmtAdhesion>;
+using Law = SpringDashpotLaw<CoulombRolling, DmtAdhesion>;
 
 constexpr double radius = 10e-6;
 constexpr double dt = 1e-7;

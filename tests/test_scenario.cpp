@@ -348,6 +348,47 @@ TEST_F(Scenario, PeriodicBoxTooShortNamesDomainPeriodic) {
   EXPECT_TRUE(sc.simulation.domain.periodic[1]);
 }
 
+TEST_F(Scenario, HertzMindlinIsReadWithItsModulusAndRoundTrips) {
+  const ExplicitScenario hertz = read(
+      write_scenario(basic() + "[material]\nnormal_model = \"hertz\"\nyoungs_modulus_pa = 2e9\n"));
+  const dem::Material& m = hertz.simulation.material;
+  EXPECT_EQ(m.normal_model, dem::NormalModel::hertz);
+  EXPECT_EQ(m.tangential_model, dem::TangentialModel::mindlin);  // follows the normal law
+  EXPECT_EQ(m.youngs_modulus_pa, 2e9);
+  const double mass = 4430.0 * std::numbers::pi / 6.0 * 30e-6 * 30e-6 * 30e-6;
+  EXPECT_NEAR(hertz.simulation.time_step, dem::default_time_step(m, mass),
+              1e-12 * hertz.simulation.time_step);
+  const fs::path copy = dir_ / "resolved.toml";
+  {
+    std::ofstream out(copy);
+    out << hertz.resolved() << "\n";
+  }
+  EXPECT_EQ(read(copy).resolved(), hertz.resolved());
+  const ExplicitScenario mixed =
+      read(write_scenario(basic() + "[material]\nnormal_model = \"hertz\"\ntangential_model = "
+                                    "\"linear\"\nyoungs_modulus_pa = 2e9\n"));
+  EXPECT_EQ(mixed.simulation.material.tangential_model, dem::TangentialModel::linear);
+}
+
+TEST_F(Scenario, HertzWithoutModulusOrWithZeroRestitutionNamesTheKey) {
+  const ConfigError missing =
+      error_reading(write_scenario(basic() + "[material]\nnormal_model = \"hertz\"\n"));
+  EXPECT_EQ(missing.key(), "material.youngs_modulus_pa");
+  EXPECT_EQ(
+      error_reading(write_scenario(basic() + "[material]\ntangential_model = \"mindlin\"\n")).key(),
+      "material.youngs_modulus_pa");
+  EXPECT_EQ(error_reading(write_scenario(basic() + "[material]\nnormal_model = \"hertz\"\n"
+                                                   "youngs_modulus_pa = -1\n"))
+                .key(),
+            "material.youngs_modulus_pa");
+  const ConfigError dead = error_reading(write_scenario(
+      basic() +
+      "[material]\nnormal_model = \"hertz\"\nyoungs_modulus_pa = 1e9\nrestitution = 0\n"));
+  EXPECT_EQ(dead.key(), "material.restitution");
+  EXPECT_EQ(error_reading(write_scenario(basic() + "[material]\nnormal_model = \"jkr\"\n")).key(),
+            "material.normal_model");
+}
+
 TEST_F(Scenario, ResolvedTableRoundTrips) {
   const ExplicitScenario first = read(write_scenario(
       basic("neighbour_skin_m = 6e-6\nresort_every_builds = 5\n") +

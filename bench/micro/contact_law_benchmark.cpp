@@ -14,7 +14,7 @@
 namespace spreadsim::bench {
 namespace {
 
-using Law = dem::SpringDashpotLaw<true, dem::CoulombRolling, dem::DmtAdhesion>;
+using Law = dem::SpringDashpotLaw<dem::CoulombRolling, dem::DmtAdhesion>;
 
 struct PairSample {
   std::vector<dem::PairBatch::Input> input;  // the same pairs, as the batch takes them

@@ -3,27 +3,36 @@
 namespace spreadsim::dem {
 namespace {
 
-template <bool TensionCutoff, typename Adhesion>
+template <template <typename, typename, typename> class Law, typename Tangential, typename Adhesion>
 AnyContactLaw with_rolling(RollingModel rolling) {
   switch (rolling) {
-    case RollingModel::coulomb: return SpringDashpotLaw<TensionCutoff, CoulombRolling, Adhesion>{};
-    case RollingModel::viscous: return SpringDashpotLaw<TensionCutoff, ViscousRolling, Adhesion>{};
+    case RollingModel::coulomb:
+      return Law<Tangential, CoulombRolling, Adhesion>{};
+    case RollingModel::viscous:
+      return Law<Tangential, ViscousRolling, Adhesion>{};
     case RollingModel::none: break;
   }
-  return SpringDashpotLaw<TensionCutoff, NoRolling, Adhesion>{};
+  return Law<Tangential, NoRolling, Adhesion>{};
 }
 
-template <bool TensionCutoff>
-AnyContactLaw with_cutoff(const Material& m) {
+template <template <typename, typename, typename> class Law, typename Tangential>
+AnyContactLaw with_adhesion(const Material& m) {
   const bool adhesive = m.surface_energy_j_m2 > 0.0 && m.hamaker_j > 0.0;
-  return adhesive ? with_rolling<TensionCutoff, DmtAdhesion>(m.rolling_model)
-                  : with_rolling<TensionCutoff, NoAdhesion>(m.rolling_model);
+  return adhesive ? with_rolling<Law, Tangential, DmtAdhesion>(m.rolling_model)
+                  : with_rolling<Law, Tangential, NoAdhesion>(m.rolling_model);
+}
+
+template <template <typename, typename, typename> class Law>
+AnyContactLaw with_tangential(const Material& m) {
+  return m.tangential_model == TangentialModel::mindlin ? with_adhesion<Law, MindlinTangential>(m)
+                                                        : with_adhesion<Law, LinearTangential>(m);
 }
 
 }  // namespace
 
 AnyContactLaw choose_contact_law(const Material& material) {
-  return material.tension_cutoff ? with_cutoff<true>(material) : with_cutoff<false>(material);
+  return material.normal_model == NormalModel::hertz ? with_tangential<HertzLaw>(material)
+                                                     : with_tangential<LinearLaw>(material);
 }
 
 }  // namespace spreadsim::dem

@@ -1,5 +1,5 @@
 #pragma once
-// The few compositions of the contact law a run can choose from (a std::variant visited once per
+// The compositions of the contact law a run can choose from (a std::variant visited once per
 // force loop, never per contact).
 #include <variant>
 
@@ -8,20 +8,27 @@
 
 namespace spreadsim::dem {
 
-// Every composition a run can choose. Adding a role variant means adding its entries here.
-using AnyContactLaw = std::variant<
-    SpringDashpotLaw<true, CoulombRolling, DmtAdhesion>,
-    SpringDashpotLaw<true, ViscousRolling, DmtAdhesion>,
-    SpringDashpotLaw<true, NoRolling, DmtAdhesion>,
-    SpringDashpotLaw<false, CoulombRolling, DmtAdhesion>,
-    SpringDashpotLaw<false, ViscousRolling, DmtAdhesion>,
-    SpringDashpotLaw<false, NoRolling, DmtAdhesion>,
-    SpringDashpotLaw<true, CoulombRolling, NoAdhesion>,
-    SpringDashpotLaw<true, ViscousRolling, NoAdhesion>,
-    SpringDashpotLaw<true, NoRolling, NoAdhesion>,
-    SpringDashpotLaw<false, CoulombRolling, NoAdhesion>,
-    SpringDashpotLaw<false, ViscousRolling, NoAdhesion>,
-    SpringDashpotLaw<false, NoRolling, NoAdhesion>>;
+// Every rolling and adhesion role beside one normal and one tangential role.
+template <template <typename, typename, typename> class Law, typename Tangential>
+using EveryRollingAndAdhesion = std::variant<
+    Law<Tangential, CoulombRolling, DmtAdhesion>, Law<Tangential, ViscousRolling, DmtAdhesion>,
+    Law<Tangential, NoRolling, DmtAdhesion>, Law<Tangential, CoulombRolling, NoAdhesion>,
+    Law<Tangential, ViscousRolling, NoAdhesion>, Law<Tangential, NoRolling, NoAdhesion>>;
+
+template <typename... Variants>
+struct JoinedVariants;
+template <typename... A, typename... B, typename... C, typename... D>
+struct JoinedVariants<std::variant<A...>, std::variant<B...>, std::variant<C...>,
+                      std::variant<D...>> {
+  using type = std::variant<A..., B..., C..., D...>;
+};
+
+// Every composition a run can choose: each normal law with each tangential role, each rolling and
+// each adhesion role. A new role needs its entries here and in choose_contact_law.
+using AnyContactLaw = JoinedVariants<EveryRollingAndAdhesion<LinearLaw, LinearTangential>,
+                                     EveryRollingAndAdhesion<LinearLaw, MindlinTangential>,
+                                     EveryRollingAndAdhesion<HertzLaw, LinearTangential>,
+                                     EveryRollingAndAdhesion<HertzLaw, MindlinTangential>>::type;
 
 // Picks the composition for a material, once per run.
 AnyContactLaw choose_contact_law(const Material& material);

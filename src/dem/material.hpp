@@ -11,9 +11,21 @@ enum class RollingModel { coulomb, viscous, none };
 const char* to_string(RollingModel model);
 RollingModel rolling_model_from_string(const std::string& name);  // throws std::invalid_argument
 
+enum class NormalModel { linear, hertz };
+const char* to_string(NormalModel model);
+NormalModel normal_model_from_string(const std::string& name);  // throws std::invalid_argument
+
+enum class TangentialModel { linear, mindlin };
+const char* to_string(TangentialModel model);
+TangentialModel tangential_model_from_string(
+    const std::string& name);  // throws std::invalid_argument
+
 // Defaults: the reference study's table (data/reference/dem_parameters.csv), gamma = 0.64 mJ/m^2.
 struct Material {
+  NormalModel normal_model = NormalModel::linear;
+  TangentialModel tangential_model = TangentialModel::linear;
   double density_kg_m3 = 4430.0;
+  double youngs_modulus_pa = 0.0;  // the Hertz and Mindlin laws' E; unused by the linear ones
   double poisson_ratio = 0.342;
   double normal_stiffness_n_m = 0.34;
   double restitution = 0.4;
@@ -36,7 +48,18 @@ ContactParameters with_wall(ContactParameters particle, double wall_friction,
 
 // d_n = 2|ln e| sqrt(k_n m* / (ln^2 e + pi^2)) written as factor * sqrt(m*); e = 0 is critical.
 double restitution_damping_factor(double restitution, double normal_stiffness);
-// 0.75 * 0.22 * sqrt(m_min / k_n): the critical step with friction, with a safety margin.
-double default_time_step(double smallest_mass, double normal_stiffness);
+// The c of the Hertz dashpot d_n = c sqrt(m* k_h) delta^(1/4), k_h = 4/3 E* sqrt(R*), for which a
+// head-on impact rebounds with `restitution` (> 0) at any speed, with or without the tension
+// cut-off: solved on the dimensionless impact, which no speed, mass or modulus changes.
+double hertz_damping_coefficient(double restitution, bool tension_cutoff);
+// Whether the material uses E (a Hertz normal or a Mindlin tangential law).
+bool uses_youngs_modulus(const Material& material);
+
+// The default time step for particles of mass down to `smallest_mass`: 0.75 * 0.22 *
+// sqrt(m_min / k_n) for the linear law (the critical step with friction, with a safety margin);
+// with a Hertz or Mindlin law also at most 0.2 of the Rayleigh time pi R sqrt(rho / G) /
+// (0.1631 nu + 0.8766) of the smallest particle. `time_step_rule` says which, for messages.
+double default_time_step(const Material& material, double smallest_mass);
+std::string time_step_rule(const Material& material);
 
 }  // namespace spreadsim::dem

@@ -33,8 +33,9 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   const double stable = stable_time_step();
   time_step_ = settings_.time_step > 0.0 ? settings_.time_step : stable;
   if (time_step_ > stable && !settings_.allow_unstable_time_step)
-    throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " + format_number(stable, "s") +
-                " (0.75 * 0.22 * sqrt(m_min / k_n)); set allow_unstable_time_step = true to force it");
+    throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " +
+                format_number(stable, "s") + " (" + time_step_rule(settings_.material) +
+                "); set allow_unstable_time_step = true to force it");
   const auto add_boundary = [&](double friction, double surface_energy_factor) {
     wall_parameters_.push_back(with_wall(pair_parameters_, friction, surface_energy_factor));
     wall_history_.emplace_back(particles_.size());
@@ -55,7 +56,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
 }
 
 double Simulation::stable_time_step() const {
-  return default_time_step(particles_.smallest_mass(), settings_.material.normal_stiffness_n_m);
+  return default_time_step(settings_.material, particles_.smallest_mass());
 }
 
 std::vector<std::uint32_t> Simulation::particles_to_keep() const {
@@ -719,20 +720,28 @@ std::size_t Simulation::candidate_count(std::size_t boundary) const {
 }
 
 double Simulation::elastic_energy() const {
+  return std::visit([&](auto law) { return elastic_energy<typename decltype(law)::normal_role>(); },
+                    law_);
+}
+
+template <typename Normal>
+double Simulation::elastic_energy() const {
   const auto& p = particles_;
   const auto& nl = neighbours_;
-  const double k = pair_parameters_.normal_stiffness;
   double energy = 0.0;
   for (std::uint32_t i = 0; i + 1 < nl.row_start.size(); ++i)
     for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
       const std::uint32_t j = nl.partner[q];
       const double overlap = p.radius[i] + p.radius[j] - norm(nl.offset(q, p.position));
-      if (overlap > 0.0) energy += 0.5 * k * overlap * overlap;
+      if (overlap > 0.0)
+        energy +=
+            Normal::energy(overlap, effective_radius(p.radius[i], p.radius[j]), pair_parameters_);
     }
-  for (const auto& wall : walls_)
+  for (std::size_t w = 0; w < walls_.size(); ++w)
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double overlap = p.radius[i] - wall.height_of(p.position[i], time_);
-      if (overlap > 0.0 && overlap < p.radius[i]) energy += 0.5 * k * overlap * overlap;
+      const double overlap = p.radius[i] - walls_[w].height_of(p.position[i], time_);
+      if (overlap > 0.0 && overlap < p.radius[i])
+        energy += Normal::energy(overlap, p.radius[i], wall_parameters_[w]);
     }
   return energy;
 }

@@ -87,7 +87,7 @@ class Simulation {
   void restore_state(BinaryReader& in);
 
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
-  double elastic_energy() const;
+  double elastic_energy() const;  // stored in the contacts with particles and plane walls
   std::size_t touching_pairs() const;
   // Per particle: how many other particles and boundaries it touches (saturating at 65,535).
   std::vector<std::uint16_t> contact_counts() const;
@@ -117,6 +117,8 @@ class Simulation {
   // list, or a copy of it for a checkpoint).
   void return_history(int range, NeighbourList& list) const;
   void return_history(NeighbourList& list) const;  // every range's
+  template <typename Normal>
+  double elastic_energy() const;
   template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
   // bytes (the touching flags), and a byte store may alias any object, so through the members

@@ -84,14 +84,20 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   const ProbeStl stl;
   const fs::path scenarios = data_dir() / "scenarios";
   std::map<std::string, std::vector<KeyRead>> reads;
-  reads["scenario"] = reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
-                               {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
-                                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path())});
-  reads["explicit"] = reads_of([](ConfigDocument& d) { process::read_explicit_scenario(d); },
-                               {"[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
-                                "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +
-                                literal(scenarios / "drop_demo/particles.csv") +
-                                "\n[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]"});
+  reads["scenario"] =
+      reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
+               {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
+                "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
+                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path())});
+  const std::string explicit_probe =
+      "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
+      "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +
+      literal(scenarios / "drop_demo/particles.csv") +
+      "\n[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]";
+  reads["explicit"] =
+      reads_of([](ConfigDocument& d) { process::read_explicit_scenario(d); },
+               {explicit_probe,
+                explicit_probe + "\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9"});
   reads["study"] =
       reads_of([](ConfigDocument& d) { study::read_study(d); },
                {"name = 'probe'\nbase = " + literal(scenarios / "study_demo/base.toml") +
@@ -123,8 +129,8 @@ const KeyMeaning* meaning_of(const std::string& document, const std::string& key
 }
 
 std::string shown_default(const KeyRead& read, const KeyMeaning* meaning) {
-  if (read.required) return "required";
   if (meaning && meaning->derived_default) return meaning->derived_default;
+  if (read.required) return "required";
   return read.fallback.empty() ? "none" : read.fallback;
 }
 
@@ -219,7 +225,7 @@ std::string unit_of(const std::string& key) {
       {"_m_s2", "m/s^2"},  {"_n_mm", "N/mm"},    {"_n_m", "N/m"},    {"_m_s", "m/s"},
       {"_min", "min"},     {"_deg", "degree"},   {"_mm", "mm"},      {"_um", "um"},
       {"_hz", "Hz"},       {"_m", "m"},          {"_s", "s"},        {"_j", "J"},
-      {"_g", "g"},         {"_n", "N"}};
+      {"_g", "g"},         {"_n", "N"},          {"_pa", "Pa"}};
   const std::string name = key.substr(key.rfind('.') + 1);
   if (name == "rpm") return "rpm";
   for (const auto& [suffix, unit] : suffixes) {

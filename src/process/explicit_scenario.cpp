@@ -102,15 +102,14 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   check_periodic_lengths(sc, domain);
 
   const double stable = dem::default_time_step(
-      smallest_mass(sc.particles, sc.simulation.material.density_kg_m3),
-      sc.simulation.material.normal_stiffness_n_m);
+      sc.simulation.material, smallest_mass(sc.particles, sc.simulation.material.density_kg_m3));
   sc.simulation.time_step = sim.number("time_step_s", stable);
   require(sc.simulation.time_step > 0.0, sim, "time_step_s", "must be positive");
   if (sc.simulation.time_step > stable && !sc.simulation.allow_unstable_time_step)
     sim.fail("time_step_s", format_number(sc.simulation.time_step) + " s exceeds the stable step " +
-                                format_number(stable) +
-                                " s (0.75 * 0.22 * sqrt(m_min / k_n)); set "
-                                "simulation.allow_unstable_time_step = true to force it");
+                                format_number(stable) + " s (" +
+                                dem::time_step_rule(sc.simulation.material) +
+                                "); set simulation.allow_unstable_time_step = true to force it");
 
   for (const auto& wall : root.table_array("walls"))
     sc.walls.push_back(read_wall(wall, sc.simulation.material));

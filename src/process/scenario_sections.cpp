@@ -63,14 +63,27 @@ std::string read_final_state_csv(const ConfigSection& output, const std::string&
 
 dem::Material read_material(const ConfigSection& s) {
   dem::Material m;
+  m.normal_model =
+      dem::normal_model_from_string(s.choice("normal_model", "linear", {"linear", "hertz"}));
+  const char* matching_tangential =
+      m.normal_model == dem::NormalModel::hertz ? "mindlin" : "linear";
+  m.tangential_model = dem::tangential_model_from_string(
+      s.choice("tangential_model", matching_tangential, {"linear", "mindlin"}));
   m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
   require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
   m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
   require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio", "must be in (-1, 0.5]");
+  if (dem::uses_youngs_modulus(m)) {
+    m.youngs_modulus_pa = s.required_number("youngs_modulus_pa");
+    require(m.youngs_modulus_pa > 0, s, "youngs_modulus_pa", "must be positive");
+  }
   m.normal_stiffness_n_m = s.number("normal_stiffness_n_m", m.normal_stiffness_n_m);
   require(m.normal_stiffness_n_m > 0, s, "normal_stiffness_n_m", "must be positive");
   m.restitution = s.number("restitution", m.restitution);
   require(m.restitution >= 0.0 && m.restitution <= 1.0, s, "restitution", "must be in [0, 1]");
+  require(m.restitution > 0.0 || m.normal_model == dem::NormalModel::linear, s, "restitution",
+          "must be positive with normal_model = \"hertz\" (no finite Hertz dashpot stops a contact "
+          "dead)");
   m.friction = s.number("friction", m.friction);
   require(m.friction >= 0.0, s, "friction", "must not be negative");
   m.rolling_friction = s.number("rolling_friction", m.rolling_friction);
@@ -92,19 +105,23 @@ dem::Material read_material(const ConfigSection& s) {
 }
 
 toml::table material_table(const dem::Material& m) {
-  return toml::table{{"density_kg_m3", m.density_kg_m3},
-                       {"poisson_ratio", m.poisson_ratio},
-                       {"normal_stiffness_n_m", m.normal_stiffness_n_m},
-                       {"restitution", m.restitution},
-                       {"friction", m.friction},
-                       {"rolling_friction", m.rolling_friction},
-                       {"rolling_model", dem::to_string(m.rolling_model)},
-                       {"rolling_reference_speed_m_s", m.rolling_reference_speed_m_s},
-                       {"surface_energy_j_m2", m.surface_energy_j_m2},
-                       {"hamaker_j", m.hamaker_j},
-                       {"adhesion_cutoff_relative", m.adhesion_cutoff_relative},
-                       {"adhesion_cutoff_m", m.adhesion_cutoff_m},
-                       {"tension_cutoff", m.tension_cutoff}};
+  toml::table table{{"normal_model", dem::to_string(m.normal_model)},
+                    {"tangential_model", dem::to_string(m.tangential_model)},
+                    {"density_kg_m3", m.density_kg_m3},
+                    {"poisson_ratio", m.poisson_ratio},
+                    {"normal_stiffness_n_m", m.normal_stiffness_n_m},
+                    {"restitution", m.restitution},
+                    {"friction", m.friction},
+                    {"rolling_friction", m.rolling_friction},
+                    {"rolling_model", dem::to_string(m.rolling_model)},
+                    {"rolling_reference_speed_m_s", m.rolling_reference_speed_m_s},
+                    {"surface_energy_j_m2", m.surface_energy_j_m2},
+                    {"hamaker_j", m.hamaker_j},
+                    {"adhesion_cutoff_relative", m.adhesion_cutoff_relative},
+                    {"adhesion_cutoff_m", m.adhesion_cutoff_m},
+                    {"tension_cutoff", m.tension_cutoff}};
+  if (dem::uses_youngs_modulus(m)) table.insert("youngs_modulus_pa", m.youngs_modulus_pa);
+  return table;
 }
 
 }  // namespace spreadsim::process

@@ -163,7 +163,7 @@ Resolution resolve(const SpreadingScenario& scenario) {
   // engine's own check to the last bit.
   dem::ParticleStore smallest;
   smallest.add(0, {}, 0.5 * d_min, sc.material.density_kg_m3);
-  const double stable = dem::default_time_step(smallest.smallest_mass(), sc.material.normal_stiffness_n_m);
+  const double stable = dem::default_time_step(sc.material, smallest.smallest_mass());
   if (!sc.numerics.time_step_s) sc.numerics.time_step_s = stable;
   if (*sc.numerics.time_step_s > stable && !sc.numerics.allow_unstable_time_step)
     throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) + " s exceeds the stable step " +
