@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/csv_table.hpp"
 #include "cli_fixture.hpp"
+#include "core/csv_table.hpp"
 
 namespace spreadsim::actuator {
 namespace {

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <string>
 
-#include "core/csv_table.hpp"
 #include "actuator/frequency_sweep.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "spreadsim/build_info.hpp"
 
@@ -173,7 +173,8 @@ std::filesystem::path example_file() {
 
 // The value of `item` in reference/experiment_setup.csv.
 double experiment_setup(const std::string& item) {
-  const auto table = CsvTable::read(std::filesystem::path(build_info::reference_dir) / "experiment_setup.csv");
+  const auto table =
+      CsvTable::read(std::filesystem::path(build_info::reference_dir) / "experiment_setup.csv");
   const auto items = table.texts("item"), values = table.texts("value");
   for (std::size_t r = 0; r < items.size(); ++r)
     if (items[r] == item) return std::stod(values[r]);

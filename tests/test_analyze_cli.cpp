@@ -21,7 +21,10 @@ class AnalyzeCli : public spreadsim::test::CliTest {};
 TEST_F(AnalyzeCli, WritesLayerJsonTablesAndPicturesForALattice) {
   const fs::path state = write_lattice();
   const fs::path out = dir_ / "analysis";
-  ASSERT_EQ(run("analyze " + state.string() + " --window-mm 0,1,0,0.5 --voxel-um 0.5 --pixel-um 2.5 --no-plots --out " + out.string()), 0);
+  ASSERT_EQ(
+      run("analyze " + state.string() +
+          " --window-mm 0,1,0,0.5 --voxel-um 0.5 --pixel-um 2.5 --no-plots --out " + out.string()),
+      0);
   const auto m = nlohmann::json::parse(std::ifstream(out / "layer.json"));
   EXPECT_NEAR(m["packing_fraction_mean"].get<double>(), std::numbers::pi / 6, 3e-3);
   EXPECT_LT(m["packing_fraction_std"].get<double>(), 1e-6);
@@ -29,15 +32,18 @@ TEST_F(AnalyzeCli, WritesLayerJsonTablesAndPicturesForALattice) {
   EXPECT_NEAR(m["effective_depth_mean_um"].get<double>(), 25.0 * std::numbers::pi / 6, 0.15);
   EXPECT_GT(m["coverage"].get<double>(), 0.5);
   EXPECT_EQ(m["bins"][0], 10);
-  for (const char* file : {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv",
-                           "layer_top.png", "packing_field.png", "effective_depth.png"})
+  for (const char* file :
+       {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv",
+        "layer_top.png", "packing_field.png", "effective_depth.png"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
 }
 
 TEST_F(AnalyzeCli, BadWindowFailsWithoutWritingAFolder) {
   const fs::path state = write_lattice();
   const fs::path out = dir_ / "analysis";
-  EXPECT_NE(run("analyze " + state.string() + " --window-mm 1,0,0,0.5 --no-plots --out " + out.string()), 0);
+  EXPECT_NE(
+      run("analyze " + state.string() + " --window-mm 1,0,0,0.5 --no-plots --out " + out.string()),
+      0);
   EXPECT_FALSE(fs::exists(out));
   const std::string text = stderr_text();
   EXPECT_NE(text.find("--window-mm"), std::string::npos) << text;
@@ -59,9 +65,8 @@ TEST_F(AnalyzeCli, AWindowWithoutParticlesIsAnErrorAndAdjustedBinsAreSaid) {
                 " --window-mm 0,1,0,0.5 --bin-um 150 --no-plots --out " + out.string()),
             0)
       << stderr_text();
-  EXPECT_NE(
-      stderr_text().find("--bin-um 150 does not divide the window; bins of 142.9 x 166.7 um"),
-      std::string::npos)
+  EXPECT_NE(stderr_text().find("--bin-um 150 does not divide the window; bins of 142.9 x 166.7 um"),
+            std::string::npos)
       << stderr_text();
   const auto m = nlohmann::json::parse(std::ifstream(out / "layer.json"));
   EXPECT_NEAR(m["bin_um_used"][0].get<double>(), 1000.0 / 7.0, 1e-9);

@@ -113,7 +113,8 @@ TEST_F(BadNumbersCli, ExitStatusesFollowTheReadmesTable) {
   EXPECT_EQ(run("run --no-such-flag"), 2);
   EXPECT_EQ(run("kinematics equivalent --rpm nan --amplitude-mm 0.1"), 2);
   EXPECT_NE(stderr_text().find("finite"), std::string::npos) << stderr_text();
-  EXPECT_EQ(run("xray simulate " + mini + " --window-mm 0,inf,0,1 --out " + (dir_ / "x").string()), 2);
+  EXPECT_EQ(run("xray simulate " + mini + " --window-mm 0,inf,0,1 --out " + (dir_ / "x").string()),
+            2);
   // Finite, but 1e25 pixels: refused before anything is allocated (it used to segfault).
   EXPECT_EQ(run("xray simulate " + mini + " --window-mm 0,1e17,0,1 --energy-kev 30 --out " +
                 (dir_ / "x").string()),
@@ -121,10 +122,14 @@ TEST_F(BadNumbersCli, ExitStatusesFollowTheReadmesTable) {
   EXPECT_NE(stderr_text().find("--pixel-um = 10 um makes"), std::string::npos) << stderr_text();
   EXPECT_EQ(run("analyze " + mini + " --window-mm 0,1e17,0,1 --out " + (dir_ / "x").string()), 1);
   EXPECT_NE(stderr_text().find("cells over the"), std::string::npos) << stderr_text();
-  EXPECT_EQ(run("run " + mini + " --set powder.particles=0 --quiet --out " + (dir_ / "none").string()), 1);
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "none.partial")) << "a run that could not start left its folder";
+  EXPECT_EQ(
+      run("run " + mini + " --set powder.particles=0 --quiet --out " + (dir_ / "none").string()),
+      1);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "none.partial"))
+      << "a run that could not start left its folder";
   // The falling powder passes 0.05 m/s within the settle: the guard stops the run.
-  EXPECT_EQ(run("run " + mini + " --set simulation.max_particle_speed_m_s=0.05 --quiet --threads 1 --out " +
+  EXPECT_EQ(run("run " + mini +
+                " --set simulation.max_particle_speed_m_s=0.05 --quiet --threads 1 --out " +
                 (dir_ / "unstable").string()),
             3);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "unstable.partial" / "scenario.toml"));

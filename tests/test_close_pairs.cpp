@@ -30,8 +30,8 @@ constexpr int kSteps = 1500;
 SettledPile settle(bool close_pair_sets) {
   Simulation sim = thrown_powder(close_pair_sets);
   sim.run(kSteps);
-  return {sim.particles(), sim.neighbours().pair_count(), sim.close_pair_count(), sim.touching_pairs(),
-          sim.counters().neighbour_builds, sim.close_pair_refreshes()};
+  return {sim.particles(),      sim.neighbours().pair_count(),   sim.close_pair_count(),
+          sim.touching_pairs(), sim.counters().neighbour_builds, sim.close_pair_refreshes()};
 }
 
 TEST(ClosePairs, ChangeNothingButHowManyPairsTheForceLoopReads) {
@@ -68,7 +68,8 @@ TEST(ClosePairs, HoldEveryPairWithinReachAtEveryStep) {
     const auto& p = sim.particles();
     for (std::size_t k = 0; k < nl.pair_count(); ++k) {
       const double bound =
-          (p.radius[nl.owner[k]] + p.radius[nl.partner[k]]) * (1.0 + 0.25 * reach.cutoff_relative) + reach.cutoff_absolute;
+          (p.radius[nl.owner[k]] + p.radius[nl.partner[k]]) * (1.0 + 0.25 * reach.cutoff_relative) +
+          reach.cutoff_absolute;
       if (norm(nl.offset(k, p.position)) >= bound) continue;
       ++checked;
       ASSERT_TRUE(in_set[k]) << "pair " << k << " within reach but not in the set at step " << s;

@@ -114,8 +114,8 @@ TEST(Config, FromFileNamesThePathAndKnowsItsFolder) {
     std::ofstream out(file);
     out << "[domain]\nmin_m = [0, 0, \n\n";
   }
-  EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(file); }).what(),
-                       file.string()));
+  EXPECT_TRUE(
+      mentions(config_error_of([&] { ConfigDocument::from_file(file); }).what(), file.string()));
   EXPECT_THROW(ConfigDocument::from_file(dir / "no-such.toml"), Error);
   std::filesystem::remove_all(dir);
 }
@@ -124,8 +124,11 @@ TEST(Config, ExtendsReadsTheBaseAndReplacesItsValuesTableByTable) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("spreadsim-test-extends-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "base" / "parts");
-  const auto write = [](const std::filesystem::path& file, const std::string& text) { std::ofstream(file) << text; };
-  write(dir / "base" / "setup.toml", "[a]\nx = 1\ny = 2\n[b]\nz = 3\n[c]\nf = \"parts/tool.stl\"\n");
+  const auto write = [](const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+  };
+  write(dir / "base" / "setup.toml",
+        "[a]\nx = 1\ny = 2\n[b]\nz = 3\n[c]\nf = \"parts/tool.stl\"\n");
   write(dir / "base" / "parts" / "tool.stl", "solid t\nendsolid t\n");
   write(dir / "case.toml", "extends = \"base/setup.toml\"\n[a]\ny = 20\nw = 4\n");
   auto doc = ConfigDocument::from_file(dir / "case.toml");
@@ -141,9 +144,12 @@ TEST(Config, ExtendsReadsTheBaseAndReplacesItsValuesTableByTable) {
   const ConfigError e = config_error_of([&] { doc.root().section("b").boolean("z", false); });
   EXPECT_TRUE(mentions(e.what(), (dir / "base" / "setup.toml").string() + ":5")) << e.what();
   write(dir / "loop.toml", "extends = \"loop.toml\"\n");
-  EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "loop.toml"); }).what(), "extends"));
+  EXPECT_TRUE(mentions(
+      config_error_of([&] { ConfigDocument::from_file(dir / "loop.toml"); }).what(), "extends"));
   write(dir / "missing.toml", "extends = \"nowhere.toml\"\n");
-  EXPECT_TRUE(mentions(config_error_of([&] { ConfigDocument::from_file(dir / "missing.toml"); }).what(), "nowhere.toml"));
+  EXPECT_TRUE(
+      mentions(config_error_of([&] { ConfigDocument::from_file(dir / "missing.toml"); }).what(),
+               "nowhere.toml"));
   write(dir / "folder.toml", "extends = \"base\"\n");
   EXPECT_TRUE(
       mentions(config_error_of([&] { ConfigDocument::from_file(dir / "folder.toml"); }).what(),

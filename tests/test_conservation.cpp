@@ -69,7 +69,8 @@ TEST_P(Conservation, FrictionalClusterConservesAngularMomentum) {
   Material m = with_law(Material{});
   m.friction = 0.5;
   // An open box, no walls, no gravity: nothing exerts an external torque.
-  Simulation sim(test::box_settings(m, size, false), test::random_gas(120, size, 3, 0.2, 100e-6), {});
+  Simulation sim(test::box_settings(m, size, false), test::random_gas(120, size, 3, 0.2, 100e-6),
+                 {});
   const Vec3 l0 = angular_momentum(sim.particles());
   sim.run(4000);
   const Vec3 l1 = angular_momentum(sim.particles());

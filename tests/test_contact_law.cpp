@@ -12,7 +12,9 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-ContactParameters study_parameters() { return derive_contact_parameters(Material{}); }
+ContactParameters study_parameters() {
+  return derive_contact_parameters(Material{});
+}
 
 TEST(ContactParameters, StiffnessRatioAndDampingFollowTheirFormulas) {
   const Material m;
@@ -151,8 +153,8 @@ TEST(TangentialRole, MindlinSlidesAtTheCoulombLimitWhateverTheDashpot) {
 TEST(TangentialRole, SticksElasticallyBelowTheCoulombLimit) {
   ContactParameters p = study_parameters();
   Vec3 spring{};
-  const Vec3 n{0, 0, 1}, v{1e-4, 0, 0};
-  const double dt = 1e-7, damping = 1e-7, normal_force = 1e-6;
+  const Vec3 v{1e-4, 0, 0};  // in the plane of the state's normal, z
+  const double dt = 1e-7, damping = 1e-7, normal_force = 1e-6;  // dt: the state's step
   const Vec3 f = LinearTangential::force(state(1e-7, 0.0, v), normal_force, damping, spring, p);
   EXPECT_DOUBLE_EQ(spring.x, dt * v.x);
   EXPECT_DOUBLE_EQ(f.x, -p.tangential_stiffness * dt * v.x - damping * v.x);
@@ -162,7 +164,7 @@ TEST(TangentialRole, SticksElasticallyBelowTheCoulombLimit) {
 TEST(TangentialRole, SlipCapsAtMuTimesNormalForceAndResetsSpring) {
   ContactParameters p = study_parameters();
   Vec3 spring{1e-3, 2e-3, 0};
-  const Vec3 n{0, 0, 1}, v{0.1, 0, 0};
+  const Vec3 v{0.1, 0, 0};
   const double damping = 1e-7, normal_force = 1e-6;
   const Vec3 f = LinearTangential::force(state(1e-7, 0.0, v), normal_force, damping, spring, p);
   EXPECT_NEAR(norm(f), p.friction * normal_force, 1e-18);
@@ -230,7 +232,8 @@ TEST(ContactLaw, ForcesAndTorquesOfAnObliqueContact) {
   const ContactParameters p = study_parameters();
   ContactHistory h{};
   const double r = 15e-6, overlap = 1e-7;
-  const ContactGeometry g{{1, 0, 0}, -overlap, r / 2, std::sqrt(1e-11), r - overlap / 2, r - overlap / 2};
+  const ContactGeometry g{{1, 0, 0},        -overlap,        r / 2,
+                          std::sqrt(1e-11), r - overlap / 2, r - overlap / 2};
   const ContactMotion m{{0.01, 0.002, 0}, {}, {}, {}};
   const ContactResult res = Law::evaluate(g, m, h, p, 1e-7);
   // Normal: spring + dashpot + saturated adhesion along the line of centres.

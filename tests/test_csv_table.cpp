@@ -22,7 +22,8 @@ std::string message_of(const std::function<void()>& action) {
 }
 
 TEST_F(CsvTableTest, ReadsRowsAndColumnsSkippingRemarks) {
-  const auto file = write("t.csv", "# a remark\nname, value\n\nalpha, 1.5\n# another\nbeta,-2e-3\n");
+  const auto file =
+      write("t.csv", "# a remark\nname, value\n\nalpha, 1.5\n# another\nbeta,-2e-3\n");
   const CsvTable table = CsvTable::read(file);
   ASSERT_EQ(table.row_count(), 2u);
   EXPECT_TRUE(table.has_column("value"));
@@ -53,9 +54,11 @@ TEST_F(CsvTableTest, ErrorsNameTheFileLineAndColumn) {
   EXPECT_NE(text.find("'b'"), std::string::npos) << text;
   EXPECT_NE(message_of([&] { CsvTable::read(bad_number).numbers("c"); }).find("missing column 'c'"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { CsvTable::read(dir_ / "absent.csv"); }).find("cannot open"), std::string::npos);
-  EXPECT_NE(message_of([&] { CsvTable::read(write("e.csv", "# only remarks\n")); }).find("no header"),
+  EXPECT_NE(message_of([&] { CsvTable::read(dir_ / "absent.csv"); }).find("cannot open"),
             std::string::npos);
+  EXPECT_NE(
+      message_of([&] { CsvTable::read(write("e.csv", "# only remarks\n")); }).find("no header"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ constexpr double size = 0.5e-3;
 
 // A cohesive pile settling on a floor: many sticking contacts with history. Run in calls of
 // `chunk` steps each (0: one call).
-ParticleStore final_state(int threads, int resort_every, double skin, int steps = 1000, int chunk = 0) {
+ParticleStore final_state(int threads, int resort_every, double skin, int steps = 1000,
+                          int chunk = 0) {
   omp_set_num_threads(threads);
   Material m;
   auto settings = test::box_settings(m, size, false, {0, 0, -9.81});

@@ -48,7 +48,10 @@ TEST(ClosestPoint, IsNeverFartherThanAnySampledPointOfTheTriangle) {
     const double best = norm(closest_point_on_triangle(p, a, b, c).point - p);
     for (int k = 0; k < 50; ++k) {
       double s = w(rng), t = w(rng);
-      if (s + t > 1) { s = 1 - s; t = 1 - t; }
+      if (s + t > 1) {
+        s = 1 - s;
+        t = 1 - t;
+      }
       ASSERT_LE(best, norm(a + s * (b - a) + t * (c - a) - p) + 1e-12);
     }
   }
@@ -61,7 +64,8 @@ TEST(Roller, StudyRollerHasItsSegmentsAreaAndOutwardNormals) {
   const double perimeter = 125 * d * std::sin(std::numbers::pi / 125);
   EXPECT_NEAR(roller.area(), perimeter * width, 1e-12 * perimeter * width);
   for (std::size_t t = 0; t < roller.size(); ++t) {
-    const Vec3 centroid = (1.0 / 3) * (roller.corner(t, 0) + roller.corner(t, 1) + roller.corner(t, 2));
+    const Vec3 centroid =
+        (1.0 / 3) * (roller.corner(t, 0) + roller.corner(t, 1) + roller.corner(t, 2));
     EXPECT_GT(dot(roller.normal(t), Vec3{centroid.x, 0, centroid.z}), 0.0) << "triangle " << t;
   }
 }
@@ -91,7 +95,10 @@ TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
     const Vec3 p{u(rng) - 1e-3, u(rng) - 0.5e-3, u(rng)};
     double brute = 1e300;
     for (std::size_t t = 0; t < mesh.size(); ++t)
-      brute = std::min(brute, norm(closest_point_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)).point - p));
+      brute = std::min(brute, norm(closest_point_on_triangle(p, mesh.corner(t, 0),
+                                                             mesh.corner(t, 1), mesh.corner(t, 2))
+                                       .point -
+                                   p));
     const auto hit = index.closest(p, 0.1e-3);
     if (brute <= 0.1e-3) {
       ASSERT_TRUE(hit);
@@ -190,7 +197,9 @@ TEST_F(Stl, AsciiAndBinaryRoundTripsKeepTrianglesAndShareVertices) {
 }
 
 TEST_F(Stl, BrokenFilesFailWithTheirName) {
-  const auto truncated = write("truncated.stl", "solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex 1 0 0\n endloop\n endfacet\n");
+  const auto truncated = write("truncated.stl",
+                               "solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n vertex "
+                               "1 0 0\n endloop\n endfacet\n");
   try {
     read_stl(truncated);
     FAIL();

@@ -29,7 +29,8 @@ double frequency_in(const std::string& out, const std::string& label) {
 }
 
 TEST(KinematicsCli, ReproducesTheStudysEquivalenceTable) {
-  std::ifstream table(std::string(spreadsim::build_info::reference_dir) + "/oscillation_equivalence.csv");
+  std::ifstream table(std::string(spreadsim::build_info::reference_dir) +
+                      "/oscillation_equivalence.csv");
   ASSERT_TRUE(table) << "data/reference/oscillation_equivalence.csv not found";
   std::string line;
   int rows = 0;

@@ -70,7 +70,7 @@ struct Size {
   double px, py;
 };
 const Size kSizes[] = {{64, 32, 10e-6, 10e-6}, {63, 17, 10e-6, 25e-6}, {50, 51, 7e-6, 3e-6},
-                       {1, 9, 5e-6, 5e-6}, {128, 1, 5e-6, 2e-6}, {33, 40, 12e-6, 4e-6}};
+                       {1, 9, 5e-6, 5e-6},     {128, 1, 5e-6, 2e-6},   {33, 40, 12e-6, 4e-6}};
 
 }  // namespace
 
@@ -246,5 +246,6 @@ TEST(MapStatistics, ConcurrentSpectraAgree) {
     threads.emplace_back([&, t] { got[t] = sa::power_spectrum(m, t % 2 == 0).total(); });
   for (auto& th : threads) th.join();
   const double raw = sa::power_spectrum(m, false).total();
-  for (std::size_t t = 0; t < got.size(); ++t) EXPECT_DOUBLE_EQ(got[t], t % 2 == 0 ? expected : raw);
+  for (std::size_t t = 0; t < got.size(); ++t)
+    EXPECT_DOUBLE_EQ(got[t], t % 2 == 0 ? expected : raw);
 }

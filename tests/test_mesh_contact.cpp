@@ -30,8 +30,10 @@ ParticleStore drop(bool as_mesh) {
   auto settings = test::box_settings(m, 1e-3, false, {0, 0, -9.81});
   std::vector<PlaneWall> planes;
   std::vector<MeshWall> meshes;
-  if (as_mesh) meshes.push_back(floor_mesh(m));
-  else planes.push_back({{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0});
+  if (as_mesh)
+    meshes.push_back(floor_mesh(m));
+  else
+    planes.push_back({{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0});
   Simulation sim(settings, std::move(p), planes, meshes);
   sim.run(3000);
   return sim.particles();
@@ -50,7 +52,8 @@ TEST(MeshContact, RestingParticleLoadsTheBodyWithItsWeightAndAdhesionBalance) {
   m.friction = 0.5;
   ParticleStore p;
   p.add(1, {0.3e-3, 0.3e-3, radius}, radius, 4430.0);
-  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {}, {floor_mesh(m)});
+  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {},
+                 {floor_mesh(m)});
   sim.run(20000);
   const double weight = test::sphere_mass(radius) * 9.81;
   EXPECT_NEAR(sim.mesh_loads()[0].force.z, -weight, 1e-3 * weight);
@@ -63,7 +66,8 @@ TEST(MeshContact, RisingPistonCarriesTheParticleAtItsSpeed) {
   lift.translations.push_back(motion::Traverse{{0, 0, 0.01}, 0.0, 1.0});
   ParticleStore p;
   p.add(1, {0.3e-3, 0.3e-3, radius}, radius, 4430.0);
-  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {}, {floor_mesh(m, lift)});
+  Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {},
+                 {floor_mesh(m, lift)});
   sim.run(static_cast<std::int64_t>(0.01 / sim.time_step()));
   EXPECT_NEAR(sim.particles().velocity[0].z, 0.01, 1e-4);
   EXPECT_NEAR(sim.particles().position[0].z, radius + 0.01 * sim.time(), 2e-6);
@@ -78,7 +82,8 @@ TEST(MeshContact, RotatingRollerDragsAParticleOnItsTopAlongItsSurfaceVelocity) {
   motion::BodyMotion spin;
   spin.origin = {0.5e-3, 0.0, 0.2e-3};
   spin.rotations.push_back(motion::Rotation{omega, {}});
-  auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
+  auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3),
+                                                       4 * radius);
   ParticleStore p;
   p.add(1, {0.5e-3, 0.5e-3, 0.2e-3 + r + radius}, radius, 4430.0);
   Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -9.81}), std::move(p), {},
@@ -95,12 +100,14 @@ TEST(MeshContact, EdgeOfTwoRollerFacesGivesOneContact) {
   // same as when it is pressed onto the middle of a face.
   Material m = test::plain_material(0.3);
   const double r = 0.5e-3;
-  auto surface = std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 8, 0.0, 1e-3), 4 * radius);
+  auto surface =
+      std::make_shared<geometry::MeshIndex>(geometry::make_roller(2 * r, 8, 0.0, 1e-3), 4 * radius);
   const auto load_at = [&](double phi) {
     ParticleStore p;
     const double centre = r + radius - 1e-7;  // 0.1 um into the corner
     p.add(1, {centre * std::cos(phi), 0.5e-3, centre * std::sin(phi)}, radius, 4430.0);
-    Simulation sim(test::box_settings(m, 2e-3, false), std::move(p), {}, {{"roller", surface, {}, 0.0, 1.0}});
+    Simulation sim(test::box_settings(m, 2e-3, false), std::move(p), {},
+                   {{"roller", surface, {}, 0.0, 1.0}});
     return norm(sim.mesh_loads()[0].force);
   };
   const double corner = load_at(0.0);  // corners of the 8-gon sit at multiples of 45 degrees
@@ -132,7 +139,8 @@ TEST(MeshContact, SegmentedRollerMatchesTheAnalyticCylinderWithinItsSagitta) {
   // exact; the mesh agrees at a corner and lies the sagitta R (1 - cos(pi / 125)) = 1.58 um
   // inside mid-face, which is the stated tolerance of the segmented roller.
   const double r = 5e-3, k = 0.34;
-  const auto mesh = std::make_shared<const geometry::MeshIndex>(geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
+  const auto mesh = std::make_shared<const geometry::MeshIndex>(
+      geometry::make_roller(2 * r, 125, 0.0, 1e-3), 4 * radius);
   const BodySurface cylinder = geometry::Cylinder{r};
   const double sagitta = r * (1.0 - std::cos(std::numbers::pi / 125));
   ASSERT_NEAR(sagitta, 1.579e-6, 1e-9);
@@ -143,7 +151,8 @@ TEST(MeshContact, SegmentedRollerMatchesTheAnalyticCylinderWithinItsSagitta) {
   for (const double phi : {corner_angle, face_angle})
     EXPECT_NEAR(pressed_load(cylinder, r, phi, overlap), k * overlap, 1e-9 * k * overlap) << phi;
   EXPECT_NEAR(pressed_load(mesh, r, corner_angle, overlap), k * overlap, 1e-6 * k * overlap);
-  EXPECT_NEAR(pressed_load(mesh, r, face_angle, overlap), k * (overlap - sagitta), 1e-3 * k * overlap);
+  EXPECT_NEAR(pressed_load(mesh, r, face_angle, overlap), k * (overlap - sagitta),
+              1e-3 * k * overlap);
 }
 
 TEST(MeshContact, ParticleBouncesOffTheCylinderAsOffAPlane) {
@@ -157,8 +166,10 @@ TEST(MeshContact, ParticleBouncesOffTheCylinderAsOffAPlane) {
     p.add(1, start, radius, 4430.0, {0.0, 0.0, -v});
     std::vector<PlaneWall> planes;
     std::vector<MeshWall> bodies;
-    if (cylinder) bodies.push_back({"tool", geometry::Cylinder{r}, {}, 0.0, 1.0});
-    else planes.push_back({{0, 0, r}, {0, 0, 1}, {}, 0.0, 1.0});
+    if (cylinder)
+      bodies.push_back({"tool", geometry::Cylinder{r}, {}, 0.0, 1.0});
+    else
+      planes.push_back({{0, 0, r}, {0, 0, 1}, {}, 0.0, 1.0});
     Simulation sim(settings_around(m, start), std::move(p), planes, bodies);
     sim.run(400);
     return sim.particles().velocity[0];
@@ -243,8 +254,10 @@ RollerSweep sweep_roller(bool candidate_lists) {
   sweep.origin = {0.1e-3, 0.0, 0.25e-3};
   sweep.translations.push_back(motion::Traverse{{0.2, 0, 0}, 0.0, 1.0});
   sweep.rotations.push_back(motion::Rotation{-150.0, {}});
-  auto roller = std::make_shared<const geometry::MeshIndex>(geometry::make_roller(0.3e-3, 40, 0.0, 1e-3), 4 * radius);
-  Simulation sim(s, test::random_gas(300, 1e-3, 7, 0.2), {{{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0}},
+  auto roller = std::make_shared<const geometry::MeshIndex>(
+      geometry::make_roller(0.3e-3, 40, 0.0, 1e-3), 4 * radius);
+  Simulation sim(s, test::random_gas(300, 1e-3, 7, 0.2),
+                 {{{0, 0, 0}, {0, 0, 1}, {}, m.friction, 1.0}},
                  {{"roller", roller, sweep, m.friction, 1.0}});
   RollerSweep out;
   for (int chunk = 0; chunk < 30; ++chunk) {

@@ -29,7 +29,8 @@ TEST(Motion, VelocitiesAreTheTimeDerivativesOfPositionsAndAngles) {
     const BodyState s = m.at(t), before = m.at(t - h), after = m.at(t + h);
     const Vec3 numeric = (1.0 / (2 * h)) * (after.position - before.position);
     EXPECT_NEAR(norm(numeric - s.velocity), 0.0, 1e-6 * norm(s.velocity)) << "t = " << t;
-    EXPECT_NEAR((after.angle - before.angle) / (2 * h), s.angular_velocity, 1e-6 * std::abs(s.angular_velocity));
+    EXPECT_NEAR((after.angle - before.angle) / (2 * h), s.angular_velocity,
+                1e-6 * std::abs(s.angular_velocity));
   }
 }
 
@@ -63,7 +64,8 @@ TEST(Motion, SmoothTraverseStartsAndStopsAtRestAndCoversItsDistance) {
   EXPECT_EQ(lift.velocity_at(0.7).z, 0.0);
   const double h = 1e-8;
   for (const double t : {0.11, 0.17, 0.29})
-    EXPECT_NEAR((lift.displacement(t + h).z - lift.displacement(t - h).z) / (2 * h), lift.velocity_at(t).z, 1e-7);
+    EXPECT_NEAR((lift.displacement(t + h).z - lift.displacement(t - h).z) / (2 * h),
+                lift.velocity_at(t).z, 1e-7);
 }
 
 TEST(Motion, WindowedLawsRunOnTheirOwnClockAndHoldWhenStopped) {
@@ -73,7 +75,7 @@ TEST(Motion, WindowedLawsRunOnTheirOwnClockAndHoldWhenStopped) {
   EXPECT_EQ(shake.velocity_at(0.1).y, 0.0);
   EXPECT_NEAR(shake.velocity_at(0.2).y, 2 * pi * 477 * 87e-6, 1e-12);  // sin phase starts at 0
   EXPECT_NEAR(shake.displacement(0.25).y, 87e-6 * std::sin(2 * pi * 477 * 0.05), 1e-15);
-  EXPECT_EQ(shake.displacement(0.9).y, shake.displacement(0.5).y);     // held where it stopped
+  EXPECT_EQ(shake.displacement(0.9).y, shake.displacement(0.5).y);  // held where it stopped
   EXPECT_EQ(shake.velocity_at(0.9).y, 0.0);
   const Rotation spin{-20.0, spread};
   EXPECT_EQ(spin.angle(0.1), 0.0);
@@ -85,7 +87,8 @@ TEST(Motion, WindowedLawsRunOnTheirOwnClockAndHoldWhenStopped) {
   EXPECT_NEAR(rock.rate(0.2), pi / 180 * 2 * pi * 477, 1e-12);
   const double h = 1e-8;
   for (const double t : {0.21, 0.333, 0.49}) {
-    EXPECT_NEAR((shake.displacement(t + h).y - shake.displacement(t - h).y) / (2 * h), shake.velocity_at(t).y, 1e-6 * 0.26);
+    EXPECT_NEAR((shake.displacement(t + h).y - shake.displacement(t - h).y) / (2 * h),
+                shake.velocity_at(t).y, 1e-6 * 0.26);
     EXPECT_NEAR((rock.angle(t + h) - rock.angle(t - h)) / (2 * h), rock.rate(t), 1e-6 * 52.3);
   }
 }
@@ -112,4 +115,3 @@ TEST(Motion, RotateIsRodrigues) {
 
 }  // namespace
 }  // namespace spreadsim::motion
-

@@ -31,7 +31,8 @@ GasInBox gas_along(int count, double size, int axis, int copies, std::array<bool
     for (std::size_t i = 0; i < cube.size(); ++i) {
       Vec3 x = cube.position[i];
       if (axis >= 0) x[axis] += copy * size;
-      gas.particles.add(static_cast<std::int64_t>(gas.particles.size()) + 1, x, cube.radius[i], 4430.0, {});
+      gas.particles.add(static_cast<std::int64_t>(gas.particles.size()) + 1, x, cube.radius[i],
+                        4430.0, {});
     }
   if (axis >= 0) gas.box.max[axis] *= copies;
   return gas;
@@ -41,37 +42,37 @@ GasInBox gas_along(int count, double size, int axis, int copies, std::array<bool
 // that every order of the axes is tried.
 TEST(NeighbourList, MatchesBruteForceIncludingPeriodicImages) {
   for (const int long_axis : {-1, 0, 1, 2})
-  for (bool periodic : {false, true}) {
-    SCOPED_TRACE("long axis " + std::to_string(long_axis) + (periodic ? ", periodic" : ""));
-    const double size = 0.3e-3;
-    auto [p, box] = gas_along(250, size, long_axis, 3, {periodic, periodic, false});
-    NeighbourSettings s;
-    s.skin = 4e-6;
-    s.cutoff_relative = 0.01;
-    NeighbourList list;
-    list.build(p, box, s);
-    std::set<std::pair<std::int64_t, std::int64_t>> listed;
-    for (std::uint32_t i = 0; i < p.size(); ++i)
-      for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
-        const std::uint32_t j = list.partner[k];
-        const auto key = std::minmax(p.id[i], p.id[j]);
-        EXPECT_TRUE(listed.insert(key).second) << "pair listed twice";
-        const Vec3 d = p.position[j] + list.image_shift(list.image[k]) - p.position[i];
-        EXPECT_NEAR(norm(d), norm(minimum_image(p.position[j] - p.position[i], box)), 1e-15);
-      }
-    std::size_t expected = 0;
-    for (std::uint32_t i = 0; i < p.size(); ++i)
-      for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-        const double ri = p.radius[i], rj = p.radius[j];
-        const double reach = ri + rj + 0.01 * ri * rj / (ri + rj) + s.skin;
-        if (norm(minimum_image(p.position[j] - p.position[i], box)) < reach) {
-          ++expected;
-          EXPECT_TRUE(listed.count(std::minmax(p.id[i], p.id[j]))) << "missing pair";
+    for (bool periodic : {false, true}) {
+      SCOPED_TRACE("long axis " + std::to_string(long_axis) + (periodic ? ", periodic" : ""));
+      const double size = 0.3e-3;
+      auto [p, box] = gas_along(250, size, long_axis, 3, {periodic, periodic, false});
+      NeighbourSettings s;
+      s.skin = 4e-6;
+      s.cutoff_relative = 0.01;
+      NeighbourList list;
+      list.build(p, box, s);
+      std::set<std::pair<std::int64_t, std::int64_t>> listed;
+      for (std::uint32_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+          const std::uint32_t j = list.partner[k];
+          const auto key = std::minmax(p.id[i], p.id[j]);
+          EXPECT_TRUE(listed.insert(key).second) << "pair listed twice";
+          const Vec3 d = p.position[j] + list.image_shift(list.image[k]) - p.position[i];
+          EXPECT_NEAR(norm(d), norm(minimum_image(p.position[j] - p.position[i], box)), 1e-15);
         }
-      }
-    EXPECT_EQ(listed.size(), expected);
-    EXPECT_GT(expected, 30u);
-  }
+      std::size_t expected = 0;
+      for (std::uint32_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+          const double ri = p.radius[i], rj = p.radius[j];
+          const double reach = ri + rj + 0.01 * ri * rj / (ri + rj) + s.skin;
+          if (norm(minimum_image(p.position[j] - p.position[i], box)) < reach) {
+            ++expected;
+            EXPECT_TRUE(listed.count(std::minmax(p.id[i], p.id[j]))) << "missing pair";
+          }
+        }
+      EXPECT_EQ(listed.size(), expected);
+      EXPECT_GT(expected, 30u);
+    }
 }
 
 // Rows split into contiguous thread ranges are then slabs across the longest extent, and a
@@ -83,9 +84,12 @@ TEST(NeighbourList, ResortLaysTheLongestSpanSlowest) {
     const NeighbourSettings settings;
     NeighbourList list;
     list.build(p, box, settings);
-    const double cell = box.length(long_axis) / std::floor(box.length(long_axis) / cell_size_for(p.largest_radius(), settings));
+    const double cell =
+        box.length(long_axis) /
+        std::floor(box.length(long_axis) / cell_size_for(p.largest_radius(), settings));
     for (std::size_t k = 1; k < p.size(); ++k)
-      EXPECT_LE(std::floor(p.position[k - 1][long_axis] / cell), std::floor(p.position[k][long_axis] / cell))
+      EXPECT_LE(std::floor(p.position[k - 1][long_axis] / cell),
+                std::floor(p.position[k][long_axis] / cell))
           << "particle " << k;
   }
 }

@@ -1,8 +1,8 @@
 // Packing-fraction field and simulated X-ray maps against known packings and exact geometry.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "analysis/effective_depth.hpp"
@@ -85,14 +85,16 @@ TEST(PackingField, SpheresCrossingThePeriodicWidthCountOnBothSides) {
   const PackingField f = compute_packing_field(one, w, {100e-6, 1e-6});
   double volume = 0.0;
   for (const double v : f.packing_fraction.values)
-    volume += v * f.packing_fraction.pixel_x_m * f.packing_fraction.pixel_y_m * f.mean_layer_height_m;
+    volume +=
+        v * f.packing_fraction.pixel_x_m * f.packing_fraction.pixel_y_m * f.mean_layer_height_m;
   // Mean height: one of the four bins is 2r high, so h = r/2; the sphere volume below r/2.
   const double h = 0.5 * r;
   const double cap = pi * h * h * (3 * r - h) / 3;  // spherical cap of height h
   EXPECT_NEAR(f.mean_layer_height_m, h, 1e-15);
   EXPECT_NEAR(volume, cap, 0.02 * cap);
   EXPECT_GT(f.packing_fraction.at(0, 0), 0.0);
-  EXPECT_NEAR(f.packing_fraction.at(0, 0), f.packing_fraction.at(0, 1), 0.02 * f.packing_fraction.at(0, 0));
+  EXPECT_NEAR(f.packing_fraction.at(0, 0), f.packing_fraction.at(0, 1),
+              0.02 * f.packing_fraction.at(0, 0));
 }
 
 TEST(PackingField, RejectsAnInvertedWindow) {
@@ -106,7 +108,8 @@ TEST(EffectiveDepth, SingleSphereHasTheExactChordProfileAndVolume) {
   double volume = 0.0;
   for (std::size_t iy = 0; iy < depth.ny; ++iy)
     for (std::size_t ix = 0; ix < depth.nx; ++ix) {
-      const double rho2 = std::pow(depth.centre_x(ix) - 0.1e-3, 2) + std::pow(depth.centre_y(iy) - 0.1e-3, 2);
+      const double rho2 =
+          std::pow(depth.centre_x(ix) - 0.1e-3, 2) + std::pow(depth.centre_y(iy) - 0.1e-3, 2);
       const double chord = rho2 < r * r ? 2 * std::sqrt(r * r - rho2) : 0.0;
       ASSERT_NEAR(depth.at(ix, iy), chord, 1e-15);
       volume += depth.at(ix, iy) * depth.pixel_x_m * depth.pixel_y_m;

@@ -30,7 +30,10 @@ PairBatch::Input sample_contact(int s) {
   in.radius_j = rj;
   in.effective_radius = effective_radius(radius, rj);
   in.root_effective_mass = root_effective_mass(2e-11, 2e-11 * (1.0 + 0.3 * (s % 3)));
-  in.motion = {{1e-3 * (s % 6), -2e-3, 0.0}, {0.0, 1e-3 * (s % 5), 0.0}, {0.0, 0.0, 50.0 * (s % 3)}, {20.0, 0.0, 0.0}};
+  in.motion = {{1e-3 * (s % 6), -2e-3, 0.0},
+               {0.0, 1e-3 * (s % 5), 0.0},
+               {0.0, 0.0, 50.0 * (s % 3)},
+               {20.0, 0.0, 0.0}};
   if (s % 2 == 1) in.history = {{0.0, 3e-9 * s, 1e-9}, {1e-9, 0.0, -2e-9 * (s % 4)}};
   return in;
 }
@@ -41,8 +44,8 @@ PairBatch::Input sample_contact(int s) {
 void expect_near(const Vec3& batched, const Vec3& single, const char* what, int s) {
   const double scale = std::max(norm(single), 1e-30);
   EXPECT_LE(norm(batched - single), 1e-9 * scale)
-      << what << " of contact " << s << ": batched (" << batched.x << ", " << batched.y << ", " << batched.z
-      << "), single (" << single.x << ", " << single.y << ", " << single.z << ")";
+      << what << " of contact " << s << ": batched (" << batched.x << ", " << batched.y << ", "
+      << batched.z << "), single (" << single.x << ", " << single.y << ", " << single.z << ")";
 }
 
 // The law for one sample contact, one contact at a time, as walls use it; `history` is advanced.
@@ -51,7 +54,8 @@ struct SingleContact {
   Vec3 normal;
   ContactResult result;
 };
-SingleContact single_contact(const PairBatch::Input& in, ContactHistory& history, const ContactParameters& p) {
+SingleContact single_contact(const PairBatch::Input& in, ContactHistory& history,
+                             const ContactParameters& p) {
   const double distance = norm(in.offset), gap = distance - in.radius_i - in.radius_j;
   const Vec3 n = (1.0 / distance) * in.offset;
   return {gap, n,
@@ -77,14 +81,19 @@ void check_batch(int first, int count) {
     expect_near(batched.force_i, single.force_i, "force", s);
     expect_near(batched.torque_i, single.torque_i, "torque on i", s);
     expect_near(batched.torque_j, single.torque_j, "torque on j", s);
-    expect_near(batch.history(c).tangential_spring, history.tangential_spring, "tangential spring", s);
+    expect_near(batch.history(c).tangential_spring, history.tangential_spring, "tangential spring",
+                s);
     expect_near(batch.history(c).rolling_spring, history.rolling_spring, "rolling spring", s);
   }
 }
 
-TEST(PairBatch, AFullBatchGivesTheLawOfEachContact) { check_batch(0, PairBatch::capacity); }
+TEST(PairBatch, AFullBatchGivesTheLawOfEachContact) {
+  check_batch(0, PairBatch::capacity);
+}
 
-TEST(PairBatch, APaddedBatchGivesTheLawOfEachContact) { check_batch(7, 13); }
+TEST(PairBatch, APaddedBatchGivesTheLawOfEachContact) {
+  check_batch(7, 13);
+}
 
 TEST(PairBatch, SetCoversEveryRegimeOfTheLaw) {
   // The sample must reach sliding, sticking, adhesion-only and out-of-reach contacts, or the

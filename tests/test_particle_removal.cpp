@@ -25,7 +25,8 @@ Simulation pair_on_floor(bool with_runaway) {
 
 std::vector<Vec3> positions_by_id(const Simulation& sim) {
   std::vector<Vec3> out(4);
-  for (std::size_t i = 0; i < sim.particles().size(); ++i) out[sim.particles().id[i]] = sim.particles().position[i];
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    out[sim.particles().id[i]] = sim.particles().position[i];
   return out;
 }
 

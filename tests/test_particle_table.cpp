@@ -161,7 +161,8 @@ TEST_F(ParticleTable, DuplicateIdNamesTheSecondLine) {
 TEST_F(ParticleTable, IdThatIsNotAnExactIntegerNamesLineAndColumn) {
   for (const std::string id : {"1.5", "5.0294e+68", "-1e300", "9007199254740993e3"}) {
     fs::path file;
-    const std::string what = error_of("id,x,y,z,diameter\n1,1e-4,1e-4,1e-4,3e-5\n" + id + ",2e-4,1e-4,1e-4,3e-5\n", &file);
+    const std::string what = error_of(
+        "id,x,y,z,diameter\n1,1e-4,1e-4,1e-4,3e-5\n" + id + ",2e-4,1e-4,1e-4,3e-5\n", &file);
     EXPECT_TRUE(mentions(what, file.string() + ":3")) << id << ": " << what;
     EXPECT_TRUE(mentions(what, "'id'")) << id << ": " << what;
   }

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "cli_fixture.hpp"
 #include "core/error.hpp"
 #include "powder/self_similarity.hpp"
 #include "powder/size_distribution.hpp"
 #include "powder/standard_normal.hpp"
-#include "cli_fixture.hpp"
 
 namespace {
 

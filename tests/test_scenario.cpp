@@ -94,7 +94,6 @@ class Scenario : public test::ScratchFolderTest {
       count += mentions(entry.path().filename().string(), part);
     return count;
   }
-
 };
 
 TEST_F(Scenario, DefaultsComeFromTheMaterialTable) {
@@ -118,7 +117,8 @@ TEST_F(Scenario, DefaultsComeFromTheMaterialTable) {
   for (bool p : sc.simulation.domain.periodic) EXPECT_FALSE(p);
   EXPECT_DOUBLE_EQ(sc.duration_s, 1e-5);
   // The default step is the stable one of the smallest particle (about 2.2 us here).
-  EXPECT_NEAR(sc.simulation.time_step, stable_step_for(kDiameter), 1e-12 * stable_step_for(kDiameter));
+  EXPECT_NEAR(sc.simulation.time_step, stable_step_for(kDiameter),
+              1e-12 * stable_step_for(kDiameter));
   EXPECT_GT(sc.simulation.time_step, 1e-6);
   EXPECT_LT(sc.simulation.time_step, 5e-6);
   EXPECT_DOUBLE_EQ(sc.simulation.neighbours.skin, 0.25 * kDiameter);
@@ -176,9 +176,10 @@ TEST_F(Scenario, ParticleFileIsRelativeToTheScenarioFolder) {
 }
 
 TEST_F(Scenario, MissingParticleFileNamesTheKey) {
-  const fs::path file = write(
-      "scenario.toml", std::string(kDomain) +
-                           "[simulation]\nduration_s = 1e-5\n[particles]\nfile = \"nowhere.csv\"\n");
+  const fs::path file =
+      write("scenario.toml",
+            std::string(kDomain) +
+                "[simulation]\nduration_s = 1e-5\n[particles]\nfile = \"nowhere.csv\"\n");
   const ConfigError e = error_reading(file);
   EXPECT_EQ(e.key(), "particles.file");
   EXPECT_EQ(e.line(), 7);
@@ -193,8 +194,9 @@ TEST_F(Scenario, MissingParticleFileNamesTheKey) {
 }
 
 TEST_F(Scenario, BadParticleFileNamesTheKeyAndTheCsvLine) {
-  const fs::path file = write_scenario(basic(), "scenario.toml",
-                                       "id,x,y,z,diameter\n1,2e-4,5e-4,5e-4,30e-6\n1,3e-4,5e-4,5e-4,30e-6\n");
+  const fs::path file =
+      write_scenario(basic(), "scenario.toml",
+                     "id,x,y,z,diameter\n1,2e-4,5e-4,5e-4,30e-6\n1,3e-4,5e-4,5e-4,30e-6\n");
   const ConfigError e = error_reading(file);
   EXPECT_EQ(e.key(), "particles.file");
   EXPECT_TRUE(mentions(e.what(), "particles.csv:3")) << e.what();
@@ -213,12 +215,16 @@ TEST_F(Scenario, RestitutionAboveOneNamesTheKeyAndLine) {
 TEST_F(Scenario, OtherImpossibleValues) {
   EXPECT_EQ(error_reading(write_scenario(basic() + "[material]\ndensity_kg_m3 = -1\n")).key(),
             "material.density_kg_m3");
-  EXPECT_EQ(error_reading(write_scenario(basic() + "[material]\nrolling_model = \"sticky\"\n")).key(),
-            "material.rolling_model");
+  EXPECT_EQ(
+      error_reading(write_scenario(basic() + "[material]\nrolling_model = \"sticky\"\n")).key(),
+      "material.rolling_model");
   // The final state may not take the place of the run's own files, nor be the folder itself.
-  for (const char* name : {"../x.csv", ".", "metrics.json", "checkpoint.bin", "scenario.toml", "packing_field.csv"})
-    EXPECT_EQ(error_reading(write_scenario(basic() + "[output]\nfinal_state_csv = \"" + name + "\"\n")).key(),
-              "output.final_state_csv")
+  for (const char* name :
+       {"../x.csv", ".", "metrics.json", "checkpoint.bin", "scenario.toml", "packing_field.csv"})
+    EXPECT_EQ(
+        error_reading(write_scenario(basic() + "[output]\nfinal_state_csv = \"" + name + "\"\n"))
+            .key(),
+        "output.final_state_csv")
         << name;
   EXPECT_EQ(error_reading(write_scenario(basic() + "[output]\nframes_every_s = 0\n")).key(),
             "output.frames_every_s");
@@ -240,7 +246,8 @@ TEST_F(Scenario, UnknownKeysAreRejected) {
   EXPECT_EQ(e.line(), 11);
   EXPECT_TRUE(mentions(e.what(), "unknown key")) << e.what();
 
-  const ConfigError top = error_reading(write_scenario(basic() + "[outptu]\nframes_every_s = 1e-6\n"));
+  const ConfigError top =
+      error_reading(write_scenario(basic() + "[outptu]\nframes_every_s = 1e-6\n"));
   EXPECT_EQ(top.key(), "outptu.frames_every_s");
 
   const ConfigError wall = error_reading(write_scenario(
@@ -250,12 +257,12 @@ TEST_F(Scenario, UnknownKeysAreRejected) {
 }
 
 TEST_F(Scenario, WallsAreReadAndNormalised) {
-  const ExplicitScenario sc = read(write_scenario(
-      basic() +
-      "[material]\nfriction = 0.6\n"
-      "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 2]\n"
-      "[[walls]]\ntype = \"plane\"\npoint_m = [0, 0, 1e-3]\nnormal = [0, 0, -1]\n"
-      "velocity_m_s = [0.05, 0, 0]\nfriction = 0.2\nsurface_energy_factor = 0.5\n"));
+  const ExplicitScenario sc =
+      read(write_scenario(
+          basic() + "[material]\nfriction = 0.6\n"
+                    "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 2]\n"
+                    "[[walls]]\ntype = \"plane\"\npoint_m = [0, 0, 1e-3]\nnormal = [0, 0, -1]\n"
+                    "velocity_m_s = [0.05, 0, 0]\nfriction = 0.2\nsurface_energy_factor = 0.5\n"));
   ASSERT_EQ(sc.walls.size(), 2u);
   EXPECT_EQ(sc.walls[0].normal, (Vec3{0, 0, 1}));
   EXPECT_DOUBLE_EQ(sc.walls[0].friction, 0.6);  // the material's friction by default
@@ -267,13 +274,15 @@ TEST_F(Scenario, WallsAreReadAndNormalised) {
   EXPECT_DOUBLE_EQ(sc.walls[1].friction, 0.2);
   EXPECT_DOUBLE_EQ(sc.walls[1].surface_energy_factor, 0.5);
 
-  EXPECT_EQ(error_reading(write_scenario(basic() + "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 0]\n"))
+  EXPECT_EQ(error_reading(
+                write_scenario(basic() + "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 0]\n"))
                 .key(),
             "walls[0].normal");
-  EXPECT_EQ(error_reading(write_scenario(basic() + "[[walls]]\ntype = \"cylinder\"\npoint_m = [0, 0, 0]\n"
-                                                   "normal = [0, 0, 1]\n"))
-                .key(),
-            "walls[0].type");
+  EXPECT_EQ(
+      error_reading(write_scenario(basic() + "[[walls]]\ntype = \"cylinder\"\npoint_m = [0, 0, 0]\n"
+                                             "normal = [0, 0, 1]\n"))
+          .key(),
+      "walls[0].type");
   EXPECT_EQ(error_reading(write_scenario(basic() + "[[walls]]\nnormal = [0, 0, 1]\n")).key(),
             "walls[0].point_m");
 }
@@ -313,16 +322,16 @@ TEST_F(Scenario, UnstableStepMessageKeepsSignificantDigits) {
 }
 
 TEST_F(Scenario, UnstableTimeStepCanBeForced) {
-  const ExplicitScenario sc = read(
-      write_scenario(basic("time_step_s = 1e-5\nallow_unstable_time_step = true\n")));
+  const ExplicitScenario sc =
+      read(write_scenario(basic("time_step_s = 1e-5\nallow_unstable_time_step = true\n")));
   EXPECT_TRUE(sc.simulation.allow_unstable_time_step);
   EXPECT_DOUBLE_EQ(sc.simulation.time_step, 1e-5);
 }
 
 TEST_F(Scenario, ParticleOutsideTheDomainIsAnError) {
-  const ConfigError e = error_reading(write_scenario(
-      basic(), "scenario.toml",
-      "id,x,y,z,diameter\n1,2e-4,5e-4,5e-4,30e-6\n17,2e-3,5e-4,5e-4,30e-6\n"));
+  const ConfigError e = error_reading(
+      write_scenario(basic(), "scenario.toml",
+                     "id,x,y,z,diameter\n1,2e-4,5e-4,5e-4,30e-6\n17,2e-3,5e-4,5e-4,30e-6\n"));
   EXPECT_EQ(e.key(), "particles.file");
   EXPECT_TRUE(mentions(e.what(), "particle 17")) << e.what();
   EXPECT_TRUE(mentions(e.what(), "outside the domain")) << e.what();
@@ -411,7 +420,9 @@ TEST_F(Scenario, ResolvedTableRoundTrips) {
     out << resolved << "\n";
   }
   const ExplicitScenario second = read(copy);
-  EXPECT_EQ(second.resolved(), resolved) << "first:\n" << resolved << "\nsecond:\n" << second.resolved();
+  EXPECT_EQ(second.resolved(), resolved) << "first:\n"
+                                         << resolved << "\nsecond:\n"
+                                         << second.resolved();
   EXPECT_EQ(second.simulation.time_step, first.simulation.time_step);
   EXPECT_EQ(second.walls.at(0).normal, first.walls.at(0).normal);
   EXPECT_EQ(second.simulation.material.hamaker_j, 1.234567890123e-19);
@@ -422,8 +433,8 @@ TEST_F(Scenario, ResolvedTableRoundTrips) {
 // normal such as (0, 1, 1) / sqrt(2) is not exactly 1, so reading the resolved table again
 // changes the last bit of the normal: resolved() is not a fixed point for oblique walls.
 TEST_F(Scenario, ResolvedTableRoundTripsWithObliqueWall) {
-  const ExplicitScenario first = read(
-      write_scenario(basic() + "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 1, 1]\n"));
+  const ExplicitScenario first =
+      read(write_scenario(basic() + "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 1, 1]\n"));
   const fs::path copy = dir_ / "resolved.toml";
   {
     std::ofstream out(copy);
@@ -482,8 +493,9 @@ TEST_F(Scenario, RunWritesMetricsScenarioAndFinalState) {
 }
 
 TEST_F(Scenario, RunWritesFramesWhenAsked) {
-  const ExplicitScenario sc = read(write_scenario(
-      basic("time_step_s = 1e-6\n") + "[output]\nframes_every_s = 5e-6\nfinal_state_csv = \"end.csv\"\n"));
+  const ExplicitScenario sc =
+      read(write_scenario(basic("time_step_s = 1e-6\n") +
+                          "[output]\nframes_every_s = 5e-6\nfinal_state_csv = \"end.csv\"\n"));
   const fs::path out = dir_ / "framed";
   const nlohmann::json metrics = run_explicit_scenario(sc, {out, nullptr});
   EXPECT_TRUE(fs::is_regular_file(out / "end.csv"));
@@ -547,10 +559,13 @@ TEST_F(Scenario, RerunReplacesTheFolder) {
 
 // ---- The command-line program ----
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 // Runs the spreadsim binary with `arguments`; returns its exit status (-1 if it did not exit).
-int spreadsim(const std::string& arguments, const fs::path& stdout_file, const fs::path& stderr_file) {
+int spreadsim(const std::string& arguments, const fs::path& stdout_file,
+              const fs::path& stderr_file) {
   const std::string command = quoted(SPREADSIM_BINARY) + " " + arguments + " >" +
                               quoted(stdout_file) + " 2>" + quoted(stderr_file);
   const int status = std::system(command.c_str());
@@ -582,25 +597,26 @@ TEST_F(Scenario, CliRunWritesTheRunFolderAndHonoursSet) {
 TEST_F(Scenario, CliBadSetKeyFailsNamingTheKey) {
   const fs::path file = write_scenario(basic());
   const fs::path out = dir_ / "cli-bad";
-  const int rc = spreadsim("run " + quoted(file) + " --out " + quoted(out) +
-                               " --quiet --set material.restitutoin=0.5",
-                           dir_ / "stdout.txt", dir_ / "stderr.txt");
+  const int rc = spreadsim(
+      "run " + quoted(file) + " --out " + quoted(out) + " --quiet --set material.restitutoin=0.5",
+      dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_NE(rc, 0);
   const std::string err = read_text(dir_ / "stderr.txt");
   EXPECT_TRUE(mentions(err, "material.restitutoin")) << err;
   EXPECT_FALSE(fs::exists(out));
 
   // A value out of range given with --set is refused the same way.
-  const int rc2 = spreadsim("run " + quoted(file) + " --out " + quoted(out) +
-                                " --quiet --set material.restitution=1.5",
-                            dir_ / "stdout.txt", dir_ / "stderr.txt");
+  const int rc2 = spreadsim(
+      "run " + quoted(file) + " --out " + quoted(out) + " --quiet --set material.restitution=1.5",
+      dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_NE(rc2, 0);
   EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "material.restitution"));
   EXPECT_FALSE(fs::exists(out));
 
   // A malformed assignment names --set.
-  const int rc3 = spreadsim("run " + quoted(file) + " --out " + quoted(out) + " --quiet --set nonsense",
-                            dir_ / "stdout.txt", dir_ / "stderr.txt");
+  const int rc3 =
+      spreadsim("run " + quoted(file) + " --out " + quoted(out) + " --quiet --set nonsense",
+                dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_NE(rc3, 0);
   EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--set")) << read_text(dir_ / "stderr.txt");
 }
@@ -612,7 +628,8 @@ TEST_F(Scenario, CliRefusesToReplaceAFolderUnlessToldTo) {
   std::ofstream(out / "notes.txt") << "the user's own file\n";
   const std::string command = "run " + quoted(file) + " --out " + quoted(out) + " --quiet";
   EXPECT_NE(spreadsim(command, dir_ / "stdout.txt", dir_ / "stderr.txt"), 0);
-  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--overwrite")) << read_text(dir_ / "stderr.txt");
+  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--overwrite"))
+      << read_text(dir_ / "stderr.txt");
   EXPECT_EQ(read_text(out / "notes.txt"), "the user's own file\n");
   EXPECT_FALSE(fs::exists(out / "metrics.json"));
   ASSERT_EQ(spreadsim(command + " --overwrite", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0)
@@ -623,20 +640,27 @@ TEST_F(Scenario, CliRefusesToReplaceAFolderUnlessToldTo) {
 TEST_F(Scenario, CliNeverDropsAnUnfinishedSpreadingRun) {
   const std::string mini = quoted(fs::path(SPREADSIM_TEST_DATA_DIR) / "spreading_mini.toml");
   const fs::path out = dir_ / "spread";
-  const std::string small = " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --out " + quoted(out);
-  ASSERT_EQ(spreadsim("run " + mini + small + " --pause-at-s 0.002", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0)
+  const std::string small =
+      " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --out " +
+      quoted(out);
+  ASSERT_EQ(spreadsim("run " + mini + small + " --pause-at-s 0.002", dir_ / "stdout.txt",
+                      dir_ / "stderr.txt"),
+            0)
       << read_text(dir_ / "stderr.txt");
   const std::string checkpoint = read_text(fs::path(out.string() + ".partial") / "checkpoint.bin");
   ASSERT_FALSE(checkpoint.empty());
-  EXPECT_NE(spreadsim("run " + mini + small + " --overwrite", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0);
-  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--restart")) << read_text(dir_ / "stderr.txt");
+  EXPECT_NE(
+      spreadsim("run " + mini + small + " --overwrite", dir_ / "stdout.txt", dir_ / "stderr.txt"),
+      0);
+  EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "--restart"))
+      << read_text(dir_ / "stderr.txt");
   EXPECT_EQ(read_text(fs::path(out.string() + ".partial") / "checkpoint.bin"), checkpoint);
 }
 
 TEST_F(Scenario, CliMissingScenarioFails) {
-  const int rc = spreadsim("run " + quoted(dir_ / "absent.toml") + " --quiet --out " +
-                               quoted(dir_ / "x"),
-                           dir_ / "stdout.txt", dir_ / "stderr.txt");
+  const int rc =
+      spreadsim("run " + quoted(dir_ / "absent.toml") + " --quiet --out " + quoted(dir_ / "x"),
+                dir_ / "stdout.txt", dir_ / "stderr.txt");
   EXPECT_NE(rc, 0);
   EXPECT_TRUE(mentions(read_text(dir_ / "stderr.txt"), "absent.toml"));
 }
@@ -646,7 +670,8 @@ TEST_F(Scenario, CliHelpExitsZero) {
   EXPECT_TRUE(mentions(read_text(dir_ / "run-help.txt"), "--set"));
   EXPECT_EQ(spreadsim("bench --help", dir_ / "bench-help.txt", dir_ / "stderr.txt"), 0);
   EXPECT_TRUE(mentions(read_text(dir_ / "bench-help.txt"), "--steps"));
-  EXPECT_NE(spreadsim("", dir_ / "stdout.txt", dir_ / "stderr.txt"), 0);  // a sub-command is required
+  EXPECT_NE(spreadsim("", dir_ / "stdout.txt", dir_ / "stderr.txt"),
+            0);  // a sub-command is required
 }
 
 }  // namespace

@@ -42,10 +42,12 @@ TEST(ScenarioRegression, DropDemoSettlesToItsExpectedDeposit) {
   EXPECT_TRUE(std::is_sorted(time.begin(), time.end()));
   EXPECT_LT(kinetic.back(), 1e-3 * kinetic.front());  // the deposit has come to rest
 
-  const nlohmann::json expected = nlohmann::json::parse(std::ifstream(folder / "expected_metrics.json"));
+  const nlohmann::json expected =
+      nlohmann::json::parse(std::ifstream(folder / "expected_metrics.json"));
   EXPECT_EQ(metrics["particles"], expected["particles"]);
   EXPECT_EQ(metrics["particles_outside_domain"], expected["particles_outside_domain"]);
-  EXPECT_LT(metrics["kinetic_energy_j"].get<double>(), expected["kinetic_energy_j"]["max"].get<double>());
+  EXPECT_LT(metrics["kinetic_energy_j"].get<double>(),
+            expected["kinetic_energy_j"]["max"].get<double>());
   for (const char* key : {"centre_height_mean_m", "top_height_max_m"}) {
     const double value = expected[key]["value"], tolerance = expected[key]["relative_tolerance"];
     EXPECT_NEAR(metrics[key].get<double>(), value, tolerance * value) << key;

@@ -78,12 +78,13 @@ TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   const SpreadingOutcome whole = run_spreading(scenario, options(dir_ / "whole"));
   ASSERT_TRUE(whole.finished);
 
-  const SpreadingOutcome first_half = run_spreading(scenario, options(dir_ / "halves", false, 0.05));
+  const SpreadingOutcome first_half =
+      run_spreading(scenario, options(dir_ / "halves", false, 0.05));
   ASSERT_FALSE(first_half.finished);
   EXPECT_TRUE(std::filesystem::exists(dir_ / "halves.partial" / "checkpoint.bin"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "halves"));
-  const SpreadingOutcome second_half = run_spreading(scenario_of_work_folder(dir_ / "halves.partial"),
-                                                     options(dir_ / "halves", true));
+  const SpreadingOutcome second_half = run_spreading(
+      scenario_of_work_folder(dir_ / "halves.partial"), options(dir_ / "halves", true));
   ASSERT_TRUE(second_half.finished);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "halves.partial"));
   EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
@@ -101,7 +102,8 @@ TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "whole" / "checkpoint.bin"));
 
   // Regression: the layer's metrics within the tolerances stated beside them.
-  const nlohmann::json expected = nlohmann::json::parse(std::ifstream(data / "spreading_mini_expected.json"));
+  const nlohmann::json expected =
+      nlohmann::json::parse(std::ifstream(data / "spreading_mini_expected.json"));
   for (const auto& [key, bounds] : expected["metrics"].items()) {
     const double value = whole.metrics[key];
     EXPECT_GE(value, bounds["min"].get<double>()) << key;
@@ -111,7 +113,8 @@ TEST_F(SpreadingRun, MiniSpreadLaysItsLayerAndARestartContinuesBitIdentically) {
 
 TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
   SpreadingScenario scenario = read_mini();
-  scenario.numerics.max_particle_speed_m_s = 0.05;  // the falling powder passes this within the settle
+  scenario.numerics.max_particle_speed_m_s =
+      0.05;  // the falling powder passes this within the settle
   try {
     run_spreading(scenario, options(dir_ / "unstable"));
     FAIL() << "the guard did not stop the run";
@@ -127,21 +130,24 @@ TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
 class SpreadingCli : public test::CliTest {};
 
 TEST_F(SpreadingCli, SigtermWritesACheckpointAndTheRunContinuesFromIt) {
-  const std::string small = (data / "spreading_mini.toml").string() +
-                            " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --threads 1";
+  const std::string small =
+      (data / "spreading_mini.toml").string() +
+      " --set powder.particles=300 --set geometry.reservoir_length_mm=0.7 --quiet --threads 1";
   const std::string out = (dir_ / "stopped").string();
   // Started in the background, stopped once its lift has begun.
-  const std::string script = std::string(SPREADSIM_BINARY) + " run " + small + " --out " + out + " 2>" +
-                             (dir_ / "stopped.err").string() + " & pid=$!; n=0; until grep -qs 'lift begins' " + out +
-                             ".partial/log.txt || [ $n -ge 1200 ]; do sleep 0.05; n=$((n + 1)); done; "
-                             "kill -TERM $pid; wait $pid; echo $? > " +
-                             (dir_ / "rc").string();
+  const std::string script =
+      std::string(SPREADSIM_BINARY) + " run " + small + " --out " + out + " 2>" +
+      (dir_ / "stopped.err").string() + " & pid=$!; n=0; until grep -qs 'lift begins' " + out +
+      ".partial/log.txt || [ $n -ge 1200 ]; do sleep 0.05; n=$((n + 1)); done; "
+      "kill -TERM $pid; wait $pid; echo $? > " +
+      (dir_ / "rc").string();
   ASSERT_EQ(std::system(script.c_str()), 0);
   EXPECT_EQ(text_of(dir_ / "rc"), "143\n");  // 128 + SIGTERM
   EXPECT_NE(text_of(dir_ / "stopped.err").find("--restart " + out + ".partial"), std::string::npos)
       << text_of(dir_ / "stopped.err");
   ASSERT_TRUE(std::filesystem::exists(dir_ / "stopped.partial" / "checkpoint.bin"));
-  EXPECT_NE(text_of(dir_ / "stopped.partial" / "log.txt").find("stopped by signal 15"), std::string::npos);
+  EXPECT_NE(text_of(dir_ / "stopped.partial" / "log.txt").find("stopped by signal 15"),
+            std::string::npos);
   ASSERT_EQ(run("run --restart " + out + ".partial --quiet"), 0) << stderr_text();
   EXPECT_TRUE(std::filesystem::exists(dir_ / "stopped" / "metrics.json"));
 }
@@ -172,16 +178,19 @@ TEST_F(SpreadingCli, CheckResolvesTheScenarioAndRunsNothing) {
 TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
   const std::string mini = (data / "spreading_mini.toml").string();
   const std::string out = (dir_ / "cli").string();
-  ASSERT_EQ(run("run " + mini + " --quiet --out " + out + " --pause-at-s 0.004"), 0) << stderr_text();
+  ASSERT_EQ(run("run " + mini + " --quiet --out " + out + " --pause-at-s 0.004"), 0)
+      << stderr_text();
   EXPECT_NE(stdout_text().find("paused"), std::string::npos);
   // A restart continues the run as it was started: no scenario, no overrides.
   EXPECT_NE(run("run --restart " + out + ".partial --set powder.seed=2"), 0);
   EXPECT_NE(stderr_text().find("--restart"), std::string::npos) << stderr_text();
   EXPECT_EQ(run("run --restart " + out + ".partial --out " + (dir_ / "elsewhere").string()), 1);
   EXPECT_NE(stderr_text().find("names another"), std::string::npos) << stderr_text();
-  ASSERT_EQ(run("run --restart " + out + ".partial --quiet --pause-at-s 0.008"), 0) << stderr_text();
+  ASSERT_EQ(run("run --restart " + out + ".partial --quiet --pause-at-s 0.008"), 0)
+      << stderr_text();
   EXPECT_NE(stdout_text().find("paused"), std::string::npos);
-  EXPECT_NE(text_of(dir_ / "cli.partial" / "log.txt").find("restart from the checkpoint at t = "), std::string::npos);
+  EXPECT_NE(text_of(dir_ / "cli.partial" / "log.txt").find("restart from the checkpoint at t = "),
+            std::string::npos);
   EXPECT_NE(run("run --restart " + (dir_ / "nothing").string()), 0);
   EXPECT_NE(stderr_text().find("no unfinished run"), std::string::npos) << stderr_text();
 }

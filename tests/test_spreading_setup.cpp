@@ -59,10 +59,12 @@ TEST(SpreadingScenario, DefaultsAreTheStudysSetUp) {
 TEST(SpreadingScenario, OscillationFrequencyFollowsFromTheEquivalentRpm) {
   // data/reference/oscillation_equivalence.csv: 500 rpm is 477 Hz at 1 degree or 0.087 mm.
   const auto read = [](const std::string& kinematics) {
-    ConfigDocument document = ConfigDocument::from_string("[spreading]\n[kinematics]\n" + kinematics, "k.toml");
+    ConfigDocument document =
+        ConfigDocument::from_string("[spreading]\n[kinematics]\n" + kinematics, "k.toml");
     return read_spreading_scenario(document);
   };
-  const auto transverse = read("type = \"transverse_oscillation\"\namplitude_mm = 0.087\nrpm = 500\n");
+  const auto transverse =
+      read("type = \"transverse_oscillation\"\namplitude_mm = 0.087\nrpm = 500\n");
   EXPECT_NEAR(transverse.kinematics.frequency_hz, 477.0, 0.005 * 477.0);
   const auto angular = read("type = \"angular_oscillation\"\namplitude_deg = 1\nrpm = 500\n");
   EXPECT_NEAR(angular.kinematics.frequency_hz, 477.0, 0.005 * 477.0);
@@ -74,12 +76,16 @@ TEST(SpreadingScenario, OscillationFrequencyFollowsFromTheEquivalentRpm) {
 
 TEST(SpreadingScenario, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of({"kinematics.type=spin"}).find("kinematics.type"), std::string::npos);
-  EXPECT_NE(error_of({"kinematics.rpm=500"}).find("kinematics.rpm"), std::string::npos);  // and frequency_hz
-  EXPECT_NE(error_of({"kinematics.type=counter_rotation"}).find("kinematics.rpm"), std::string::npos);
-  EXPECT_NE(error_of({"analysis.window_length_mm=5"}).find("analysis.window_length_mm"), std::string::npos);
+  EXPECT_NE(error_of({"kinematics.rpm=500"}).find("kinematics.rpm"),
+            std::string::npos);  // and frequency_hz
+  EXPECT_NE(error_of({"kinematics.type=counter_rotation"}).find("kinematics.rpm"),
+            std::string::npos);
+  EXPECT_NE(error_of({"analysis.window_length_mm=5"}).find("analysis.window_length_mm"),
+            std::string::npos);
   EXPECT_NE(error_of({"powder.d90_um=20"}).find("powder.d90_um"), std::string::npos);
   EXPECT_NE(error_of({"tool.colour=\"red\""}).find("tool.colour"), std::string::npos);
-  EXPECT_NE(error_of({"tool.type=blade", "kinematics.type=counter_rotation", "kinematics.rpm=10"}).find("kinematics.type"),
+  EXPECT_NE(error_of({"tool.type=blade", "kinematics.type=counter_rotation", "kinematics.rpm=10"})
+                .find("kinematics.type"),
             std::string::npos);
   const std::string located = error_of({"geometry.gap_um=-1"});
   EXPECT_NE(located.find("geometry.gap_um"), std::string::npos);
@@ -114,7 +120,8 @@ TEST(SpreadingSetup, FillGridHoldsEveryParticleInTheReservoirWithoutOverlap) {
   double closest_gap = 1.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j)
-      closest_gap = std::min(closest_gap, norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j]);
+      closest_gap =
+          std::min(closest_gap, norm(p.position[i] - p.position[j]) - p.radius[i] - p.radius[j]);
   EXPECT_GE(closest_gap, 0.0);
   // The same seed gives the same powder; another seed another.
   const SpreadingSetup again = build_spreading_setup(read_mini());
@@ -196,8 +203,10 @@ TEST(SpreadingSetup, ImpossibleSetUpsNameTheirKeys) {
     return std::string();
   };
   EXPECT_NE(error({"geometry.width_mm=0.2"}).find("geometry.width_mm"), std::string::npos);
-  EXPECT_NE(error({"geometry.reservoir_length_mm=0.05"}).find("geometry.reservoir_length_mm"), std::string::npos);
-  EXPECT_NE(error({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"), std::string::npos);
+  EXPECT_NE(error({"geometry.reservoir_length_mm=0.05"}).find("geometry.reservoir_length_mm"),
+            std::string::npos);
+  EXPECT_NE(error({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -15,9 +15,9 @@
 
 #include "core/error.hpp"
 #include "scratch_folder.hpp"
-#include "tiny_study.hpp"
 #include "study/runner.hpp"
 #include "study/summary.hpp"
+#include "tiny_study.hpp"
 
 namespace spreadsim::study {
 namespace {
@@ -45,7 +45,8 @@ TEST_F(Study, AxesMultiplyInOrderAndExclusionsDropCases) {
   ASSERT_EQ(cases.size(), 5u);  // 2 x 3, one excluded
   EXPECT_EQ(cases[0].name, "case_0000");
   EXPECT_EQ(cases[1].name, "case_0002");  // case_0001 (none, 500 rpm) is excluded; names stay put
-  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'", "kinematics.rpm=250.0"};
+  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'",
+                                       "kinematics.rpm=250.0"};
   EXPECT_EQ(cases[0].assignments(), first);
   EXPECT_EQ(cases[4].assignments()[1], "kinematics.type='transverse_oscillation'");
   EXPECT_EQ(cases[4].assignments()[2], "kinematics.rpm=750.0");
@@ -56,15 +57,18 @@ TEST_F(Study, ListedCasesEachMultiplyTheAxes) {
   const StudyPlan plan = plan_of(
       "base = \"tiny/base.toml\"\n[set]\n\"material.friction\" = 0.5\n"
       "[[case]]\n\"kinematics.type\" = \"none\"\n"
-      "[[case]]\n\"kinematics.type\" = \"transverse_oscillation\"\n\"kinematics.amplitude_mm\" = 0.02\n"
+      "[[case]]\n\"kinematics.type\" = \"transverse_oscillation\"\n\"kinematics.amplitude_mm\" = "
+      "0.02\n"
       "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.4, 0.6]\n"
       "[[exclude]]\n\"kinematics.type\" = \"none\"\n\"material.restitution\" = 0.6\n");
   const auto cases = expand(plan);
   ASSERT_EQ(cases.size(), 3u);  // 2 listed x 2 values, one excluded
-  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'", "material.restitution=0.4"};
+  const std::vector<std::string> first{"material.friction=0.5", "kinematics.type='none'",
+                                       "material.restitution=0.4"};
   EXPECT_EQ(cases[0].assignments(), first);
   const std::vector<std::string> last{"material.friction=0.5", "kinematics.amplitude_mm=0.02",
-                                      "kinematics.type='transverse_oscillation'", "material.restitution=0.6"};
+                                      "kinematics.type='transverse_oscillation'",
+                                      "material.restitution=0.6"};
   EXPECT_EQ(cases[2].assignments(), last);
   EXPECT_EQ(cases[2].name, "case_0003");
 }
@@ -73,10 +77,13 @@ TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
   const nlohmann::json summary{
       {"study", "s"},
       {"cases",
-       {{{"case", "case_0000"}, {"state", "pending"}, {"parameters", {{"kinematics.type", "none"}}}},
+       {{{"case", "case_0000"},
+         {"state", "pending"},
+         {"parameters", {{"kinematics.type", "none"}}}},
         {{"case", "case_0001"},
          {"state", "pending"},
-         {"parameters", {{"kinematics.amplitude_mm", "0.02"}, {"kinematics.type", "transverse_oscillation"}}}}}}};
+         {"parameters",
+          {{"kinematics.amplitude_mm", "0.02"}, {"kinematics.type", "transverse_oscillation"}}}}}}};
   const CaseStore store(dir_ / "out");
   std::filesystem::create_directories(dir_ / "out");
   write_summary(summary, store);
@@ -99,28 +106,35 @@ TEST_F(Study, ErrorsNameTheKey) {
     }
     return std::string();
   };
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nvalues = [1]\n").find("axis[0].key"), std::string::npos);
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\n").find("values"), std::string::npos);
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nrange = {start = 1.0, stop = 2.0, count = 1}\n")
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nvalues = [1]\n").find("axis[0].key"),
+            std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\n").find("values"),
+            std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nrange = {start = 1.0, "
+                     "stop = 2.0, count = 1}\n")
                 .find("axis[0].range.count"),
             std::string::npos);
   EXPECT_NE(error_of("base = \"nowhere.toml\"\n").find("base"), std::string::npos);
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nworkers = 3\n").find("workers"), std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nworkers = 3\n").find("workers"),
+            std::string::npos);
   // A name is a folder name, not a path; the axes may not multiply into an unbounded study.
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nname = \"../elsewhere\"\n").find("name"), std::string::npos);
+  EXPECT_NE(error_of("base = \"tiny/base.toml\"\nname = \"../elsewhere\"\n").find("name"),
+            std::string::npos);
   std::string huge = "base = \"tiny/base.toml\"\n";
   for (int axis = 0; axis < 16; ++axis)
-    huge += "[[axis]]\nkey = \"k.a" + std::to_string(axis) + "\"\nrange = {start = 0.0, stop = 1.0, count = 16}\n";
+    huge += "[[axis]]\nkey = \"k.a" + std::to_string(axis) +
+            "\"\nrange = {start = 0.0, stop = 1.0, count = 16}\n";
   EXPECT_NE(error_of(huge).find("more than 100000"), std::string::npos) << error_of(huge);
   // Two axes on one key would override each other; a misspelt exclusion would never match.
   EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"a.b\"\nvalues = [1]\n"
                      "[[axis]]\nkey = \"a.b\"\nvalues = [2]\n")
                 .find("axis[1].key"),
             std::string::npos);
-  EXPECT_NE(error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"kinematics.rpm\"\nvalues = [1.0]\n"
-                     "[[exclude]]\n\"kinematics.rmp\" = 1.0\n")
-                .find("kinematics.rmp"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("base = \"tiny/base.toml\"\n[[axis]]\nkey = \"kinematics.rpm\"\nvalues = [1.0]\n"
+               "[[exclude]]\n\"kinematics.rmp\" = 1.0\n")
+          .find("kinematics.rmp"),
+      std::string::npos);
 }
 
 TEST_F(Study, AnExclusionMatchesANumberHoweverItIsWritten) {
@@ -148,8 +162,9 @@ TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {
   // A runner on another host (an MPI run sharing the folder) is judged by its heartbeat.
   std::ofstream(store.lock_file(c)) << 12 << " another-host.example\n";
   EXPECT_EQ(store.state(c), CaseState::running);
-  std::filesystem::last_write_time(store.lock_file(c), std::filesystem::file_time_type::clock::now() - lock_expiry -
-                                                           std::chrono::seconds(1));
+  std::filesystem::last_write_time(
+      store.lock_file(c),
+      std::filesystem::file_time_type::clock::now() - lock_expiry - std::chrono::seconds(1));
   EXPECT_EQ(store.state(c), CaseState::partial);
   store.refresh(c);
   EXPECT_EQ(store.state(c), CaseState::running);
@@ -172,22 +187,26 @@ TEST_F(Study, CaseStoreReadsStatesFromTheFolder) {
 
 TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
   tiny_base();
-  const StudyPlan plan = plan_of("base = \"tiny/base.toml\"\n"
-                                 "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.2, 0.5, 1.5, 0.8]\n");
+  const StudyPlan plan = plan_of(
+      "base = \"tiny/base.toml\"\n"
+      "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.2, 0.5, 1.5, 0.8]\n");
   const auto cases = expand(plan);
   const CaseStore store(dir_ / "out");
-  const RunnerReport first = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
+  const RunnerReport first =
+      run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
   EXPECT_EQ(first.ran, 3u);
   EXPECT_EQ(first.failed, 1u);  // restitution 1.5 is rejected by the scenario reader
   EXPECT_EQ(store.state(cases[2]), CaseState::failed);
   std::ifstream failure(store.failure_file(cases[2]));
-  const std::string why((std::istreambuf_iterator<char>(failure)), std::istreambuf_iterator<char>());
+  const std::string why((std::istreambuf_iterator<char>(failure)),
+                        std::istreambuf_iterator<char>());
   EXPECT_NE(why.find("material.restitution"), std::string::npos) << why;
 
   // A crash took case 1 with it: its folder is gone. The rerun runs it alone.
   const auto stamp = std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json");
   std::filesystem::remove_all(store.run_folder(cases[1]));
-  const RunnerReport second = run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
+  const RunnerReport second =
+      run_cases(plan, cases, store, {SPREADSIM_BINARY, 2, 1, false, nullptr, {}});
   EXPECT_EQ(second.ran, 1u);
   EXPECT_EQ(second.skipped, 3u);
   EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[0]) / "metrics.json"), stamp);
@@ -204,14 +223,17 @@ TEST_F(Study, ResumedStudyRunsOnlyWhatIsMissingAndRecordsFailures) {
 TEST_F(Study, KilledRunnerResumesToCompletionWithoutRepeatingAFinishedCase) {
   // Cases of about 0.3 s each; the runner is killed with SIGKILL once some are done.
   test::write_tiny_base(dir_, "0.2", false);
-  const auto study = write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.friction\"\n"
-                                         "values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n");
+  const auto study = write("study.toml",
+                           "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.friction\"\n"
+                           "values = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]\n");
   const std::string out = (dir_ / "out").string();
-  const std::string command = std::string(SPREADSIM_BINARY) + " study " + study.string() + " --quiet --out " + out;
+  const std::string command =
+      std::string(SPREADSIM_BINARY) + " study " + study.string() + " --quiet --out " + out;
   const pid_t runner = ::fork();
   ASSERT_GE(runner, 0);
   if (runner == 0) {
-    ::execl("/bin/sh", "sh", "-c", ("exec " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command + " >/dev/null 2>&1").c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ConfigDocument document = ConfigDocument::from_file(study);
@@ -238,12 +260,15 @@ TEST_F(Study, KilledRunnerResumesToCompletionWithoutRepeatingAFinishedCase) {
   ASSERT_LT(finished, cases.size()) << "the study ended before it could be killed";
   std::vector<std::filesystem::file_time_type> stamps;
   for (const auto& c : cases)
-    if (store.state(c) == CaseState::done) stamps.push_back(std::filesystem::last_write_time(store.run_folder(c) / "metrics.json"));
+    if (store.state(c) == CaseState::done)
+      stamps.push_back(std::filesystem::last_write_time(store.run_folder(c) / "metrics.json"));
 
   EXPECT_EQ(std::system((command + " >/dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(done(), cases.size());
   for (std::size_t k = 0; k < stamps.size(); ++k)
-    EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[k]) / "metrics.json"), stamps[k]) << cases[k].name;
+    EXPECT_EQ(std::filesystem::last_write_time(store.run_folder(cases[k]) / "metrics.json"),
+              stamps[k])
+        << cases[k].name;
 }
 
 }  // namespace

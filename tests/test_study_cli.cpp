@@ -21,9 +21,10 @@ class StudyCli : public CliTest {
   // cases' kinetic energies differ.
   std::filesystem::path write_study() const {
     write_tiny_base(dir_, "2e-4");
-    return write("study.toml", "base = \"tiny/base.toml\"\n"
-                               "[[axis]]\nkey = \"simulation.duration_s\"\nvalues = [1e-4, 3e-4]\n"
-                               "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 0.8]\n");
+    return write("study.toml",
+                 "base = \"tiny/base.toml\"\n"
+                 "[[axis]]\nkey = \"simulation.duration_s\"\nvalues = [1e-4, 3e-4]\n"
+                 "[[axis]]\nkey = \"material.restitution\"\nvalues = [0.5, 0.8]\n");
   }
 
   // summary.json without what differs between identical runs (wall time and rate).
@@ -36,10 +37,12 @@ class StudyCli : public CliTest {
     return summary;
   }
 
-  int run_study(const std::string& launcher, const std::string& out, const std::string& options = "") const {
-    const std::string command = launcher + " " + SPREADSIM_BINARY + " study " + (dir_ / "study.toml").string() +
-                                " --out " + (dir_ / out).string() + " " + options + " >" +
-                                (dir_ / (out + ".stdout")).string() + " 2>" + (dir_ / (out + ".stderr")).string();
+  int run_study(const std::string& launcher, const std::string& out,
+                const std::string& options = "") const {
+    const std::string command = launcher + " " + SPREADSIM_BINARY + " study " +
+                                (dir_ / "study.toml").string() + " --out " + (dir_ / out).string() +
+                                " " + options + " >" + (dir_ / (out + ".stdout")).string() + " 2>" +
+                                (dir_ / (out + ".stderr")).string();
     return std::system(command.c_str());
   }
 };
@@ -52,10 +55,13 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
   ASSERT_EQ(serial["cases"].size(), 4u);
   for (const auto& row : serial["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
   // The cases differ: a longer fall ends with more kinetic energy.
-  EXPECT_GT(serial["cases"][2]["kinetic_energy_j"].get<double>(), serial["cases"][0]["kinetic_energy_j"].get<double>());
+  EXPECT_GT(serial["cases"][2]["kinetic_energy_j"].get<double>(),
+            serial["cases"][0]["kinetic_energy_j"].get<double>());
   EXPECT_EQ(summary_of("workers"), serial);
 
-  ASSERT_EQ(run("study " + (dir_ / "study.toml").string() + " --out " + (dir_ / "serial").string() + " --status"), 0);
+  ASSERT_EQ(run("study " + (dir_ / "study.toml").string() + " --out " + (dir_ / "serial").string() +
+                " --status"),
+            0);
   EXPECT_NE(stdout_text().find("done: 4"), std::string::npos) << stdout_text();
   EXPECT_NE(stdout_text().find("pending: 0"), std::string::npos) << stdout_text();
 }
@@ -69,7 +75,8 @@ TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
         "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"particles.file\"\n"
         "values = [\"particles.csv\", \"coincident.csv\"]\n");
   EXPECT_EQ(WEXITSTATUS(run_study("", "out")), 3);  // a run failed
-  EXPECT_NE(text_of(dir_ / "out.stderr").find("1 of 2 cases failed"), std::string::npos) << text_of(dir_ / "out.stderr");
+  EXPECT_NE(text_of(dir_ / "out.stderr").find("1 of 2 cases failed"), std::string::npos)
+      << text_of(dir_ / "out.stderr");
   const auto summary = summary_of("out");
   EXPECT_EQ(summary["cases"][0]["state"], "done");
   EXPECT_EQ(summary["cases"][1]["state"], "failed");
@@ -101,19 +108,25 @@ TEST_F(StudyCli, ACaseThatCannotStartStopsTheStudyBeforeAnyCaseRuns) {
 
 TEST_F(StudyCli, TwoRunnersOnOneStudyRunEachCaseOnce) {
   write_tiny_base(dir_, "0.2");  // cases of about 0.3 s, so that the two runners overlap
-  write("study.toml", "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\n"
-                      "values = [0.3, 0.4, 0.5, 0.6, 0.7, 0.8]\n");
-  const std::string one = std::string(SPREADSIM_BINARY) + " study " + (dir_ / "study.toml").string() + " --out " +
-                          (dir_ / "out").string() + " --workers 1 --threads-per-case 1";
+  write("study.toml",
+        "base = \"tiny/base.toml\"\n[[axis]]\nkey = \"material.restitution\"\n"
+        "values = [0.3, 0.4, 0.5, 0.6, 0.7, 0.8]\n");
+  const std::string one = std::string(SPREADSIM_BINARY) + " study " +
+                          (dir_ / "study.toml").string() + " --out " + (dir_ / "out").string() +
+                          " --workers 1 --threads-per-case 1";
   const std::string both = "(" + one + " > " + (dir_ / "a.log").string() + " 2>&1; echo $? >> " +
-                           (dir_ / "a.log").string() + ") & (" + one + " > " + (dir_ / "b.log").string() + " 2>&1" +
-                           "; echo $? >> " + (dir_ / "b.log").string() + ") & wait";
+                           (dir_ / "a.log").string() + ") & (" + one + " > " +
+                           (dir_ / "b.log").string() + " 2>&1" + "; echo $? >> " +
+                           (dir_ / "b.log").string() + ") & wait";
   ASSERT_EQ(std::system(both.c_str()), 0);
   const std::string logs = text_of(dir_ / "a.log") + text_of(dir_ / "b.log");
   std::size_t started = 0;
-  for (auto at = logs.find(" started"); at != std::string::npos; at = logs.find(" started", at + 1)) ++started;
+  for (auto at = logs.find(" started"); at != std::string::npos; at = logs.find(" started", at + 1))
+    ++started;
   EXPECT_EQ(started, 6u) << logs;
-  EXPECT_NE(logs.find("another runner has taken it"), std::string::npos) << "the runners did not overlap:\n" << logs;
+  EXPECT_NE(logs.find("another runner has taken it"), std::string::npos)
+      << "the runners did not overlap:\n"
+      << logs;
   EXPECT_EQ(logs.find("FAILED"), std::string::npos) << logs;
   for (int i = 0; i < 6; ++i) {
     const auto name = "case_000" + std::to_string(i);
@@ -126,11 +139,14 @@ TEST_F(StudyCli, TwoRunnersOnOneStudyRunEachCaseOnce) {
 TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   // Two kinematics of a 300-particle spread share one preparation.
   const std::string mini = std::string(SPREADSIM_TEST_DATA_DIR) + "/spreading_mini.toml";
-  write("study.toml", "base = \"" + mini + "\"\n"
-                      "[set]\n\"powder.particles\" = 300\n\"geometry.reservoir_length_mm\" = 0.7\n"
-                      "\"geometry.bed_length_mm\" = 0.5\n\"analysis.window_start_mm\" = 0.1\n"
-                      "\"analysis.window_length_mm\" = 0.3\n"
-                      "[[axis]]\nkey = \"kinematics.type\"\nvalues = [\"none\", \"transverse_oscillation\"]\n");
+  write(
+      "study.toml",
+      "base = \"" + mini +
+          "\"\n"
+          "[set]\n\"powder.particles\" = 300\n\"geometry.reservoir_length_mm\" = 0.7\n"
+          "\"geometry.bed_length_mm\" = 0.5\n\"analysis.window_start_mm\" = 0.1\n"
+          "\"analysis.window_length_mm\" = 0.3\n"
+          "[[axis]]\nkey = \"kinematics.type\"\nvalues = [\"none\", \"transverse_oscillation\"]\n");
   ASSERT_EQ(run_study("", "shared"), 0) << text_of(dir_ / "shared.stderr");
   ASSERT_EQ(run_study("", "alone", "--no-shared-preparation"), 0) << text_of(dir_ / "alone.stderr");
   EXPECT_NE(text_of(dir_ / "shared.stdout").find("shared preparations: 1"), std::string::npos);
@@ -140,7 +156,8 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
             2);  // the preparation and its log
   const auto shared = summary_of("shared");
   for (const auto& row : shared["cases"]) EXPECT_EQ(row["state"], "done") << row.dump();
-  EXPECT_NE(shared["cases"][0]["packing_fraction_mean"], shared["cases"][1]["packing_fraction_mean"]);
+  EXPECT_NE(shared["cases"][0]["packing_fraction_mean"],
+            shared["cases"][1]["packing_fraction_mean"]);
   EXPECT_EQ(summary_of("alone"), shared);
   // summary.csv says how each case's tool moved, and gives the transverse oscillation's layer
   // wavelength where xray fit-wavelength reads it.
@@ -169,7 +186,8 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   ASSERT_EQ(std::system(report.c_str()), 0);
   const auto results = lines_of(dir_ / "report" / "results.csv");
   ASSERT_EQ(results.size(), 3u);
-  EXPECT_EQ(results[0].rfind("case,kinematics_type,frequency_hz,amplitude_mm,", 0), 0u) << results[0];
+  EXPECT_EQ(results[0].rfind("case,kinematics_type,frequency_hz,amplitude_mm,", 0), 0u)
+      << results[0];
   EXPECT_EQ(results[1].rfind("case_0000,none,", 0), 0u) << results[1];
   EXPECT_EQ(results[2].rfind("case_0001,transverse_oscillation,477.0,0.087,", 0), 0u) << results[2];
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "packing_vs_frequency.png"));
@@ -185,14 +203,17 @@ TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {
   // Root is allowed (containers); more ranks than cores is fine for cases this small. Under
   // AddressSanitizer, leak checks stay with the serial runs: Open MPI's own start-up allocations
   // are never freed, in dlopen'ed modules no suppression can name.
-  const std::string mpirun = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ASAN_OPTIONS=detect_leaks=0 ") +
+  const std::string mpirun = std::string(
+                                 "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                                 "ASAN_OPTIONS=detect_leaks=0 ") +
                              SPREADSIM_MPIEXEC + " --oversubscribe -n ";
   for (const char* ranks : {"2", "3"}) {
     const std::string out = std::string("mpi") + ranks;
     ASSERT_EQ(run_study(mpirun + ranks, out), 0) << text_of(dir_ / (out + ".stderr"));
     EXPECT_EQ(summary_of(out), summary_of("serial")) << ranks << " ranks";
     const std::string log = text_of(dir_ / (out + ".stderr"));
-    EXPECT_NE(log.find("on rank 1"), std::string::npos) << log;  // cases went out to the other ranks
+    EXPECT_NE(log.find("on rank 1"), std::string::npos)
+        << log;  // cases went out to the other ranks
     EXPECT_NE(log.find(std::string("MPI ranks")), std::string::npos) << log;
   }
 #endif

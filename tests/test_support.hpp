@@ -50,7 +50,8 @@ inline dem::ParticleStore random_gas(int count, double size, unsigned seed, doub
     for (std::size_t k = 0; k < p.size() && free; ++k)
       free = norm(p.position[k] - x) > p.radius[k] + r + 1e-6;
     if (!free) continue;
-    const Vec3 v{speed * (2 * unit(rng) - 1), speed * (2 * unit(rng) - 1), speed * (2 * unit(rng) - 1)};
+    const Vec3 v{speed * (2 * unit(rng) - 1), speed * (2 * unit(rng) - 1),
+                 speed * (2 * unit(rng) - 1)};
     p.add(static_cast<std::int64_t>(p.size()) + 1, x, r, 4430.0, v);
   }
   return p;

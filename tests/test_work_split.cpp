@@ -30,7 +30,8 @@ TEST(WorkSplit, CostlyRowsGoToSmallerParts) {
   EXPECT_EQ(bounds.front(), 0u);
   EXPECT_EQ(bounds.back(), 1000u);
   const double share = cost_of(cost, 0, 1000) / 4;
-  for (int t = 0; t < 4; ++t) EXPECT_NEAR(cost_of(cost, bounds[t], bounds[t + 1]), share, 8.0) << "part " << t;
+  for (int t = 0; t < 4; ++t)
+    EXPECT_NEAR(cost_of(cost, bounds[t], bounds[t + 1]), share, 8.0) << "part " << t;
   EXPECT_LT(bounds[1], 200u);  // the first part is all dense rows
 }
 

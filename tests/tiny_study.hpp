@@ -7,7 +7,8 @@
 
 namespace spreadsim::test {
 
-inline std::filesystem::path write_tiny_base(const std::filesystem::path& dir, const std::string& duration_s,
+inline std::filesystem::path write_tiny_base(const std::filesystem::path& dir,
+                                             const std::string& duration_s,
                                              bool with_floor = true) {
   const auto folder = dir / "tiny";
   std::filesystem::create_directories(folder);
@@ -16,7 +17,9 @@ inline std::filesystem::path write_tiny_base(const std::filesystem::path& dir, c
   std::ofstream(folder / "base.toml")
       << "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
       << "[simulation]\nduration_s = " << duration_s << "\n[particles]\nfile = \"particles.csv\"\n"
-      << (with_floor ? "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n" : "");
+      << (with_floor
+              ? "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n"
+              : "");
   return folder / "base.toml";
 }
 

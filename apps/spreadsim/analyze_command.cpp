@@ -106,7 +106,8 @@ void analyze(const AnalyzeArguments& args) {
 void add_analyze_command(CLI::App& app) {
   auto a = std::make_shared<AnalyzeArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "analyze", "Layer quality of a particle state: packing-fraction field, simulated X-ray maps, PSD");
+      "analyze",
+      "Layer quality of a particle state: packing-fraction field, simulated X-ray maps, PSD");
   cmd->add_option("state", a->state, "Particle state: CSV (id,x,y,z,diameter,...) or a .vtp frame")
       ->required()
       ->check(CLI::ExistingFile);
@@ -114,20 +115,25 @@ void add_analyze_command(CLI::App& app) {
       ->required()
       ->delimiter(',')
       ->expected(4);
-  cmd->add_option("--substrate-z-mm", a->substrate_z_mm, "Height of the substrate [mm] (default 0)");
-  cmd->add_option("--thickness-um", a->thickness_um,
-                  "Layer thickness for the packing map depth/T [um] (default: the mean layer height)")
+  cmd->add_option("--substrate-z-mm", a->substrate_z_mm,
+                  "Height of the substrate [mm] (default 0)");
+  cmd->add_option(
+         "--thickness-um", a->thickness_um,
+         "Layer thickness for the packing map depth/T [um] (default: the mean layer height)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--periodic-width-mm", a->periodic_width_mm,
-                  "Period of y [mm]: spheres crossing it count on both sides (default: not periodic)")
+  cmd->add_option(
+         "--periodic-width-mm", a->periodic_width_mm,
+         "Period of y [mm]: spheres crossing it count on both sides (default: not periodic)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--bin-um", a->bin_um, "Packing-field bin size [um] (default 100)")->check(CLI::PositiveNumber);
+  cmd->add_option("--bin-um", a->bin_um, "Packing-field bin size [um] (default 100)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--voxel-um", a->voxel_um, "Voxel size for the bin volumes [um] (default 2.5)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--pixel-um", a->pixel_um, "Effective-depth pixel size [um] (default 10)")
       ->check(CLI::PositiveNumber);
   add_statistics_options(cmd, a->statistics);
-  cmd->add_flag("--no-plots", a->no_plots, "Do not run tools/plot_layer.py for the CDF and PSD plots");
+  cmd->add_flag("--no-plots", a->no_plots,
+                "Do not run tools/plot_layer.py for the CDF and PSD plots");
   cmd->add_option("--out", a->out, "Folder to write (default: analysis/ beside the state file)");
   cmd->callback([a] { analyze(*a); });
 }

@@ -34,7 +34,8 @@ std::vector<std::string> workload_names() {
 }
 
 // Times `steps` after `warmup` untimed ones (as the peers' inputs do) and prints the figures.
-void time_and_report(dem::Simulation& sim, const BenchArguments& args, long steps, const std::string& source) {
+void time_and_report(dem::Simulation& sim, const BenchArguments& args, long steps,
+                     const std::string& source) {
   sim.run(args.warmup);
   const auto builds_before = sim.counters().neighbour_builds;
   const auto refreshes_before = sim.close_pair_refreshes();
@@ -43,14 +44,18 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
   const double t0 = sim.time();
   const auto start = std::chrono::steady_clock::now();
   sim.run(steps);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("workload: %s (%s)\n", args.workload.c_str(), source.c_str());
   std::printf("threads: %d\n", omp_get_max_threads());
   std::printf("simulated_time_s: %.6g to %.6g\n", t0, sim.time());
-  std::printf("particles_removed: %lld\n", static_cast<long long>(sim.counters().particles_removed - removed_before));
+  std::printf("particles_removed: %lld\n",
+              static_cast<long long>(sim.counters().particles_removed - removed_before));
   std::printf("timed_steps: %ld\n", steps);
-  std::printf("neighbour_builds: %lld\n", static_cast<long long>(sim.counters().neighbour_builds - builds_before));
-  std::printf("close_pair_refreshes: %lld\n", static_cast<long long>(sim.close_pair_refreshes() - refreshes_before));
+  std::printf("neighbour_builds: %lld\n",
+              static_cast<long long>(sim.counters().neighbour_builds - builds_before));
+  std::printf("close_pair_refreshes: %lld\n",
+              static_cast<long long>(sim.close_pair_refreshes() - refreshes_before));
   std::printf("neighbour_pairs: %zu\n", sim.neighbours().pair_count());
   std::printf("close_pairs: %zu\n", sim.close_pair_count());
   std::printf("touching_pairs: %zu\n", sim.touching_pairs());
@@ -64,10 +69,15 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
 void bench(const BenchArguments& args) {
   use_threads(args.threads);
   if (is_spread_workload(args.workload)) {
-    if (!args.particles.empty()) throw Error("--particles is for the static workloads; a spread workload starts from --prepare DIR");
-    const std::filesystem::path folder = args.prepare.empty() ? "runs/bench/" + args.workload : args.prepare;
-    auto bench = process::load_spread_benchmark(args.workload, folder, args.quiet ? nullptr : &std::cerr);
-    const long steps = args.steps > 0 ? args.steps : (args.workload == "paper-spread" ? 2000 : 20000);
+    if (!args.particles.empty())
+      throw Error(
+          "--particles is for the static workloads; a spread workload starts from --prepare DIR");
+    const std::filesystem::path folder =
+        args.prepare.empty() ? "runs/bench/" + args.workload : args.prepare;
+    auto bench =
+        process::load_spread_benchmark(args.workload, folder, args.quiet ? nullptr : &std::cerr);
+    const long steps =
+        args.steps > 0 ? args.steps : (args.workload == "paper-spread" ? 2000 : 20000);
     time_and_report(*bench.simulation, args, steps, (folder / "at_heap.bin").string());
     return;
   }
@@ -82,24 +92,30 @@ void bench(const BenchArguments& args) {
 
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArguments>();
-  CLI::App* cmd = app.add_subcommand("bench", "Throughput benchmark on a shared workload or the spreading job");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Throughput benchmark on a shared workload or the spreading job");
   cmd->add_option("workload", args->workload,
-                  "cohesive-pack or cohesive-pile (static, shared/bench/), paper-spread or demo-spread (the spread "
-                  "stage of the reference study's case or of the default job, from the tool's first contact)")
+                  "cohesive-pack or cohesive-pile (static, shared/bench/), paper-spread or "
+                  "demo-spread (the spread "
+                  "stage of the reference study's case or of the default job, from the tool's "
+                  "first contact)")
       ->required()
       ->check(CLI::IsMember(workload_names()));
   cmd->add_option("--particles", args->particles,
                   "Initial state (default: shared/bench/<workload>/particles.txt)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--prepare", args->prepare,
-                  "Spread workloads: folder of the starting state, made there once (preparation and the approach "
+                  "Spread workloads: folder of the starting state, made there once (preparation "
+                  "and the approach "
                   "to the heap; default runs/bench/<workload>) and reused")
       ->check(CLI::NonexistentPath | CLI::ExistingDirectory);
-  cmd->add_option("--steps", args->steps, "Timed steps (default 20000; paper-spread 2000)")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", args->steps, "Timed steps (default 20000; paper-spread 2000)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet", args->quiet, "No progress lines while the starting state is made");
   cmd->add_option("--warmup", args->warmup, "Untimed steps before timing (default 100)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args->threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")
+  cmd->add_option("--threads", args->threads,
+                  "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { bench(*args); });
 }

@@ -43,14 +43,20 @@ void add_kinematics_command(CLI::App& app) {
       "equivalent",
       "Surface speed of a counter-rotation at R rpm and the oscillation frequencies with the same "
       "peak surface speed (2 pi f theta0 R angular, 2 pi f u0 transverse)");
-  eq->add_option("--rpm", a->rpm, "Equivalent rotational velocity [rpm]")->required()->check(CLI::PositiveNumber);
-  eq->add_option("--diameter-mm", a->diameter_mm, "Roller diameter [mm] (default 10)")->check(CLI::PositiveNumber);
-  auto* deg = eq->add_option("--amplitude-deg", a->amplitude_deg, "Angular oscillation amplitude [deg]")
-                  ->check(CLI::PositiveNumber);
-  auto* mm = eq->add_option("--amplitude-mm", a->amplitude_mm, "Transverse oscillation amplitude [mm]")
-                 ->check(CLI::PositiveNumber);
+  eq->add_option("--rpm", a->rpm, "Equivalent rotational velocity [rpm]")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  eq->add_option("--diameter-mm", a->diameter_mm, "Roller diameter [mm] (default 10)")
+      ->check(CLI::PositiveNumber);
+  auto* deg =
+      eq->add_option("--amplitude-deg", a->amplitude_deg, "Angular oscillation amplitude [deg]")
+          ->check(CLI::PositiveNumber);
+  auto* mm =
+      eq->add_option("--amplitude-mm", a->amplitude_mm, "Transverse oscillation amplitude [mm]")
+          ->check(CLI::PositiveNumber);
   eq->callback([a, deg, mm] {
-    if (deg->count() == 0 && mm->count() == 0) throw Error("give --amplitude-deg, --amplitude-mm or both");
+    if (deg->count() == 0 && mm->count() == 0)
+      throw Error("give --amplitude-deg, --amplitude-mm or both");
     equivalent(*a);
   });
 }

@@ -26,20 +26,22 @@ void require_finite_flags(CLI::App& app) {
       [](std::string& text) {
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
-        return end != text.c_str() && !std::isfinite(value) ? "must be a finite number, got " + text : std::string();
+        return end != text.c_str() && !std::isfinite(value) ? "must be a finite number, got " + text
+                                                            : std::string();
       },
       "");
   for (CLI::Option* option : app.get_options())
     if (option->get_type_name().find("FLOAT") != std::string::npos) option->check(finite);
-  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) require_finite_flags(*command);
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+    require_finite_flags(*command);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"spreadsim: discrete element simulation of powder spreading"};
-  app.set_version_flag("--version", std::string("spreadsim ") + spreadsim::build_info::version + " (" +
-                                        spreadsim::build_info::commit() + ")");
+  app.set_version_flag("--version", std::string("spreadsim ") + spreadsim::build_info::version +
+                                        " (" + spreadsim::build_info::commit() + ")");
   app.require_subcommand(1);
   spreadsim::cli::add_run_command(app);
   spreadsim::cli::add_analyze_command(app);

@@ -17,7 +17,8 @@ void run_plot_script(const std::string& script, const std::string& arguments,
                               (arguments.empty() ? "" : " ") + "'" + folder.string() +
                               "' >/dev/null 2>&1";
   if (std::system(command.c_str()) != 0)
-    std::cerr << "spreadsim " << who << ": plots skipped (needs python3-matplotlib): " << path << "\n";
+    std::cerr << "spreadsim " << who << ": plots skipped (needs python3-matplotlib): " << path
+              << "\n";
 }
 
 }  // namespace spreadsim::cli

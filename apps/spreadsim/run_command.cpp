@@ -43,7 +43,9 @@ std::string default_scenario() {
   return (data_dir() / "scenarios/spreading_demo/spreading_demo.toml").string();
 }
 
-std::ostream* progress_stream(const RunArguments& args) { return args.quiet ? nullptr : &std::cerr; }
+std::ostream* progress_stream(const RunArguments& args) {
+  return args.quiet ? nullptr : &std::cerr;
+}
 
 void report(const process::SpreadingOutcome& outcome) {
   if (!outcome.finished) {
@@ -53,15 +55,17 @@ void report(const process::SpreadingOutcome& outcome) {
   const auto& m = outcome.metrics;
   if (outcome.preparation) {
     std::cout << "prepared: " << outcome.folder.string() << "\n"
-              << "t = " << m["time_s"] << " s after " << m["steps"] << " steps, wall time: " << m["wall_time_s"]
-              << " s\nspread from it with: spreadsim run SCENARIO --from-preparation " << outcome.folder.string() << "\n";
+              << "t = " << m["time_s"] << " s after " << m["steps"]
+              << " steps, wall time: " << m["wall_time_s"]
+              << " s\nspread from it with: spreadsim run SCENARIO --from-preparation "
+              << outcome.folder.string() << "\n";
     return;
   }
   std::cout << "run folder: " << outcome.folder.string() << "\n"
             << "steps: " << m["steps"] << ", wall time: " << m["wall_time_s"]
             << " s, particle-steps/s: " << m["particle_steps_per_s"] << "\n";
-  for (const char* key : {"packing_fraction_mean", "packing_fraction_std", "mean_layer_height_um", "coverage",
-                          "particles_removed"})
+  for (const char* key : {"packing_fraction_mean", "packing_fraction_std", "mean_layer_height_um",
+                          "coverage", "particles_removed"})
     std::cout << key << ": " << m[key] << "\n";
 }
 
@@ -70,7 +74,8 @@ void report(const process::SpreadingOutcome& outcome) {
 void refuse_to_replace(const std::filesystem::path& out, const RunArguments& args) {
   const std::filesystem::path partial = out.string() + ".partial";
   if (io::has_checkpoint(partial))
-    throw Error(partial.string() + " holds an unfinished run: continue it with `spreadsim run --restart " +
+    throw Error(partial.string() +
+                " holds an unfinished run: continue it with `spreadsim run --restart " +
                 partial.string() + "`, or remove that folder to start afresh");
   if (std::filesystem::exists(out) && !args.overwrite)
     throw Error(out.string() + " exists: name another --out, or give --overwrite to replace it");
@@ -87,9 +92,9 @@ void run_spreading(const process::SpreadingScenario& scenario, const std::filesy
   options.preparation_only = args.preparation_only;
   if (!args.from_preparation.empty()) options.from_preparation = args.from_preparation;
   if (!args.quiet)
-    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles << " particles, "
-              << to_string(scenario.kinematics.type) << ", " << omp_get_max_threads() << " threads) -> " << out.string()
-              << "\n";
+    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles
+              << " particles, " << to_string(scenario.kinematics.type) << ", "
+              << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
   report(process::run_spreading(scenario, options));
 }
 
@@ -116,7 +121,8 @@ void restart(const RunArguments& args) {
 void run(const RunArguments& args) {
   use_threads(args.threads);
   if (!args.restart.empty()) {
-    if (!args.from_preparation.empty()) throw Error("--restart and --from-preparation exclude each other");
+    if (!args.from_preparation.empty())
+      throw Error("--restart and --from-preparation exclude each other");
     if (args.check)
       throw Error(
           "--check reads a scenario before a run; a restart continues one as it was checked");
@@ -130,7 +136,8 @@ void run(const RunArguments& args) {
   if (process::is_spreading_scenario(document)) {
     const process::SpreadingScenario scenario = process::read_spreading_scenario(document);
     const std::string suffix = args.preparation_only ? "-preparation" : "";
-    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name + suffix : args.out, args, false);
+    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name + suffix : args.out,
+                         args, false);
   }
   if (args.pause_at_s > 0.0 || args.preparation_only || !args.from_preparation.empty())
     throw Error("--pause-at-s, --from-preparation and prepare need a spreading scenario");
@@ -140,8 +147,8 @@ void run(const RunArguments& args) {
   if (!args.quiet)
     std::cerr << "spreadsim run: " << file << " (" << scenario.particles.size() << " particles, "
               << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
-  const auto metrics = process::run_explicit_scenario(
-      scenario, {out, args.quiet ? nullptr : &std::cerr});
+  const auto metrics =
+      process::run_explicit_scenario(scenario, {out, args.quiet ? nullptr : &std::cerr});
   std::cout << "run folder: " << out.string() << "\n"
             << "steps: " << metrics["steps"] << ", wall time: " << metrics["wall_time_s"]
             << " s, particle-steps/s: " << metrics["particle_steps_per_s"] << "\n"
@@ -151,24 +158,30 @@ void run(const RunArguments& args) {
 // The options `run` and `prepare` share.
 void add_common_options(CLI::App* cmd, RunArguments& args) {
   cmd->add_option("scenario", args.scenario, "Scenario TOML file");
-  cmd->add_option("--threads", args.threads, "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--set", args.overrides, "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
+  cmd->add_option("--threads", args.threads,
+                  "OpenMP threads (default: OMP_NUM_THREADS, else the cores idle at the start)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", args.overrides,
+                  "Override a scenario key, e.g. --set material.restitution=0.6 (repeatable)");
   cmd->add_option(
       "--unset", args.unset,
       "Remove a scenario key so that its default applies, before any --set, e.g. --unset "
       "kinematics.frequency_hz --set kinematics.rpm=250 (repeatable)");
   cmd->add_flag("--quiet", args.quiet, "No progress lines on stderr");
   cmd->add_option("--restart", args.restart,
-                  "Continue an unfinished spreading run or preparation from the checkpoint in DIR (its .partial folder)");
+                  "Continue an unfinished spreading run or preparation from the checkpoint in DIR "
+                  "(its .partial folder)");
   cmd->add_option("--pause-at-s", args.pause_at_s,
-                  "Spreading runs: write a checkpoint at this simulated time [s] and stop (continue with --restart)")
+                  "Spreading runs: write a checkpoint at this simulated time [s] and stop "
+                  "(continue with --restart)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--check", args.check,
                 "Read and resolve the scenario as the run would (particles, tool, steps, frames, "
                 "memory), print "
                 "what it would run and stop; an error is the one the run would stop at");
-  cmd->add_flag("--overwrite", args.overwrite,
-                "Replace the output folder if it exists (an unfinished run's checkpoint is never replaced)");
+  cmd->add_flag(
+      "--overwrite", args.overwrite,
+      "Replace the output folder if it exists (an unfinished run's checkpoint is never replaced)");
 }
 }  // namespace
 
@@ -180,19 +193,23 @@ void add_run_command(CLI::App& app) {
           default_scenario() + ")");
   add_common_options(cmd, *args);
   cmd->add_option("--out", args->out, "Run folder to write (default: runs/<scenario name>)");
-  cmd->add_option("--from-preparation", args->from_preparation,
-                  "Spreading runs: start the spread stage from the prepared powder in DIR (made by `spreadsim "
-                  "prepare` from a scenario that differs at most in kinematics, traverse velocity, tool stop, relax, "
-                  "analysis and output)");
+  cmd->add_option(
+      "--from-preparation", args->from_preparation,
+      "Spreading runs: start the spread stage from the prepared powder in DIR (made by `spreadsim "
+      "prepare` from a scenario that differs at most in kinematics, traverse velocity, tool stop, "
+      "relax, "
+      "analysis and output)");
   cmd->callback([args] { run(*args); });
 
   auto prepare_args = std::make_shared<RunArguments>();
   prepare_args->preparation_only = true;
   CLI::App* prepare = app.add_subcommand(
-      "prepare", "Fill, settle and lift a spreading scenario's powder once, for runs that start from it "
-                 "(spreadsim run --from-preparation DIR)");
+      "prepare",
+      "Fill, settle and lift a spreading scenario's powder once, for runs that start from it "
+      "(spreadsim run --from-preparation DIR)");
   add_common_options(prepare, *prepare_args);
-  prepare->add_option("--out", prepare_args->out, "Preparation folder to write (default: runs/<scenario name>-preparation)");
+  prepare->add_option("--out", prepare_args->out,
+                      "Preparation folder to write (default: runs/<scenario name>-preparation)");
   prepare->callback([prepare_args] { run(*prepare_args); });
 }
 

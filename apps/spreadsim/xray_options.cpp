@@ -73,9 +73,8 @@ void add_conversion_options(CLI::App* cmd, ConversionArguments& a) {
   cmd->add_option("--attenuation-csv", a.attenuation_csv,
                   "Element mu/rho table (default: data/reference/xray_mass_attenuation.csv)")
       ->check(CLI::ExistingFile);
-  cmd->add_option(
-         "--composition-csv", a.composition_csv,
-         "Alloy composition element,wt_pct (default: data/reference/ti64_composition.csv)")
+  cmd->add_option("--composition-csv", a.composition_csv,
+                  "Alloy composition element,wt_pct (default: data/reference/ti64_composition.csv)")
       ->check(CLI::ExistingFile);
 }
 

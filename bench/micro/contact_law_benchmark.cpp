@@ -38,14 +38,18 @@ PairSample pile_pairs() {
       const std::uint32_t j = nl.partner[k];
       const Vec3 d = nl.offset(k, p.position);
       const double distance = norm(d), radius_sum = p.radius[i] + p.radius[j];
-      const double gap = distance - radius_sum, r_star = dem::effective_radius(p.radius[i], p.radius[j]);
+      const double gap = distance - radius_sum,
+                   r_star = dem::effective_radius(p.radius[i], p.radius[j]);
       if (gap > Law::reach(r_star, s.params)) continue;
-      s.geometry.push_back({(1.0 / distance) * d, gap, r_star, dem::root_effective_mass(p.mass[i], p.mass[j]),
-                            p.radius[i] + 0.5 * gap, p.radius[j] + 0.5 * gap});
-      s.motion.push_back({p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]});
+      s.geometry.push_back({(1.0 / distance) * d, gap, r_star,
+                            dem::root_effective_mass(p.mass[i], p.mass[j]), p.radius[i] + 0.5 * gap,
+                            p.radius[j] + 0.5 * gap});
+      s.motion.push_back(
+          {p.velocity[i], p.velocity[j], p.angular_velocity[i], p.angular_velocity[j]});
       s.history.push_back(nl.history[k]);
-      s.input.push_back({d, p.radius[i], p.radius[j], r_star, dem::root_effective_mass(p.mass[i], p.mass[j]),
-                         s.motion.back(), nl.history[k]});
+      s.input.push_back({d, p.radius[i], p.radius[j], r_star,
+                         dem::root_effective_mass(p.mass[i], p.mass[j]), s.motion.back(),
+                         nl.history[k]});
     }
   return s;
 }
@@ -57,14 +61,16 @@ void BM_ContactLaw(benchmark::State& state) {
   for (const auto& g : s.geometry) overlapping += g.gap < 0.0;
   Vec3 sum{};
   for (auto _ : state) {
-    for (std::size_t k = 0; k < n; ++k) sum += Law::evaluate(s.geometry[k], s.motion[k], s.history[k], s.params, s.dt).force_i;
+    for (std::size_t k = 0; k < n; ++k)
+      sum += Law::evaluate(s.geometry[k], s.motion[k], s.history[k], s.params, s.dt).force_i;
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.counters["contacts"] = static_cast<double>(n);
   state.counters["overlapping"] = static_cast<double>(overlapping);
   state.counters["ns_per_contact"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactLaw)->Unit(benchmark::kMillisecond);
 
@@ -77,7 +83,8 @@ void BM_ContactLawBatch(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t first = 0; first < n; first += dem::PairBatch::capacity) {
       const std::size_t last = std::min(n, first + dem::PairBatch::capacity);
-      for (std::size_t k = first; k < last; ++k) batch.add({static_cast<std::uint32_t>(k), 0, 1}, s.input[k]);
+      for (std::size_t k = first; k < last; ++k)
+        batch.add({static_cast<std::uint32_t>(k), 0, 1}, s.input[k]);
       batch.evaluate<Law>(s.params, s.dt);
       sum += batch.result(0).force_i;
       batch.clear();
@@ -86,7 +93,8 @@ void BM_ContactLawBatch(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.counters["ns_per_contact"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactLawBatch)->Unit(benchmark::kMillisecond);
 
@@ -97,8 +105,8 @@ void BM_PileStep(benchmark::State& state) {
   for (auto _ : state) sim.step();
   const double n = static_cast<double>(sim.particles().size());
   state.counters["pairs"] = static_cast<double>(sim.neighbours().pair_count());
-  state.counters["ns_per_particle_step"] =
-      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PileStep)->Unit(benchmark::kMillisecond);
 

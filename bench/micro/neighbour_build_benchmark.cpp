@@ -19,8 +19,8 @@ void BM_NeighbourBuild(benchmark::State& state) {
   }
   const double n = static_cast<double>(particles.size());
   state.counters["pairs"] = static_cast<double>(list.pair_count());
-  state.counters["ns_per_particle"] =
-      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_NeighbourBuild)->Unit(benchmark::kMillisecond);
 

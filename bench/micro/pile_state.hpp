@@ -6,7 +6,8 @@
 namespace spreadsim::bench {
 
 inline dem::Simulation settled_pile(int steps = 20) {
-  auto w = process::load_benchmark_workload("cohesive-pile", process::default_workload_particles("cohesive-pile"));
+  auto w = process::load_benchmark_workload("cohesive-pile",
+                                            process::default_workload_particles("cohesive-pile"));
   dem::Simulation sim(w.settings, std::move(w.particles), w.walls);
   sim.run(steps);
   return sim;

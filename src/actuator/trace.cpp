@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/csv_table.hpp"
 #include "actuator/csv_writer.hpp"
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 
 namespace spreadsim::actuator {

@@ -26,7 +26,8 @@ void for_each_covered_pixel(const std::vector<Sphere>& spheres, const LayerWindo
     return std::max(0L, static_cast<long>(std::ceil((lo - origin) / step - 0.5)));
   };
   const auto last = [](double hi, double origin, double step, std::size_t n) {
-    return std::min(static_cast<long>(n) - 1, static_cast<long>(std::floor((hi - origin) / step - 0.5)));
+    return std::min(static_cast<long>(n) - 1,
+                    static_cast<long>(std::floor((hi - origin) / step - 0.5)));
   };
   for (const Sphere& s : with_periodic_images(spheres, w)) {
     const double r = s.radius;
@@ -44,10 +45,12 @@ void for_each_covered_pixel(const std::vector<Sphere>& spheres, const LayerWindo
 
 }  // namespace
 
-Map2D effective_depth_map(const std::vector<Sphere>& spheres, const LayerWindow& w, double pixel_m) {
+Map2D effective_depth_map(const std::vector<Sphere>& spheres, const LayerWindow& w,
+                          double pixel_m) {
   Map2D depth = empty_map(w, pixel_m);
-  for_each_covered_pixel(spheres, w, depth,
-                         [](double& value, double half_chord, const Sphere&) { value += 2.0 * half_chord; });
+  for_each_covered_pixel(spheres, w, depth, [](double& value, double half_chord, const Sphere&) {
+    value += 2.0 * half_chord;
+  });
   return depth;
 }
 

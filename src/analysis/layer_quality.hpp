@@ -14,19 +14,21 @@ namespace spreadsim::analysis {
 struct LayerAnalysisSettings : MapStatisticsSettings {
   LayerWindow window;
   PackingFieldSettings packing;
-  double pixel_m = 10e-6;                    // effective-depth pixels
-  std::optional<double> layer_thickness_m;   // packing map = depth / thickness; default: mean layer height
+  double pixel_m = 10e-6;  // effective-depth pixels
+  std::optional<double>
+      layer_thickness_m;  // packing map = depth / thickness; default: mean layer height
 };
 
 struct LayerQuality {
   PackingField field;
-  Map2D effective_depth;     // [m]
-  Map2D top_surface;         // [m] above the substrate
-  Map2D packing_map;         // depth / thickness
+  Map2D effective_depth;  // [m]
+  Map2D top_surface;      // [m] above the substrate
+  Map2D packing_map;      // depth / thickness
   double layer_thickness_m = 0.0;
-  MapSummary depth;          // statistics of effective_depth
+  MapSummary depth;  // statistics of effective_depth
 };
 
-LayerQuality analyse_layer(const std::vector<Sphere>& spheres, const LayerAnalysisSettings& settings);
+LayerQuality analyse_layer(const std::vector<Sphere>& spheres,
+                           const LayerAnalysisSettings& settings);
 
 }  // namespace spreadsim::analysis

@@ -40,7 +40,8 @@ void apply_hann(std::vector<double>& field, std::size_t nx, std::size_t ny) {
   double msx = 0.0, msy = 0.0;
   for (double w : wx) msx += w * w;
   for (double w : wy) msy += w * w;
-  const double scale = 1.0 / std::sqrt(msx / static_cast<double>(nx) * msy / static_cast<double>(ny));
+  const double scale =
+      1.0 / std::sqrt(msx / static_cast<double>(nx) * msy / static_cast<double>(ny));
   for (std::size_t iy = 0; iy < ny; ++iy)
     for (std::size_t ix = 0; ix < nx; ++ix) field[iy * nx + ix] *= wx[ix] * wy[iy] * scale;
 }
@@ -54,7 +55,8 @@ std::vector<double> half_power(std::vector<double>& field, std::size_t nx, std::
 }
 
 double signed_frequency(std::size_t k, std::size_t n, double df) {
-  const double kk = k <= n / 2 ? static_cast<double>(k) : static_cast<double>(k) - static_cast<double>(n);
+  const double kk =
+      k <= n / 2 ? static_cast<double>(k) : static_cast<double>(k) - static_cast<double>(n);
   return kk * df;
 }
 
@@ -88,7 +90,8 @@ Distribution value_distribution(const Map2D& map, std::size_t bins) {
   const double width = (hi - lo) / static_cast<double>(bins);
   d.count.assign(bins, 0);
   for (double v : map.values) {
-    // ceil - 1 puts a value lying exactly on an upper edge into that bin, matching "CDF = share <= edge".
+    // ceil - 1 puts a value lying exactly on an upper edge into that bin, matching "CDF = share <=
+    // edge".
     const double pos = width > 0.0 ? std::ceil((v - lo) / width) - 1.0 : 0.0;
     const auto b = static_cast<std::size_t>(std::clamp(pos, 0.0, static_cast<double>(bins - 1)));
     ++d.count[b];
@@ -104,8 +107,12 @@ Distribution value_distribution(const Map2D& map, std::size_t bins) {
   return d;
 }
 
-double PowerSpectrum2D::frequency_x(std::size_t kx) const { return signed_frequency(kx, nx, df_x); }
-double PowerSpectrum2D::frequency_y(std::size_t ky) const { return signed_frequency(ky, ny, df_y); }
+double PowerSpectrum2D::frequency_x(std::size_t kx) const {
+  return signed_frequency(kx, nx, df_x);
+}
+double PowerSpectrum2D::frequency_y(std::size_t ky) const {
+  return signed_frequency(ky, ny, df_y);
+}
 double PowerSpectrum2D::total() const {
   double sum = 0.0;
   for (double p : power) sum += p;

@@ -45,10 +45,11 @@ PowerSpectrum2D power_spectrum(const Map2D& map, bool hann = false);
 // y) axis, both lobes.
 struct RadialSpectrum {
   double df = 0.0;
-  std::vector<double> frequency;  // ring centres [1/m]
+  std::vector<double> frequency;                     // ring centres [1/m]
   std::vector<double> total, spreading, transverse;  // [value^2 m]
 };
-RadialSpectrum radial_spectrum(const PowerSpectrum2D& spectrum, double sector_half_angle_deg = 15.0);
+RadialSpectrum radial_spectrum(const PowerSpectrum2D& spectrum,
+                               double sector_half_angle_deg = 15.0);
 
 // Wavelength 1/f [m] of the largest density in [f_min, f_max]; NaN when the band has no ring or
 // no power.

@@ -30,7 +30,8 @@ Map2D bin_heights(const std::vector<Sphere>& spheres, const LayerWindow& w, std:
     double y = s.centre.y;
     if (w.periodic_width > 0.0) y -= w.periodic_width * std::floor((y - w.y0) / w.periodic_width);
     if (s.centre.x < w.x0 || s.centre.x >= w.x1 || y < w.y0 || y >= w.y1) continue;
-    const auto ix = std::min(nx - 1, static_cast<std::size_t>((s.centre.x - w.x0) / heights.pixel_x_m));
+    const auto ix =
+        std::min(nx - 1, static_cast<std::size_t>((s.centre.x - w.x0) / heights.pixel_x_m));
     const auto iy = std::min(ny - 1, static_cast<std::size_t>((y - w.y0) / heights.pixel_y_m));
     heights.at(ix, iy) = std::max(heights.at(ix, iy), s.centre.z + s.radius - w.substrate_z);
   }
@@ -45,10 +46,15 @@ class VoxelStrip {
  public:
   VoxelStrip(double x_begin, const Map2D& bins, std::size_t per_bin_x, std::size_t per_bin_y,
              double voxel_z, double z_begin, double height)
-      : x_begin_(x_begin), y_begin_(bins.origin_y_m), z_begin_(z_begin),
+      : x_begin_(x_begin),
+        y_begin_(bins.origin_y_m),
+        z_begin_(z_begin),
         vx_(bins.pixel_x_m / static_cast<double>(per_bin_x)),
-        vy_(bins.pixel_y_m / static_cast<double>(per_bin_y)), vz_(voxel_z), nx_(per_bin_x),
-        ny_(per_bin_y * bins.ny), rows_per_bin_(per_bin_y) {
+        vy_(bins.pixel_y_m / static_cast<double>(per_bin_y)),
+        vz_(voxel_z),
+        nx_(per_bin_x),
+        ny_(per_bin_y * bins.ny),
+        rows_per_bin_(per_bin_y) {
     full_layers_ = static_cast<std::size_t>(std::floor(height / vz_));
     top_fraction_ = height / vz_ - static_cast<double>(full_layers_);
     nz_ = full_layers_ + (top_fraction_ > 1e-9 ? 1 : 0);
@@ -59,8 +65,10 @@ class VoxelStrip {
     const double r = s.radius;
     const long ix0 = std::max(0L, first_centre_at_or_above(s.centre.x - r, x_begin_, vx_));
     const long iy0 = std::max(0L, first_centre_at_or_above(s.centre.y - r, y_begin_, vy_));
-    const long ix1 = std::min(static_cast<long>(nx_) - 1, last_centre_at_or_below(s.centre.x + r, x_begin_, vx_));
-    const long iy1 = std::min(static_cast<long>(ny_) - 1, last_centre_at_or_below(s.centre.y + r, y_begin_, vy_));
+    const long ix1 = std::min(static_cast<long>(nx_) - 1,
+                              last_centre_at_or_below(s.centre.x + r, x_begin_, vx_));
+    const long iy1 = std::min(static_cast<long>(ny_) - 1,
+                              last_centre_at_or_below(s.centre.y + r, y_begin_, vy_));
     for (long iy = iy0; iy <= iy1; ++iy)
       for (long ix = ix0; ix <= ix1; ++ix) {
         const double dx = x_begin_ + (static_cast<double>(ix) + 0.5) * vx_ - s.centre.x;

@@ -36,7 +36,8 @@ std::vector<std::complex<double>> real_fft(std::vector<double> samples) {
   return out;
 }
 
-std::vector<std::complex<double>> real_fft_2d(std::vector<double> field, std::size_t nx, std::size_t ny) {
+std::vector<std::complex<double>> real_fft_2d(std::vector<double> field, std::size_t nx,
+                                              std::size_t ny) {
   std::vector<std::complex<double>> out(ny * (nx / 2 + 1));
   run_plan([&] {
     return fftw_plan_dft_r2c_2d(static_cast<int>(ny), static_cast<int>(nx), field.data(),

@@ -16,14 +16,17 @@ namespace spreadsim {
 class BinaryWriter {
  public:
   explicit BinaryWriter(std::ostream& out) : out_(out) {}
-  template <typename T> void value(const T& v) {
+  template <typename T>
+  void value(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  template <typename T> void array(const std::vector<T>& values) {
+  template <typename T>
+  void array(const std::vector<T>& values) {
     value(static_cast<std::uint64_t>(values.size()));
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+    out_.write(reinterpret_cast<const char*>(values.data()),
+               static_cast<std::streamsize>(values.size() * sizeof(T)));
   }
 
  private:
@@ -35,14 +38,19 @@ class BinaryReader {
   // `source` names the stream in errors.
   BinaryReader(std::istream& in, std::string source)
       : in_(in), source_(std::move(source)), remaining_(bytes_left(in)) {}
-  template <typename T> T value() {
+  template <typename T>
+  T value() {
     static_assert(std::is_trivially_copyable_v<T>);
     T v;
     read(&v, sizeof(T));
     return v;
   }
-  template <typename T> void value(T& v) { v = value<T>(); }
-  template <typename T> void array(std::vector<T>& values) {
+  template <typename T>
+  void value(T& v) {
+    v = value<T>();
+  }
+  template <typename T>
+  void array(std::vector<T>& values) {
     const auto count = value<std::uint64_t>();
     // A damaged length must not allocate more than the stream could fill.
     if (count > remaining_ / sizeof(T))
@@ -65,7 +73,8 @@ class BinaryReader {
   }
   void read(void* into, std::size_t bytes) {
     in_.read(static_cast<char*>(into), static_cast<std::streamsize>(bytes));
-    if (static_cast<std::size_t>(in_.gcount()) != bytes) throw Error(source_ + ": truncated checkpoint");
+    if (static_cast<std::size_t>(in_.gcount()) != bytes)
+      throw Error(source_ + ": truncated checkpoint");
     remaining_ -= std::min<std::uint64_t>(remaining_, bytes);
   }
   std::istream& in_;

@@ -20,13 +20,20 @@ std::string source_of(const toml::node& node, const std::string& fallback) {
 
 const char* type_name(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 
@@ -43,8 +50,8 @@ void collect_unknown(const toml::node& node, const std::string& path,
   if (const auto* table = node.as_table()) {
     if (table->empty() && !path.empty() && !used.count(path)) unknown.emplace_back(&node, path);
     for (const auto& [key, child] : *table) {
-      const std::string child_path = path.empty() ? std::string(key.str())
-                                                  : path + "." + std::string(key.str());
+      const std::string child_path =
+          path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
       collect_unknown(child, child_path, used, source, unknown);
     }
     return;
@@ -61,8 +68,10 @@ void collect_unknown(const toml::node& node, const std::string& path,
 void merge_into(toml::table& base, const toml::table& over) {
   for (const auto& [key, node] : over) {
     auto* existing = base.get(key);
-    if (existing && existing->is_table() && node.is_table()) merge_into(*existing->as_table(), *node.as_table());
-    else base.insert_or_assign(key, node);
+    if (existing && existing->is_table() && node.is_table())
+      merge_into(*existing->as_table(), *node.as_table());
+    else
+      base.insert_or_assign(key, node);
   }
 }
 
@@ -74,17 +83,21 @@ toml::table parse_with_bases(const std::filesystem::path& file, int depth) {
   try {
     table = toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
-    throw ConfigError(file.string(), e.source().begin.line, "", "invalid TOML: " + std::string(e.description()));
+    throw ConfigError(file.string(), e.source().begin.line, "",
+                      "invalid TOML: " + std::string(e.description()));
   }
   const toml::node* extends = table.get("extends");
   if (!extends) return table;
   const auto line = static_cast<long>(extends->source().begin.line);
-  if (!extends->is_string()) throw ConfigError(file.string(), line, "extends", "expected the file name of a base scenario");
-  if (depth >= 8) throw ConfigError(file.string(), line, "extends", "more than 8 levels of extends (a cycle?)");
+  if (!extends->is_string())
+    throw ConfigError(file.string(), line, "extends", "expected the file name of a base scenario");
+  if (depth >= 8)
+    throw ConfigError(file.string(), line, "extends", "more than 8 levels of extends (a cycle?)");
   const std::filesystem::path base_file =
       std::filesystem::absolute(file).parent_path() / std::string(*extends->value<std::string>());
   if (!std::filesystem::exists(base_file))
-    throw ConfigError(file.string(), line, "extends", "base scenario not found: " + base_file.string());
+    throw ConfigError(file.string(), line, "extends",
+                      "base scenario not found: " + base_file.string());
   if (std::filesystem::is_directory(base_file))
     throw ConfigError(file.string(), line, "extends",
                       base_file.string() + " is a folder; name the base scenario's .toml file");
@@ -165,8 +178,10 @@ void ConfigDocument::apply_override(const std::string& assignment) {
       if (!next) next = &table->insert_or_assign(parts[i], toml::table{}).first->second;
       target = next;
     } else if (auto* array = target->as_array()) {
-      const bool digits = !parts[i].empty() &&
-                          std::all_of(parts[i].begin(), parts[i].end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      const bool digits =
+          !parts[i].empty() && std::all_of(parts[i].begin(), parts[i].end(), [](char c) {
+            return std::isdigit(static_cast<unsigned char>(c));
+          });
       const std::size_t index = digits ? std::stoul(parts[i]) : array->size();
       if (index >= array->size()) throw ConfigError(origin, 0, key, "no element " + parts[i]);
       target = array->get(index);
@@ -194,7 +209,9 @@ void ConfigDocument::remove_key(const std::string& dotted_key) {
   table->erase(parts.back());
 }
 
-ConfigSection ConfigDocument::root() { return ConfigSection(*this, table_.get(), ""); }
+ConfigSection ConfigDocument::root() {
+  return ConfigSection(*this, table_.get(), "");
+}
 
 void ConfigDocument::reject_unknown_keys() const {
   std::vector<std::pair<const toml::node*, std::string>> unknown;
@@ -231,17 +248,21 @@ const toml::node* ConfigSection::lookup(const std::string& key) const {
   return node;
 }
 
-bool ConfigSection::has(const std::string& key) const { return table_ && table_->contains(key); }
+bool ConfigSection::has(const std::string& key) const {
+  return table_ && table_->contains(key);
+}
 
 void ConfigSection::mark_all_used() const {
   if (!table_) return;
-  const std::function<void(const toml::table&, const std::string&)> mark = [&](const toml::table& t, const std::string& prefix) {
-    for (const auto& [key, node] : t) {
-      const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-      doc_->used_keys_->insert(path);
-      if (const auto* sub = node.as_table()) mark(*sub, path);
-    }
-  };
+  const std::function<void(const toml::table&, const std::string&)> mark =
+      [&](const toml::table& t, const std::string& prefix) {
+        for (const auto& [key, node] : t) {
+          const std::string path =
+              prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+          doc_->used_keys_->insert(path);
+          if (const auto* sub = node.as_table()) mark(*sub, path);
+        }
+      };
   doc_->used_keys_->insert(prefix_);
   mark(*table_, prefix_);
 }
@@ -279,8 +300,8 @@ long ConfigSection::integer(const std::string& key, long fallback, long min, lon
   if (!node->is_integer()) fail(key, std::string("expected an integer, got ") + type_name(*node));
   const std::int64_t value = *node->value<std::int64_t>();
   if (value < min || value > max)
-    fail(key, "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", got " +
-                  std::to_string(value));
+    fail(key, "must be an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                  ", got " + std::to_string(value));
   return static_cast<long>(value);
 }
 
@@ -294,7 +315,8 @@ bool ConfigSection::boolean(const std::string& key, bool fallback) const {
   note(key, "boolean", fallback ? "true" : "false", false);
   const toml::node* node = lookup(key);
   if (!node) return fallback;
-  if (!node->is_boolean()) fail(key, std::string("expected true or false, got ") + type_name(*node));
+  if (!node->is_boolean())
+    fail(key, std::string("expected true or false, got ") + type_name(*node));
   return *node->value<bool>();
 }
 
@@ -349,7 +371,8 @@ std::array<bool, 3> ConfigSection::bool3(const std::string& key,
   if (!node) return fallback;
   const auto* array = node->as_array();
   if (!array || array->size() != 3 ||
-      !std::all_of(array->begin(), array->end(), [](const toml::node& n) { return n.is_boolean(); }))
+      !std::all_of(array->begin(), array->end(),
+                   [](const toml::node& n) { return n.is_boolean(); }))
     fail(key, "expected an array of three booleans");
   return {*array->get(0)->value<bool>(), *array->get(1)->value<bool>(),
           *array->get(2)->value<bool>()};
@@ -387,7 +410,8 @@ const toml::array* ConfigSection::array(const std::string& key) const {
 ConfigSection ConfigSection::section(const std::string& key) const {
   note(key, "table", "", false);
   const toml::node* node = lookup(key);
-  if (node && !node->is_table()) fail(key, std::string("expected a table, got ") + type_name(*node));
+  if (node && !node->is_table())
+    fail(key, std::string("expected a table, got ") + type_name(*node));
   return ConfigSection(*doc_, node ? const_cast<toml::table*>(node->as_table()) : nullptr,
                        full_key(key));
 }

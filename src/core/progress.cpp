@@ -6,16 +6,24 @@ namespace spreadsim {
 
 std::string format_duration(double seconds) {
   char text[32];
-  if (seconds < 120) std::snprintf(text, sizeof text, "%.0f s", seconds);
-  else if (seconds < 7200) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
-  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  if (seconds < 120)
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+  else
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
   return text;
 }
 
 Progress::Progress(std::string label, std::int64_t total, std::ostream* stream, double interval_s,
                    std::int64_t first)
-    : label_(std::move(label)), total_(total), first_(first), stream_(stream), interval_s_(interval_s),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      first_(first),
+      stream_(stream),
+      interval_s_(interval_s),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -33,7 +41,8 @@ void Progress::update(std::int64_t done, const std::string& detail) {
   char line[200];
   std::snprintf(line, sizeof line, "%s: %lld/%lld (%.0f %%), %.3g/s, elapsed %s, ETA %s",
                 label_.c_str(), static_cast<long long>(done), static_cast<long long>(total_),
-                100.0 * fraction, rate, format_duration(elapsed).c_str(), format_duration(eta).c_str());
+                100.0 * fraction, rate, format_duration(elapsed).c_str(),
+                format_duration(eta).c_str());
   *stream_ << line << (detail.empty() ? "" : ", ") << detail << "\n" << std::flush;
 }
 

@@ -7,7 +7,9 @@ namespace {
 
 std::atomic<int> stop_signal{0};
 
-extern "C" void note_stop(int signal) { stop_signal.store(signal, std::memory_order_relaxed); }
+extern "C" void note_stop(int signal) {
+  stop_signal.store(signal, std::memory_order_relaxed);
+}
 
 }  // namespace
 
@@ -25,6 +27,8 @@ StopSignals::~StopSignals() {
   sigaction(SIGTERM, &previous_terminate_, nullptr);
 }
 
-int StopSignals::requested() { return stop_signal.load(std::memory_order_relaxed); }
+int StopSignals::requested() {
+  return stop_signal.load(std::memory_order_relaxed);
+}
 
 }  // namespace spreadsim

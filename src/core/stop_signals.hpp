@@ -20,7 +20,8 @@ class StopSignals {
   static int requested();
 
  private:
-  struct sigaction previous_interrupt_ {}, previous_terminate_{};
+  struct sigaction previous_interrupt_ {
+  }, previous_terminate_{};
 };
 
 // A run stopped by a signal after writing its checkpoint; the CLI exits with 128 + the signal.

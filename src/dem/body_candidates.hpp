@@ -21,7 +21,8 @@ namespace spreadsim::dem {
 double rotation_lever(const BodySurface& surface, const Vec3& axis);
 
 // An upper bound of how far any point of the surface moved between two states of its body.
-inline double surface_displacement(const motion::BodyState& from, const motion::BodyState& to, double lever) {
+inline double surface_displacement(const motion::BodyState& from, const motion::BodyState& to,
+                                   double lever) {
   const double turn = std::abs(to.angle - from.angle);
   return norm(to.position - from.position) + (turn > 0.0 ? turn * lever : 0.0);
 }
@@ -33,8 +34,8 @@ struct BodyCandidates {
   std::int64_t neighbour_build = -1;  // the list build whose positions they were found from
   long begin = 0, end = 0;            // the particle range they cover
 
-  bool still_valid(std::int64_t build, long range_begin, long range_end, const motion::BodyState& now,
-                   double lever, double skin) const {
+  bool still_valid(std::int64_t build, long range_begin, long range_end,
+                   const motion::BodyState& now, double lever, double skin) const {
     return build == neighbour_build && range_begin == begin && range_end == end &&
            surface_displacement(state, now, lever) <= 0.5 * skin;
   }

@@ -5,7 +5,8 @@
 
 namespace spreadsim::dem {
 
-std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, const Vec3& centre, double reach) {
+std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, const Vec3& centre,
+                                              double reach) {
   // Behind the surface, look as deep as the index answers: a centre squeezed through a tool
   // deeper than its contact reach must still be pushed back, or it crosses the tool unseen.
   const double depth = mesh.query_radius();
@@ -22,7 +23,8 @@ std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh, c
   return SurfaceContact{hit->point, normal, behind ? -hit->distance : hit->distance};
 }
 
-std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder, const Vec3& centre, double reach) {
+std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder,
+                                              const Vec3& centre, double reach) {
   const Vec3 radial{centre.x, 0.0, centre.z};
   const double from_axis = norm(radial);
   const double distance = from_axis - cylinder.radius;

@@ -42,7 +42,7 @@ struct ClosePair {
 
 struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
-  std::vector<std::vector<ClosePair>> per_range;           // each range's, in ascending pair index
+  std::vector<std::vector<ClosePair>> per_range;            // each range's, in ascending pair index
   // Beside each entry of per_range: its pair's history, live while the list marks it touching.
   std::vector<std::vector<ContactHistory>> history;
   std::vector<Vec3> position_at_refresh;

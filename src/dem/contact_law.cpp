@@ -10,7 +10,8 @@ AnyContactLaw with_rolling(RollingModel rolling) {
       return Law<Tangential, CoulombRolling, Adhesion>{};
     case RollingModel::viscous:
       return Law<Tangential, ViscousRolling, Adhesion>{};
-    case RollingModel::none: break;
+    case RollingModel::none:
+      break;
   }
   return Law<Tangential, NoRolling, Adhesion>{};
 }

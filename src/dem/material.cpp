@@ -10,9 +10,12 @@ namespace spreadsim::dem {
 
 const char* to_string(RollingModel model) {
   switch (model) {
-    case RollingModel::coulomb: return "coulomb";
-    case RollingModel::viscous: return "viscous";
-    case RollingModel::none: return "none";
+    case RollingModel::coulomb:
+      return "coulomb";
+    case RollingModel::viscous:
+      return "viscous";
+    case RollingModel::none:
+      return "none";
   }
   return "?";
 }
@@ -154,9 +157,10 @@ ContactParameters derive_contact_parameters(const Material& m) {
   p.rolling_reference_speed = m.rolling_reference_speed_m_s;
   p.surface_energy = m.surface_energy_j_m2;
   p.hamaker = m.hamaker_j;
-  p.saturation_gap = m.surface_energy_j_m2 > 0.0
-                         ? std::sqrt(m.hamaker_j / (24.0 * std::numbers::pi * m.surface_energy_j_m2))
-                         : 0.0;
+  p.saturation_gap =
+      m.surface_energy_j_m2 > 0.0
+          ? std::sqrt(m.hamaker_j / (24.0 * std::numbers::pi * m.surface_energy_j_m2))
+          : 0.0;
   p.cutoff_relative = m.adhesion_cutoff_m > 0.0 ? 0.0 : m.adhesion_cutoff_relative;
   p.cutoff_absolute = m.adhesion_cutoff_m;
   return p;
@@ -166,9 +170,9 @@ ContactParameters with_wall(ContactParameters p, double wall_friction,
                             double surface_energy_factor) {
   p.friction = wall_friction;
   p.surface_energy *= surface_energy_factor;
-  p.saturation_gap =
-      p.surface_energy > 0.0 ? std::sqrt(p.hamaker / (24.0 * std::numbers::pi * p.surface_energy))
-                             : 0.0;
+  p.saturation_gap = p.surface_energy > 0.0
+                         ? std::sqrt(p.hamaker / (24.0 * std::numbers::pi * p.surface_energy))
+                         : 0.0;
   return p;
 }
 

@@ -44,7 +44,8 @@ void bucket_by_cell(const std::vector<std::uint32_t>& cell, std::size_t cell_cou
 
 }  // namespace
 
-void NeighbourList::setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions) {
+void NeighbourList::setup_grid(const Domain& domain, double cell_size,
+                               const std::vector<Vec3>& positions) {
   for (int axis = 0; axis < 3; ++axis) {
     const double length = domain.length(axis);
     if (!(length > 0.0)) throw Error("domain has no extent along axis " + std::to_string(axis));
@@ -77,9 +78,11 @@ void NeighbourList::order_axes_by_span(const Domain& domain, const std::vector<V
   }
   std::array<int, 3> span{};
   for (int axis = 0; axis < 3; ++axis)
-    span[axis] = cell_coordinate(axis, high[axis], domain) - cell_coordinate(axis, low[axis], domain) + 1;
+    span[axis] =
+        cell_coordinate(axis, high[axis], domain) - cell_coordinate(axis, low[axis], domain) + 1;
   axes_by_stride_ = {0, 1, 2};
-  std::stable_sort(axes_by_stride_.begin(), axes_by_stride_.end(), [&](int a, int b) { return span[a] < span[b]; });
+  std::stable_sort(axes_by_stride_.begin(), axes_by_stride_.end(),
+                   [&](int a, int b) { return span[a] < span[b]; });
 }
 
 // Particles outside an open face share the edge cell: still found, just less sparse.
@@ -105,7 +108,8 @@ std::array<int, 3> NeighbourList::cell_coordinates(std::uint32_t index) const {
   return at;
 }
 
-std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles, const Domain& domain) const {
+std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles,
+                                                  const Domain& domain) const {
   std::vector<std::uint32_t> cell(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const Vec3& x = particles.position[i];
@@ -144,9 +148,11 @@ void NeighbourList::refresh_owners() {
 // the other particle where the pair changed owner. A row holds a few pairs, so a scan finds it.
 void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
   const auto pair_in_row = [&](std::uint32_t row, std::uint32_t other) {
-    const auto first = partner.begin() + row_start[row], last = partner.begin() + row_start[row + 1];
+    const auto first = partner.begin() + row_start[row],
+               last = partner.begin() + row_start[row + 1];
     const auto found = std::find(first, last, other);
-    return found == last ? std::optional<std::size_t>{} : static_cast<std::size_t>(found - partner.begin());
+    return found == last ? std::optional<std::size_t>{}
+                         : static_cast<std::size_t>(found - partner.begin());
   };
   for (const CarriedContact& c : carried) {
     if (const auto k = pair_in_row(c.owner, c.other)) {
@@ -176,13 +182,14 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   const std::size_t n = particles.size();
   setup_grid(domain, cell_size_for(particles.largest_radius(), settings), particles.position);
   std::vector<std::uint32_t> cell = cell_of(particles, domain);
-  const std::size_t cell_count = static_cast<std::size_t>(cells_per_axis_[0]) *
-                                 cells_per_axis_[1] * cells_per_axis_[2];
+  const std::size_t cell_count =
+      static_cast<std::size_t>(cells_per_axis_[0]) * cells_per_axis_[1] * cells_per_axis_[2];
   std::vector<std::uint32_t> start, members;
   bucket_by_cell(cell, cell_count, start, members);
 
   // Re-sorting by cell keeps neighbours close in memory; `members` is already that order.
-  const bool resort = !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
+  const bool resort =
+      !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
   if (resort) order = members;
   if (!keep) carried = touching_contacts(order, n);
   if (resort) {
@@ -226,14 +233,18 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
       bool inside = true;
       for (int axis = 0; axis < 3; ++axis) {
         if (at[axis] >= 0 && at[axis] < nc[axis]) continue;
-        if (!domain.periodic[axis]) { inside = false; break; }
+        if (!domain.periodic[axis]) {
+          inside = false;
+          break;
+        }
         wrap[axis] = at[axis] < 0 ? -1 : 1;
         at[axis] -= wrap[axis] * nc[axis];
       }
       if (!inside) continue;
       const std::uint32_t other = cell_index(at);
       const std::uint8_t code = image_code(wrap[0], wrap[1], wrap[2]);
-      for (std::uint32_t k = start[other]; k < start[other + 1]; ++k) add_if_near(i, members[k], code);
+      for (std::uint32_t k = start[other]; k < start[other + 1]; ++k)
+        add_if_near(i, members[k], code);
     }
     row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
   }

@@ -26,13 +26,16 @@ struct ReachBound {
   double factor, extra;
   explicit ReachBound(const NeighbourSettings& reach)
       : factor(1.0 + 0.25 * reach.cutoff_relative), extra(reach.cutoff_absolute) {}
-  double operator()(double radius_i, double radius_j) const { return (radius_i + radius_j) * factor + extra; }
+  double operator()(double radius_i, double radius_j) const {
+    return (radius_i + radius_j) * factor + extra;
+  }
 };
 
 // Edge of a grid cell: the largest pair reach plus the skin, so all partners sit in adjacent cells.
 inline double cell_size_for(double largest_radius, const NeighbourSettings& s) {
   // R* of two largest particles is R_max / 2.
-  return 2.0 * largest_radius + s.cutoff_relative * 0.5 * largest_radius + s.cutoff_absolute + s.skin;
+  return 2.0 * largest_radius + s.cutoff_relative * 0.5 * largest_radius + s.cutoff_absolute +
+         s.skin;
 }
 
 class NeighbourList {
@@ -40,8 +43,8 @@ class NeighbourList {
   // Rows are compressed: pairs of row i are [row_start[i], row_start[i + 1]).
   std::vector<std::uint32_t> row_start;
   std::vector<std::uint32_t> partner;
-  std::vector<std::uint8_t> image;       // index into image_shift(): the periodic image of partner
-  std::vector<std::uint8_t> touching;    // 1 while the pair overlaps (its history is live)
+  std::vector<std::uint8_t> image;     // index into image_shift(): the periodic image of partner
+  std::vector<std::uint8_t> touching;  // 1 while the pair overlaps (its history is live)
   std::vector<ContactHistory> history;
   // The row each pair belongs to, so that a loop can run over pairs without a loop over rows
   // (whose few, varying pairs each would cost a mispredicted branch).
@@ -50,7 +53,8 @@ class NeighbourList {
   std::size_t pair_count() const { return partner.size(); }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
   // Centre of partner j (its periodic image `code`) minus centre of owner i; of pair k's.
-  Vec3 offset(std::uint32_t i, std::uint32_t j, std::uint8_t code, const std::vector<Vec3>& position) const {
+  Vec3 offset(std::uint32_t i, std::uint32_t j, std::uint8_t code,
+              const std::vector<Vec3>& position) const {
     return position[j] + shifts_[code] - position[i];
   }
   Vec3 offset(std::size_t k, const std::vector<Vec3>& position) const {
@@ -87,7 +91,8 @@ class NeighbourList {
   };
   // Live contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
   // particles the order leaves out are dropped.
-  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order, std::size_t old_count) const;
+  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order,
+                                                std::size_t old_count) const;
   void put_back(const std::vector<CarriedContact>& carried);
   void setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions);
   void order_axes_by_span(const Domain& domain, const std::vector<Vec3>& positions);

@@ -42,13 +42,19 @@ class PairBatch {
   const Pair& pair(std::uint32_t c) const { return pairs_[c]; }
   bool overlapping(std::uint32_t c) const { return gap_[c] < 0.0; }
   ContactHistory history(std::uint32_t c) const { return {tangential_.at(c), rolling_.at(c)}; }
-  ContactResult result(std::uint32_t c) const { return {force_.at(c), torque_i_.at(c), torque_j_.at(c)}; }
+  ContactResult result(std::uint32_t c) const {
+    return {force_.at(c), torque_i_.at(c), torque_j_.at(c)};
+  }
 
  private:
   struct alignas(64) Lanes {
     double x[capacity], y[capacity], z[capacity];
     Vec3 at(std::uint32_t c) const { return {x[c], y[c], z[c]}; }
-    void set(std::uint32_t c, const Vec3& v) { x[c] = v.x; y[c] = v.y; z[c] = v.z; }
+    void set(std::uint32_t c, const Vec3& v) {
+      x[c] = v.x;
+      y[c] = v.y;
+      z[c] = v.z;
+    }
   };
   std::uint32_t pad_to_lane_group();  // returns the padded size
 
@@ -84,7 +90,8 @@ inline std::uint32_t PairBatch::pad_to_lane_group() {
   for (std::uint32_t c = count_; c < padded; ++c) {
     offset_.set(c, {1.0, 0.0, 0.0});
     radius_i_[c] = radius_j_[c] = effective_radius_[c] = root_effective_mass_[c] = 1e-6;
-    for (Lanes* zero : {&velocity_i_, &velocity_j_, &angular_velocity_i_, &angular_velocity_j_, &tangential_, &rolling_})
+    for (Lanes* zero : {&velocity_i_, &velocity_j_, &angular_velocity_i_, &angular_velocity_j_,
+                        &tangential_, &rolling_})
       zero->set(c, {});
   }
   return padded;

@@ -7,8 +7,8 @@ namespace spreadsim::dem {
 
 void ParticleStore::add(std::int64_t particle_id, const Vec3& where, double particle_radius,
                         double density, const Vec3& v, const Vec3& omega) {
-  const double m = density * 4.0 / 3.0 * std::numbers::pi * particle_radius * particle_radius *
-                   particle_radius;
+  const double m =
+      density * 4.0 / 3.0 * std::numbers::pi * particle_radius * particle_radius * particle_radius;
   id.push_back(particle_id);
   radius.push_back(particle_radius);
   mass.push_back(m);

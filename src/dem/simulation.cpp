@@ -25,7 +25,9 @@ NeighbourSettings with_reach_of(const Material& material, NeighbourSettings sett
 
 Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
                        std::vector<PlaneWall> walls, std::vector<MeshWall> meshes)
-    : settings_(std::move(settings)), particles_(std::move(particles)), walls_(std::move(walls)),
+    : settings_(std::move(settings)),
+      particles_(std::move(particles)),
+      walls_(std::move(walls)),
       meshes_(std::move(meshes)),
       law_(choose_contact_law(settings_.material)),
       pair_parameters_(derive_contact_parameters(settings_.material)) {
@@ -48,9 +50,11 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
     add_boundary(mesh.friction, mesh.surface_energy_factor);
   }
   mesh_loads_.assign(meshes_.size(), {});
-  for (const auto& mesh : meshes_) body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
+  for (const auto& mesh : meshes_)
+    body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
-  if (settings_.close_pair_sets) close_pairs_.margin = kClosePairMarginOfSkin * settings_.neighbours.skin;
+  if (settings_.close_pair_sets)
+    close_pairs_.margin = kClosePairMarginOfSkin * settings_.neighbours.skin;
   rebuild_neighbours();
   compute_forces();
 }
@@ -65,7 +69,8 @@ std::vector<std::uint32_t> Simulation::particles_to_keep() const {
   if (regions.empty()) return keep;
   for (std::uint32_t i = 0; i < particles_.size(); ++i) {
     const Vec3 x = settings_.domain.wrapped(particles_.position[i]);
-    if (std::any_of(regions.begin(), regions.end(), [&](const Bounds& b) { return b.contains(x); })) keep.push_back(i);
+    if (std::any_of(regions.begin(), regions.end(), [&](const Bounds& b) { return b.contains(x); }))
+      keep.push_back(i);
   }
   return keep;
 }
@@ -77,7 +82,8 @@ void Simulation::rebuild_neighbours() {
   const std::vector<std::uint32_t> keep = particles_to_keep();
   const bool removing = !settings_.keep_regions.empty() && keep.size() < particles_.size();
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
-  const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours, removing ? &keep : nullptr);
+  const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours,
+                                       removing ? &keep : nullptr);
   if (!order.empty())
     for (std::size_t w = 0; w < wall_history_.size(); ++w) {
       apply_permutation(wall_history_[w], order);
@@ -143,7 +149,8 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
       for (long i = begin; i < end; ++i) kick_and_drift_one(i, 1);
     beyond_margin |= margin;
     if (suspect)
-      for (long i = begin; i < end; ++i) beyond_skin |= norm_squared(position[i] - built[i]) > skin_limit;
+      for (long i = begin; i < end; ++i)
+        beyond_skin |= norm_squared(position[i] - built[i]) > skin_limit;
   }
   return {beyond_skin != 0, beyond_margin != 0};
 }
@@ -165,8 +172,8 @@ double Simulation::skin_suspect_limit() const {
 
 Simulation::Kick Simulation::half_kick() {
   auto& p = particles_;
-  return {p.inverse_mass.data(), p.inverse_inertia.data(), p.force.data(),          p.torque.data(),
-          p.velocity.data(),     p.angular_velocity.data(), settings_.gravity,      0.5 * time_step_};
+  return {p.inverse_mass.data(), p.inverse_inertia.data(),  p.force.data(),    p.torque.data(),
+          p.velocity.data(),     p.angular_velocity.data(), settings_.gravity, 0.5 * time_step_};
 }
 
 template <typename Law>
@@ -208,9 +215,14 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     for (std::uint32_t c = 0; c < count; ++c) {
       const ClosePair& pair = close[near[c]];
       const std::uint32_t i = pair.i, j = pair.j;
-      batch.add({near[c], i, j}, {offset[c], a.radius[i], a.radius[j], pair.effective_radius, pair.root_effective_mass,
-                                  {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
-                                  a.touching[pair.index] ? a.history[near[c]] : ContactHistory{}});
+      batch.add({near[c], i, j},
+                {offset[c],
+                 a.radius[i],
+                 a.radius[j],
+                 pair.effective_radius,
+                 pair.root_effective_mass,
+                 {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
+                 a.touching[pair.index] ? a.history[near[c]] : ContactHistory{}});
       if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
     }
   }
@@ -220,17 +232,24 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
 Simulation::PairLoopArrays Simulation::pair_loop_arrays(int range) {
   auto& p = particles_;
   auto& nl = neighbours_;
-  return {p.position.data(), p.velocity.data(), p.angular_velocity.data(), p.radius.data(),
-          p.force.data(),    p.torque.data(),   &nl.image_shift(0),         nl.touching.data(),
-          close_pairs_.per_range[range].data(), close_pairs_.history[range].data()};
+  return {p.position.data(),
+          p.velocity.data(),
+          p.angular_velocity.data(),
+          p.radius.data(),
+          p.force.data(),
+          p.torque.data(),
+          &nl.image_shift(0),
+          nl.touching.data(),
+          close_pairs_.per_range[range].data(),
+          close_pairs_.history[range].data()};
 }
 
 // Runs the law on a full batch and hands its loads out. This range owns the forces of its rows;
 // a partner outside them gets its share after the barrier (see apply_deferred_loads), so no two
 // threads write the same particle.
 template <typename Law>
-void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range, std::uint32_t row_begin,
-                             std::uint32_t row_end) {
+void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range,
+                             std::uint32_t row_begin, std::uint32_t row_end) {
   batch.evaluate<Law>(pair_parameters_, time_step_);
   std::vector<DeferredLoad>& deferred = deferred_loads_[range];
   for (std::uint32_t c = 0; c < batch.size(); ++c) {
@@ -281,7 +300,8 @@ void Simulation::wall_forces(int range, long begin, long end) {
     const PlaneWall& wall = walls_[w];
     const ContactParameters& params = wall_parameters_[w];
     const Vec3 wall_point = wall.point_at(time_);
-    const std::vector<std::uint32_t>& candidates = plane_candidates<Law>(range, w, wall_point, begin, end).particles;
+    const std::vector<std::uint32_t>& candidates =
+        plane_candidates<Law>(range, w, wall_point, begin, end).particles;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
       const std::uint32_t i = candidates[c];
       const double height = dot(p.position[i] - wall_point, wall.normal);
@@ -290,7 +310,11 @@ void Simulation::wall_forces(int range, long begin, long end) {
         wall_touching_[w][i] = 0;
         continue;
       }
-      batch.add({i, i, i}, {-height * wall.normal, p.radius[i], 0.0, p.radius[i], std::sqrt(p.mass[i]),
+      batch.add({i, i, i}, {-height * wall.normal,
+                            p.radius[i],
+                            0.0,
+                            p.radius[i],
+                            std::sqrt(p.mass[i]),
                             {p.velocity[i], wall.velocity, p.angular_velocity[i], {}},
                             wall_touching_[w][i] ? wall_history_[w][i] : ContactHistory{}});
       if (batch.full()) apply_wall_batch<Law>(batch, w);
@@ -321,7 +345,8 @@ void Simulation::mesh_forces(int range, long begin, long end) {
         [&](const auto& surface) {
           const auto& shape = shape_of(surface);
           const motion::BodyState state = meshes_[m].motion.at(time_);
-          body_forces<Law>(m, shape, state, candidates<Law>(range, m, shape, state, begin, end).particles,
+          body_forces<Law>(m, shape, state,
+                           candidates<Law>(range, m, shape, state, begin, end).particles,
                            range_mesh_loads_[range][m]);
         },
         meshes_[m].surface);
@@ -330,13 +355,14 @@ void Simulation::mesh_forces(int range, long begin, long end) {
 // The range's candidates for plane wall w: the particles whose build position lay no further
 // than reach + skin in front of the plane (or behind it).
 template <typename Law>
-const BodyCandidates& Simulation::plane_candidates(int range, std::size_t w, const Vec3& wall_point, long begin,
-                                                   long end) {
+const BodyCandidates& Simulation::plane_candidates(int range, std::size_t w, const Vec3& wall_point,
+                                                   long begin, long end) {
   const PlaneWall& wall = walls_[w];
   const motion::BodyState now{wall_point, wall.velocity};
-  return candidates_near<Law>(range, w, now, 0.0, begin, end, [&](const Vec3& built, double margin) {
-    return dot(built - wall_point, wall.normal) <= margin;
-  });
+  return candidates_near<Law>(range, w, now, 0.0, begin, end,
+                              [&](const Vec3& built, double margin) {
+                                return dot(built - wall_point, wall.normal) <= margin;
+                              });
 }
 
 // The range's candidates for body m.
@@ -344,19 +370,21 @@ template <typename Law, typename Shape>
 const BodyCandidates& Simulation::candidates(int range, std::size_t m, const Shape& shape,
                                              const motion::BodyState& now, long begin, long end) {
   const motion::Rotor to_body = motion::Rotor(meshes_[m].motion.axis, now.angle).inverse();
-  return candidates_near<Law>(range, walls_.size() + m, now, body_levers_[m], begin, end,
-                              [&](const Vec3& built, double margin) {
-                                return margin > reach_limit(shape) ||
-                                       surface_contact(shape, to_body(built - now.position), margin).has_value();
-                              });
+  return candidates_near<Law>(
+      range, walls_.size() + m, now, body_levers_[m], begin, end,
+      [&](const Vec3& built, double margin) {
+        return margin > reach_limit(shape) ||
+               surface_contact(shape, to_body(built - now.position), margin).has_value();
+      });
 }
 
 // The range's candidates for a boundary (dem/body_candidates.hpp), found again when the neighbour
 // list was rebuilt, the range's rows changed or the boundary moved half the skin since they were
 // found. `near(built, margin)` says whether a particle built there may come within `margin` of it.
 template <typename Law, typename Near>
-const BodyCandidates& Simulation::candidates_near(int range, std::size_t boundary, const motion::BodyState& now,
-                                                  double lever, long begin, long end, Near near) {
+const BodyCandidates& Simulation::candidates_near(int range, std::size_t boundary,
+                                                  const motion::BodyState& now, double lever,
+                                                  long begin, long end, Near near) {
   const auto& p = particles_;
   BodyCandidates& c = boundary_candidates_[range][boundary];
   const double skin = settings_.neighbours.skin;
@@ -366,8 +394,10 @@ const BodyCandidates& Simulation::candidates_near(int range, std::size_t boundar
   c.particles.clear();
   for (long i = begin; i < end; ++i) {
     const double margin = p.radius[i] + Law::reach(p.radius[i], params) + skin;
-    if (!settings_.candidate_lists || near(built[i], margin)) c.particles.push_back(static_cast<std::uint32_t>(i));
-    else wall_touching_[boundary][i] = 0;
+    if (!settings_.candidate_lists || near(built[i], margin))
+      c.particles.push_back(static_cast<std::uint32_t>(i));
+    else
+      wall_touching_[boundary][i] = 0;
   }
   c.state = now;
   c.neighbour_build = neighbours_.builds();
@@ -398,11 +428,12 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
     const Vec3 lever = to_world(hit->point);  // contact point - reference
     const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
     ContactResult r;
-    wall_contact<Law>(i,
-                      {to_world(hit->normal), gap, p.radius[i], std::sqrt(p.mass[i]),
-                       p.radius[i] + 0.5 * gap, 0.0},
-                      {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
-                      boundary, params, r);
+    wall_contact<Law>(
+        i,
+        {to_world(hit->normal), gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap,
+         0.0},
+        {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
+        boundary, params, r);
     load.force -= r.force_i;
     load.torque -= cross(lever, r.force_i);
   }
@@ -432,7 +463,8 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
   for (const PlaneWall& wall : walls_)
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double gap = wall.height_of(p.position[i], time_) - p.radius[i];
-      if (gap < reach.cutoff_relative * p.radius[i] + reach.cutoff_absolute) cost[i] += costs.wall_contact;
+      if (gap < reach.cutoff_relative * p.radius[i] + reach.cutoff_absolute)
+        cost[i] += costs.wall_contact;
     }
   // A body's contacts fall to the few rows at its surface (the heap before a tool): as they were at
   // the last step, which the next steps resemble.
@@ -482,14 +514,16 @@ void Simulation::return_history(int range, NeighbourList& list) const {
 }
 
 void Simulation::return_history(NeighbourList& list) const {
-  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range) return_history(range, list);
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
+    return_history(range, list);
 }
 
 // Whether listed pair k lies within the force loop's reach bound plus `extra` now.
 bool Simulation::within_reach(std::size_t k, double extra) const {
   const auto& p = particles_;
   const auto& nl = neighbours_;
-  const double bound = ReachBound(settings_.neighbours)(p.radius[nl.owner[k]], p.radius[nl.partner[k]]) + extra;
+  const double bound =
+      ReachBound(settings_.neighbours)(p.radius[nl.owner[k]], p.radius[nl.partner[k]]) + extra;
   return norm_squared(nl.offset(k, p.position)) < bound * bound;
 }
 
@@ -514,7 +548,8 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
   const auto& nl = neighbours_;
   const auto& ranges = range_bounds_;
   const auto range_of = [&](std::uint32_t i) {
-    return static_cast<std::size_t>(std::upper_bound(ranges.begin(), ranges.end(), i) - ranges.begin() - 1);
+    return static_cast<std::size_t>(std::upper_bound(ranges.begin(), ranges.end(), i) -
+                                    ranges.begin() - 1);
   };
   std::vector<std::vector<std::uint32_t>> deferred_into(ranges.size() - 1);
   for (std::size_t k = 0; k < nl.pair_count(); ++k) {
@@ -541,7 +576,8 @@ std::pair<long, long> Simulation::particle_share(int thread, int team) const {
 
 // The particles whose deferred loads a thread adds after the barrier (see plan_closing_pass).
 std::pair<long, long> Simulation::closing_share(int thread, int team) const {
-  if (team + 1 == static_cast<int>(closing_bounds_.size())) return {closing_bounds_[thread], closing_bounds_[thread + 1]};
+  if (team + 1 == static_cast<int>(closing_bounds_.size()))
+    return {closing_bounds_[thread], closing_bounds_[thread + 1]};
   return particle_share(thread, team);
 }
 
@@ -607,8 +643,8 @@ std::optional<Instability> Simulation::find_instability(double speed_limit_m_s) 
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double speed = norm(p.velocity[i]);
     const Vec3& x = p.position[i];
-    const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(speed) &&
-                        std::isfinite(norm(p.angular_velocity[i]));
+    const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) &&
+                        std::isfinite(speed) && std::isfinite(norm(p.angular_velocity[i]));
     if (!finite || speed > speed_limit_m_s) return Instability{p.id[i], x, speed};
   }
   return std::nullopt;
@@ -620,9 +656,16 @@ constexpr std::uint64_t state_format = 2;
 // The particle arrays, in one order for writing (const store) and reading.
 template <typename Archive, typename Store>
 void transfer_particles(Archive& archive, Store& p) {
-  archive.array(p.id); archive.array(p.radius); archive.array(p.mass); archive.array(p.inverse_mass);
-  archive.array(p.inverse_inertia); archive.array(p.position); archive.array(p.velocity);
-  archive.array(p.angular_velocity); archive.array(p.force); archive.array(p.torque);
+  archive.array(p.id);
+  archive.array(p.radius);
+  archive.array(p.mass);
+  archive.array(p.inverse_mass);
+  archive.array(p.inverse_inertia);
+  archive.array(p.position);
+  archive.array(p.velocity);
+  archive.array(p.angular_velocity);
+  archive.array(p.force);
+  archive.array(p.torque);
 }
 }  // namespace
 
@@ -647,19 +690,21 @@ void Simulation::save_state(BinaryWriter& out) const {
 
 void Simulation::restore_state(BinaryReader& in) {
   if (const auto format = in.value<std::uint64_t>(); format != state_format)
-    throw Error(in.source() + ": checkpoint format " + std::to_string(format) + ", this spreadsim reads format " +
-                std::to_string(state_format) + " (a checkpoint of another version: run the case again)");
+    throw Error(in.source() + ": checkpoint format " + std::to_string(format) +
+                ", this spreadsim reads format " + std::to_string(state_format) +
+                " (a checkpoint of another version: run the case again)");
   if (in.value<double>() != time_step_)
-    throw Error(in.source() + ": the checkpoint was made with another time step than this scenario gives");
+    throw Error(in.source() +
+                ": the checkpoint was made with another time step than this scenario gives");
   auto& p = particles_;
   in.value(time_);
   in.value(steps_);
   in.value(removed_);
   transfer_particles(in, p);
   const std::size_t n = p.size();
-  for (const std::size_t size : {p.radius.size(), p.mass.size(), p.inverse_mass.size(), p.inverse_inertia.size(),
-                                 p.position.size(), p.velocity.size(), p.angular_velocity.size(), p.force.size(),
-                                 p.torque.size()})
+  for (const std::size_t size : {p.radius.size(), p.mass.size(), p.inverse_mass.size(),
+                                 p.inverse_inertia.size(), p.position.size(), p.velocity.size(),
+                                 p.angular_velocity.size(), p.force.size(), p.torque.size()})
     if (size != n) throw Error(in.source() + ": inconsistent particle arrays");
   neighbours_.load(in);
   close_pairs_.clear_sets();  // of the list before, with its history
@@ -670,12 +715,15 @@ void Simulation::restore_state(BinaryReader& in) {
       !std::is_sorted(range_bounds_.begin(), range_bounds_.end()))
     throw Error(in.source() + ": inconsistent thread ranges");
   // A run on another number of threads splits afresh (its sums differ from the saved run's anyway).
-  if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1) balance_ranges();
-  else plan_closing_pass(pairs_within_reach());
+  if (range_bounds_.size() != static_cast<std::size_t>(omp_get_max_threads()) + 1)
+    balance_ranges();
+  else
+    plan_closing_pass(pairs_within_reach());
   boundary_candidates_.clear();  // found from the positions of another list
   close_pairs_.stale = true;
   if (in.value<std::uint64_t>() != wall_history_.size())
-    throw Error(in.source() + ": the checkpoint has another number of walls and bodies than this scenario");
+    throw Error(in.source() +
+                ": the checkpoint has another number of walls and bodies than this scenario");
   for (std::size_t b = 0; b < wall_history_.size(); ++b) {
     in.array(wall_history_[b]);
     in.array(wall_touching_[b]);

@@ -119,7 +119,8 @@ class Simulation {
   void return_history(NeighbourList& list) const;  // every range's
   template <typename Normal>
   double elastic_energy() const;
-  template <typename Law> void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  template <typename Law>
+  void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores
   // bytes (the touching flags), and a byte store may alias any object, so through the members
   // every array's pointer would be loaded again at every pair (on the pile 6 to 10 % of a step).
@@ -140,20 +141,25 @@ class Simulation {
   template <typename Law>
   void apply_batch(PairBatch& batch, PairLoopArrays arrays, int range, std::uint32_t row_begin,
                    std::uint32_t row_end);
-  template <typename Law> void wall_forces(int range, long begin, long end);
-  template <typename Law> void apply_wall_batch(PairBatch& batch, std::size_t w);
-  template <typename Law> void mesh_forces(int range, long begin, long end);
+  template <typename Law>
+  void wall_forces(int range, long begin, long end);
+  template <typename Law>
+  void apply_wall_batch(PairBatch& batch, std::size_t w);
+  template <typename Law>
+  void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
                    const std::vector<std::uint32_t>& particles, BodyLoad& load);
   template <typename Law>
-  const BodyCandidates& plane_candidates(int range, std::size_t w, const Vec3& wall_point, long begin, long end);
+  const BodyCandidates& plane_candidates(int range, std::size_t w, const Vec3& wall_point,
+                                         long begin, long end);
   template <typename Law, typename Shape>
-  const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape, const motion::BodyState& now,
-                                   long begin, long end);
+  const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape,
+                                   const motion::BodyState& now, long begin, long end);
   template <typename Law, typename Near>
-  const BodyCandidates& candidates_near(int range, std::size_t boundary, const motion::BodyState& now, double lever,
-                                        long begin, long end, Near near);
+  const BodyCandidates& candidates_near(int range, std::size_t boundary,
+                                        const motion::BodyState& now, double lever, long begin,
+                                        long end, Near near);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
@@ -215,7 +221,8 @@ class Simulation {
   std::vector<BodyLoad> mesh_loads_;
   std::vector<std::vector<BodyLoad>> range_mesh_loads_;
   std::vector<double> body_levers_;  // rotation_lever of each body
-  std::vector<std::vector<BodyCandidates>> boundary_candidates_;  // per range, per plane wall then body
+  std::vector<std::vector<BodyCandidates>>
+      boundary_candidates_;  // per range, per plane wall then body
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;

@@ -13,7 +13,8 @@ std::vector<std::uint32_t> split_by_cost(std::span<const double> cost, int parts
   for (int t = 1; t < parts; ++t) {
     const double target = before.back() * t / parts;
     const auto first_past = std::lower_bound(before.begin() + bounds[t - 1], before.end(), target);
-    bounds[t] = static_cast<std::uint32_t>(std::min<std::ptrdiff_t>(first_past - before.begin(), rows));
+    bounds[t] =
+        static_cast<std::uint32_t>(std::min<std::ptrdiff_t>(first_past - before.begin(), rows));
   }
   return bounds;
 }

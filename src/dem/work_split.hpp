@@ -13,10 +13,11 @@ namespace spreadsim::dem {
 // Relative costs of a row's parts, in units of one pair that the reach filter rejects. Rough
 // figures from the pile's profile: the split needs their proportions, not their values.
 struct WorkCosts {
-  double row = 1.0;           // the row itself and its particle's kicks
-  double listed_pair = 0.5;   // a listed pair: the filter, at the steps it is a close pair
-  double near_pair = 6.0;     // a pair within reach: the contact law on a batch lane
-  double wall_contact = 8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
+  double row = 1.0;          // the row itself and its particle's kicks
+  double listed_pair = 0.5;  // a listed pair: the filter, at the steps it is a close pair
+  double near_pair = 6.0;    // a pair within reach: the contact law on a batch lane
+  double wall_contact =
+      8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
   // A body contact (a particle that touched a tool, piston or bed at the last step): the closest
   // point on the mesh and the law one contact at a time, some 170 ns against 2 to 3 for a
   // rejected pair.

@@ -34,7 +34,8 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   const auto count_cells = [&] {
     double total = 1.0;
     for (int a = 0; a < 3; ++a) {
-      cells_[a] = std::max(1L, static_cast<long>(std::ceil((box_.max[a] - box_.min[a]) / cell_size_)));
+      cells_[a] =
+          std::max(1L, static_cast<long>(std::ceil((box_.max[a] - box_.min[a]) / cell_size_)));
       total *= static_cast<double>(cells_[a]);
     }
     return total;
@@ -52,9 +53,12 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
     std::array<std::pair<long, long>, 3> range;
     for (int a = 0; a < 3; ++a) {
-      const double lo = std::min({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
-      const double hi = std::max({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
-      range[a] = cell_range(lo - query_radius, hi + query_radius, box_.min[a], cell_size_, cells_[a]);
+      const double lo =
+          std::min({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
+      const double hi =
+          std::max({mesh_.corner(t, 0)[a], mesh_.corner(t, 1)[a], mesh_.corner(t, 2)[a]});
+      range[a] =
+          cell_range(lo - query_radius, hi + query_radius, box_.min[a], cell_size_, cells_[a]);
     }
     for (long z = range[2].first; z <= range[2].second; ++z)
       for (long y = range[1].first; y <= range[1].second; ++y)
@@ -64,7 +68,8 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   cell_start_.assign(cell_count + 1, 0);
   for (std::size_t c = 0; c < cell_count; ++c)
     cell_start_[c + 1] = cell_start_[c] + static_cast<std::uint32_t>(lists[c].size());
-  for (const auto& list : lists) cell_triangles_.insert(cell_triangles_.end(), list.begin(), list.end());
+  for (const auto& list : lists)
+    cell_triangles_.insert(cell_triangles_.end(), list.begin(), list.end());
 
   centre_ = 0.5 * (box_.min + box_.max);
   radius_ = 0.5 * norm(box_.max - box_.min);
@@ -92,7 +97,8 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     // Farther from the triangle's plane than the best so far: cannot be closer.
     const double from_plane = dot(p - mesh_.corner(t, 0), normals_[t]);
     if (from_plane * from_plane > best_squared) continue;
-    const TrianglePoint q = closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
+    const TrianglePoint q =
+        closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
     const double d2 = norm_squared(q.point - p);
     if (d2 > best_squared) continue;
     best_squared = d2;

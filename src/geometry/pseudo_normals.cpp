@@ -45,7 +45,8 @@ std::map<EdgeKey, EdgeFaces> edge_faces(const TriangleMesh& mesh) {
 
 // The rim of an open sheet has no other side: a point beyond it is outside whatever its side of
 // the sheet's plane (above the top edge of a wall, just behind its plane, it is not in the wall).
-std::vector<std::uint8_t> rim_corners(const TriangleMesh& mesh, const std::map<EdgeKey, EdgeFaces>& edges) {
+std::vector<std::uint8_t> rim_corners(const TriangleMesh& mesh,
+                                      const std::map<EdgeKey, EdgeFaces>& edges) {
   std::vector<std::uint8_t> on_rim(mesh.vertices.size(), 0);
   for (const auto& [key, e] : edges)
     if (e.faces == 1) on_rim[key.first] = on_rim[key.second] = 1;
@@ -60,7 +61,8 @@ std::vector<std::array<Vec3, 6>> feature_normals(const TriangleMesh& mesh) {
   const auto on_rim = rim_corners(shared, edges);
   std::vector<Vec3> corner_sum(shared.vertices.size(), Vec3{});
   for (std::size_t t = 0; t < shared.size(); ++t)
-    for (int k = 0; k < 3; ++k) corner_sum[shared.triangles[t][k]] += corner_angle(shared, t, k) * shared.normal(t);
+    for (int k = 0; k < 3; ++k)
+      corner_sum[shared.triangles[t][k]] += corner_angle(shared, t, k) * shared.normal(t);
   std::vector<std::array<Vec3, 6>> normals(shared.size());
   for (std::size_t t = 0; t < shared.size(); ++t) {
     const Vec3 n = shared.normal(t);

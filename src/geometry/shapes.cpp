@@ -46,12 +46,12 @@ TriangleMesh make_blade(double thickness, double height, double y_begin, double 
   const Vec3 ex{-thickness, 0, 0}, ey{0, w, 0}, ez{0, 0, height};
   TriangleMesh blade;
   blade.name = "blade";
-  blade.append(make_rectangle(o, ey, ez));                    // front face, normal +x
-  blade.append(make_rectangle(o + ex, ez, ey));               // back face, normal -x
-  blade.append(make_rectangle(o, ex, ey));                    // bottom edge face, normal -z
-  blade.append(make_rectangle(o + ez, ey, ex));               // top, normal +z
-  blade.append(make_rectangle(o, ez, ex));                    // side at y_begin, normal -y
-  blade.append(make_rectangle(o + ey, ex, ez));               // side at y_end, normal +y
+  blade.append(make_rectangle(o, ey, ez));       // front face, normal +x
+  blade.append(make_rectangle(o + ex, ez, ey));  // back face, normal -x
+  blade.append(make_rectangle(o, ex, ey));       // bottom edge face, normal -z
+  blade.append(make_rectangle(o + ez, ey, ex));  // top, normal +z
+  blade.append(make_rectangle(o, ez, ex));       // side at y_begin, normal -y
+  blade.append(make_rectangle(o + ey, ex, ez));  // side at y_end, normal +y
   return blade;
 }
 

@@ -116,7 +116,8 @@ TriangleMesh read_stl(const std::filesystem::path& file, double scale) {
                 std::to_string(84 + 50ull * binary_triangle_count(bytes)) + " bytes but has " +
                 std::to_string(bytes.size()) + " (truncated, or not an STL file)");
   } else if (bytes.rfind("solid", 0) != 0) {
-    throw Error(file.string() + ": neither binary STL (size does not match its triangle count) nor ASCII STL");
+    throw Error(file.string() +
+                ": neither binary STL (size does not match its triangle count) nor ASCII STL");
   } else {
     mesh = read_ascii(bytes, file.string(), scale);
   }
@@ -154,7 +155,8 @@ void write_stl_binary(const std::filesystem::path& file, const TriangleMesh& mes
   for (std::size_t t = 0; t < mesh.size(); ++t) {
     float record[12];
     const Vec3 n = mesh.normal(t);
-    record[0] = static_cast<float>(n.x), record[1] = static_cast<float>(n.y), record[2] = static_cast<float>(n.z);
+    record[0] = static_cast<float>(n.x), record[1] = static_cast<float>(n.y),
+    record[2] = static_cast<float>(n.z);
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a) record[3 + 3 * k + a] = static_cast<float>(mesh.corner(t, k)[a]);
     out.write(reinterpret_cast<const char*>(record), sizeof record);

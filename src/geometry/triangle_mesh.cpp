@@ -22,7 +22,8 @@ double TriangleMesh::area() const {
 void TriangleMesh::append(const TriangleMesh& other) {
   const auto offset = static_cast<std::uint32_t>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
-  for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (const auto& t : other.triangles)
+    triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 TriangleMesh with_shared_corners(const TriangleMesh& mesh) {
@@ -32,8 +33,8 @@ TriangleMesh with_shared_corners(const TriangleMesh& mesh) {
     std::array<std::uint32_t, 3> corners{};
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = mesh.vertices[triangle[k]];
-      const auto [it, inserted] =
-          vertex_at.try_emplace({v.x, v.y, v.z}, static_cast<std::uint32_t>(shared.vertices.size()));
+      const auto [it, inserted] = vertex_at.try_emplace(
+          {v.x, v.y, v.z}, static_cast<std::uint32_t>(shared.vertices.size()));
       if (inserted) shared.vertices.push_back(v);
       corners[k] = it->second;
     }

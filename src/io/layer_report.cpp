@@ -40,7 +40,8 @@ void write_pictures(const std::filesystem::path& folder, const analysis::LayerQu
 
 }  // namespace
 
-nlohmann::json layer_metrics(const analysis::LayerQuality& q, const analysis::LayerAnalysisSettings& s) {
+nlohmann::json layer_metrics(const analysis::LayerQuality& q,
+                             const analysis::LayerAnalysisSettings& s) {
   const auto& f = q.field;
   const auto& w = s.window;
   nlohmann::json metrics = {
@@ -55,7 +56,8 @@ nlohmann::json layer_metrics(const analysis::LayerQuality& q, const analysis::La
       {"pixel_um", {q.effective_depth.pixel_x_m * um, q.effective_depth.pixel_y_m * um}},
       {"effective_depth_variance_um2", q.depth.statistics.variance * um * um},
       {"layer_thickness_um", q.layer_thickness_m * um},
-      {"packing_map_mean", q.layer_thickness_m > 0 ? q.depth.statistics.mean / q.layer_thickness_m : 0.0},
+      {"packing_map_mean",
+       q.layer_thickness_m > 0 ? q.depth.statistics.mean / q.layer_thickness_m : 0.0},
       {"window_mm", {w.x0 * mm, w.x1 * mm, w.y0 * mm, w.y1 * mm}},
       {"substrate_z_mm", w.substrate_z * mm},
       {"periodic_width_mm", w.periodic_width * mm}};

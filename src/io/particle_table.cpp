@@ -103,7 +103,8 @@ std::vector<ParticleRecord> read_particle_table(const std::filesystem::path& fil
       if (column[k] >= 0) v[k] = parse_number(fields[column[k]], where, kColumns[k]);
     ParticleRecord r;
     r.id = particle_id(v[0], where);
-    if (!ids.insert(r.id).second) throw Error(where + ": duplicate particle id " + std::to_string(r.id));
+    if (!ids.insert(r.id).second)
+      throw Error(where + ": duplicate particle id " + std::to_string(r.id));
     r.position = {v[1], v[2], v[3]};
     r.diameter = v[4];
     if (!(r.diameter > 0.0)) throw Error(where + ": column 'diameter' must be positive");

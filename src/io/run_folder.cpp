@@ -24,7 +24,8 @@ void remove_abandoned_temporaries(const fs::path& parent, const std::string& nam
     const std::string entry_name = entry.path().filename().string();
     if (!entry_name.starts_with(prefix)) continue;
     const long pid = std::strtol(entry_name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path(), ec);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove_all(entry.path(), ec);
   }
 }
 

@@ -44,7 +44,9 @@ constexpr DocumentKind kinds[] = {
 };
 
 // A path as a TOML literal string.
-std::string literal(const fs::path& path) { return "'" + path.string() + "'"; }
+std::string literal(const fs::path& path) {
+  return "'" + path.string() + "'";
+}
 
 // An STL tool for the probe that reads the stl tool's keys; removed when done.
 class ProbeStl {
@@ -279,7 +281,9 @@ std::string markdown(const KeyReference& reference, const std::string& section) 
         tables.push_back(e.read.key);
     std::string list;
     for (const std::string& t : tables) list += (list.empty() ? " " : ", ") + t;
-    throw Error("no section '" + section + "': the kinds of file are scenario, explicit, study and spring-sets; the tables" + list);
+    throw Error("no section '" + section +
+                "': the kinds of file are scenario, explicit, study and spring-sets; the tables" +
+                list);
   }
   return out.str();
 }

@@ -17,7 +17,9 @@ Vec3 Traverse::velocity_at(double t) const {
   return (t >= start_s && t < end_s) ? velocity : Vec3{};
 }
 
-double ActiveWindow::elapsed(double t) const { return std::clamp(t, start_s, end_s) - start_s; }
+double ActiveWindow::elapsed(double t) const {
+  return std::clamp(t, start_s, end_s) - start_s;
+}
 
 Vec3 SmoothTraverse::displacement(double t) const {
   const double tau = std::clamp((t - start_s) / (end_s - start_s), 0.0, 1.0);
@@ -27,7 +29,9 @@ Vec3 SmoothTraverse::displacement(double t) const {
 Vec3 SmoothTraverse::velocity_at(double t) const {
   if (t < start_s || t >= end_s) return {};
   const double duration = end_s - start_s;
-  return (0.5 * std::numbers::pi / duration * std::sin(std::numbers::pi * (t - start_s) / duration)) * distance;
+  return (0.5 * std::numbers::pi / duration *
+          std::sin(std::numbers::pi * (t - start_s) / duration)) *
+         distance;
 }
 
 Vec3 LinearOscillation::displacement(double t) const {
@@ -36,7 +40,9 @@ Vec3 LinearOscillation::displacement(double t) const {
 
 Vec3 LinearOscillation::velocity_at(double t) const {
   if (!window.contains(t)) return {};
-  return (amplitude_m * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * window.elapsed(t))) * direction;
+  return (amplitude_m * two_pi * frequency_hz *
+          std::cos(two_pi * frequency_hz * window.elapsed(t))) *
+         direction;
 }
 
 double AngularOscillation::angle(double t) const {
@@ -45,24 +51,31 @@ double AngularOscillation::angle(double t) const {
 
 double AngularOscillation::rate(double t) const {
   if (!window.contains(t)) return 0.0;
-  return amplitude_rad * two_pi * frequency_hz * std::cos(two_pi * frequency_hz * window.elapsed(t));
+  return amplitude_rad * two_pi * frequency_hz *
+         std::cos(two_pi * frequency_hz * window.elapsed(t));
 }
 
 BodyState BodyMotion::at(double t) const {
   BodyState s{origin, {}, 0.0, 0.0};
   for (const auto& law : translations)
-    std::visit([&](const auto& l) {
-      s.position += l.displacement(t);
-      s.velocity += l.velocity_at(t);
-    }, law);
+    std::visit(
+        [&](const auto& l) {
+          s.position += l.displacement(t);
+          s.velocity += l.velocity_at(t);
+        },
+        law);
   for (const auto& law : rotations)
-    std::visit([&](const auto& l) {
-      s.angle += l.angle(t);
-      s.angular_velocity += l.rate(t);
-    }, law);
+    std::visit(
+        [&](const auto& l) {
+          s.angle += l.angle(t);
+          s.angular_velocity += l.rate(t);
+        },
+        law);
   return s;
 }
 
-Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) { return Rotor(axis, angle)(v); }
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
+  return Rotor(axis, angle)(v);
+}
 
 }  // namespace spreadsim::motion

@@ -85,7 +85,7 @@ struct BodyState {
 };
 
 struct BodyMotion {
-  Vec3 origin;             // reference point at t = 0 (e.g. the roller's axis)
+  Vec3 origin;               // reference point at t = 0 (e.g. the roller's axis)
   Vec3 axis{0.0, 1.0, 0.0};  // unit rotation axis through the reference point
   std::vector<TranslationLaw> translations;
   std::vector<RotationLaw> rotations;
@@ -101,9 +101,16 @@ Vec3 rotate(const Vec3& v, const Vec3& axis, double angle);
 struct Rotor {
   Vec3 axis;
   double c = 1.0, s = 0.0;
-  Rotor(const Vec3& unit_axis, double angle) : axis(unit_axis), c(std::cos(angle)), s(std::sin(angle)) {}
-  Vec3 operator()(const Vec3& v) const { return c * v + s * cross(axis, v) + ((1.0 - c) * dot(axis, v)) * axis; }
-  Rotor inverse() const { Rotor r = *this; r.s = -s; return r; }
+  Rotor(const Vec3& unit_axis, double angle)
+      : axis(unit_axis), c(std::cos(angle)), s(std::sin(angle)) {}
+  Vec3 operator()(const Vec3& v) const {
+    return c * v + s * cross(axis, v) + ((1.0 - c) * dot(axis, v)) * axis;
+  }
+  Rotor inverse() const {
+    Rotor r = *this;
+    r.s = -s;
+    return r;
+  }
 };
 
 }  // namespace spreadsim::motion

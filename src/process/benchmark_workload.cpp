@@ -25,8 +25,10 @@ std::filesystem::path workload_particles_in(const std::filesystem::path& shared,
   // Nothing is downloaded: say where the state goes, or how to make the pack's.
   const std::string make =
       name == "cohesive-pack"
-          ? "make it with `python3 " + (data_dir() / "bench/workloads/cohesive-pack/make_particles.py").string() +
-                "` (deterministic; writes particles.txt in the current folder) and pass --particles particles.txt"
+          ? "make it with `python3 " +
+                (data_dir() / "bench/workloads/cohesive-pack/make_particles.py").string() +
+                "` (deterministic; writes particles.txt in the current folder) and pass "
+                "--particles particles.txt"
           : "copy the shared workload's particles.txt there (it is a settled state, not generated)";
   throw Error("the " + name + " workload's state is not at " + file.string() +
               " (the shared folder, SPREADSIM_SHARED_DIR at configure time): " + make +

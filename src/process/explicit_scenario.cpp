@@ -1,8 +1,8 @@
 #include "process/explicit_scenario.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -50,7 +50,8 @@ void check_inside(const ExplicitScenario& sc, const ConfigSection& particles) {
     if (!sc.simulation.domain.contains(p.position))
       particles.fail("file", "particle " + std::to_string(p.id) + " at (" +
                                  format_number(p.position.x) + ", " + format_number(p.position.y) +
-                                 ", " + format_number(p.position.z) + ") m lies outside the domain");
+                                 ", " + format_number(p.position.z) +
+                                 ") m lies outside the domain");
 }
 
 void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& domain) {
@@ -96,9 +97,10 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   for (const auto& p : sc.particles) d_max = std::max(d_max, p.diameter);
   sc.simulation.neighbours.skin = sim.number("neighbour_skin_m", 0.25 * d_max);
   require(sc.simulation.neighbours.skin > 0.0, sim, "neighbour_skin_m", "must be positive");
-  sc.simulation.neighbours.resort_every_builds =
-      static_cast<int>(sim.integer("resort_every_builds", sc.simulation.neighbours.resort_every_builds, 0, 1'000'000));
-  require(sc.simulation.neighbours.resort_every_builds >= 0, sim, "resort_every_builds", "must not be negative");
+  sc.simulation.neighbours.resort_every_builds = static_cast<int>(sim.integer(
+      "resort_every_builds", sc.simulation.neighbours.resort_every_builds, 0, 1'000'000));
+  require(sc.simulation.neighbours.resort_every_builds >= 0, sim, "resort_every_builds",
+          "must not be negative");
   check_periodic_lengths(sc, domain);
 
   const double stable = dem::default_time_step(
@@ -144,9 +146,10 @@ toml::table ExplicitScenario::resolved() const {
   if (output.frames_every_s) output_out.insert("frames_every_s", *output.frames_every_s);
   if (output.thermo_every_s) output_out.insert("thermo_every_s", *output.thermo_every_s);
   toml::table t{
-      {"domain", toml::table{{"min_m", to_array(d.min)},
-                             {"max_m", to_array(d.max)},
-                             {"periodic", toml::array{d.periodic[0], d.periodic[1], d.periodic[2]}}}},
+      {"domain",
+       toml::table{{"min_m", to_array(d.min)},
+                   {"max_m", to_array(d.max)},
+                   {"periodic", toml::array{d.periodic[0], d.periodic[1], d.periodic[2]}}}},
       {"simulation",
        toml::table{{"duration_s", duration_s},
                    {"time_step_s", simulation.time_step},

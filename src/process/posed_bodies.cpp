@@ -4,7 +4,8 @@
 
 namespace spreadsim::process {
 
-PosedBodies::PosedBodies(const std::vector<dem::MeshWall>& bodies, double width_m) : bodies_(&bodies) {
+PosedBodies::PosedBodies(const std::vector<dem::MeshWall>& bodies, double width_m)
+    : bodies_(&bodies) {
   for (const auto& body : bodies) {
     geometry::TriangleMesh mesh = std::visit(
         [&](const auto& surface) {
@@ -24,7 +25,8 @@ std::vector<geometry::TriangleMesh> PosedBodies::at(double time) const {
   for (std::size_t b = 0; b < posed.size(); ++b) {
     const auto& motion = (*bodies_)[b].motion;
     const motion::BodyState state = motion.at(time);
-    for (auto& v : posed[b].vertices) v = state.position + motion::rotate(v, motion.axis, state.angle);
+    for (auto& v : posed[b].vertices)
+      v = state.position + motion::rotate(v, motion.axis, state.angle);
   }
   return posed;
 }

@@ -92,8 +92,9 @@ void write_preparation_table(const fs::path& file, const SpreadingScenario& reso
 
 std::string preparation_id(const SpreadingScenario& scenario) {
   char id[17];
-  std::snprintf(id, sizeof id, "%016llx",
-                static_cast<unsigned long long>(preparation_key(resolve_spreading_scenario(scenario))));
+  std::snprintf(
+      id, sizeof id, "%016llx",
+      static_cast<unsigned long long>(preparation_key(resolve_spreading_scenario(scenario))));
   return std::string(id, 12);
 }
 
@@ -101,7 +102,9 @@ std::uint64_t preparation_key(const SpreadingScenario& resolved) {
   return fnv1a_64(text_of(preparation_table(resolved)));
 }
 
-std::uint64_t scenario_key(const SpreadingScenario& resolved) { return fnv1a_64(text_of(scenario_table(resolved))); }
+std::uint64_t scenario_key(const SpreadingScenario& resolved) {
+  return fnv1a_64(text_of(scenario_table(resolved)));
+}
 
 void check_preparation_fits(const fs::path& folder, const SpreadingScenario& resolved) {
   const fs::path file = folder / preparation_file;

@@ -28,9 +28,10 @@ void require_finite_state(const dem::Simulation& sim) {
   const auto bad = sim.find_instability(std::numeric_limits<double>::infinity());
   if (!bad) return;
   throw RunFailed("the run went unstable at t = " + format_number(sim.time()) + " s: particle " +
-              std::to_string(bad->particle_id) +
-              " has a position or velocity that is not finite (overlapping particles in the input, or too large a "
-              "simulation.time_step_s); nothing was written");
+                  std::to_string(bad->particle_id) +
+                  " has a position or velocity that is not finite (overlapping particles in the "
+                  "input, or too large a "
+                  "simulation.time_step_s); nothing was written");
 }
 
 }  // namespace
@@ -38,7 +39,8 @@ void require_finite_state(const dem::Simulation& sim) {
 nlohmann::json state_metrics(const dem::Simulation& sim) {
   const auto& p = sim.particles();
   std::size_t outside = 0;
-  for (const auto& x : p.position) outside += !sim.settings().domain.contains(sim.settings().domain.wrapped(x));
+  for (const auto& x : p.position)
+    outside += !sim.settings().domain.contains(sim.settings().domain.wrapped(x));
   const Vec3 momentum = p.linear_momentum();
   double centre_height_sum = 0.0, top_height_max = -1e300;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -112,7 +114,8 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
     if (s % guard_every_steps == 0 || s == steps) require_finite_state(sim);
     progress.update(s);
   }
-  const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
   if (frames) frames->finish();
 
@@ -122,7 +125,8 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
   nlohmann::json metrics = state_metrics(sim);
   metrics["wall_time_s"] = wall_time;
   metrics["threads"] = omp_get_max_threads();
-  metrics["particle_steps_per_s"] = wall_time > 0 ? sim.particles().size() * steps / wall_time : 0.0;
+  metrics["particle_steps_per_s"] =
+      wall_time > 0 ? sim.particles().size() * steps / wall_time : 0.0;
   metrics["frames"] = frames ? frames->count() : 0;
   metrics["spreadsim_version"] = build_info::version;
   metrics["spreadsim_commit"] = build_info::commit();

@@ -32,7 +32,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 // The set-up is built from the written scenario.toml, for a fresh run as for a restart, so both
 // use the very same numbers.
 SpreadingSetup setup_from_folder(const fs::path& folder, const std::string& name) {
@@ -47,11 +46,13 @@ std::string unverified_note(const fs::path& checkpoint) {
 }
 
 // The particles of the layer: centres at most `layer_top` above the substrate.
-std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const dem::Domain& domain, double layer_top) {
+std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const dem::Domain& domain,
+                                            double layer_top) {
   std::vector<analysis::Sphere> spheres;
   spheres.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.position[i].z <= layer_top) spheres.push_back({domain.wrapped(p.position[i]), p.radius[i]});
+    if (p.position[i].z <= layer_top)
+      spheres.push_back({domain.wrapped(p.position[i]), p.radius[i]});
   return spheres;
 }
 
@@ -59,17 +60,22 @@ class SpreadingRun {
  public:
   // A preparation stops after the last step before the spread stage: the kinematic acts from
   // the stage's first step on (at its start time, an oscillation already has its full speed).
-  SpreadingRun(SpreadingSetup setup, io::RunFolder folder, const SpreadingRunOptions& options, bool preparing)
-      : setup_(std::move(setup)), folder_(std::move(folder)), options_(options),
+  SpreadingRun(SpreadingSetup setup, io::RunFolder folder, const SpreadingRunOptions& options,
+               bool preparing)
+      : setup_(std::move(setup)),
+        folder_(std::move(folder)),
+        options_(options),
         sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
         stop_before_s_(preparing ? std::optional<double>(setup_.stages.lift_end_s) : std::nullopt),
-        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s, sim_.time_step())),
+        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s,
+                               sim_.time_step())),
         key_{preparing ? preparation_key(setup_.resolved) : scenario_key(setup_.resolved),
              folder_.file("scenario.toml").string()} {
     if (setup_.resolved.output.frames_every_s) {
       frames_.emplace(folder_.path());
-      frame_every_ = steps_between_frames(*setup_.resolved.output.frames_every_s, sim_.time_step(), total_steps_);
+      frame_every_ = steps_between_frames(*setup_.resolved.output.frames_every_s, sim_.time_step(),
+                                          total_steps_);
     }
     thermo_every_ = io::thermo_every_steps(setup_.resolved.output.thermo_every_s, sim_.time_step(),
                                            total_steps_);
@@ -78,20 +84,22 @@ class SpreadingRun {
   void start_fresh() {
     start_thermo();
     write_frame();
-    log("fill: " + std::to_string(sim_.particles().size()) + " particles on the reservoir grid, reservoir depth " +
+    log("fill: " + std::to_string(sim_.particles().size()) +
+        " particles on the reservoir grid, reservoir depth " +
         format_number(setup_.reservoir_depth_m * 1e3) + " mm");
   }
 
   // Starts from a prepared state: its frames and wall time stay with the preparation.
   void start_from(const fs::path& preparation) {
-    const io::StateKey key{preparation_key(setup_.resolved), (preparation / preparation_file).string()};
+    const io::StateKey key{preparation_key(setup_.resolved),
+                           (preparation / preparation_file).string()};
     const io::RunProgress saved = io::read_checkpoint(io::checkpoint_in(preparation), sim_, key);
     if (!saved.verified) log(unverified_note(io::checkpoint_in(preparation)));
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
     start_thermo();
     write_frame();
-    log("from the preparation " + preparation_->folder.string() + " at t = " + format_number(sim_.time()) +
-        " s (step " + std::to_string(sim_.counters().steps) + ")");
+    log("from the preparation " + preparation_->folder.string() + " at t = " +
+        format_number(sim_.time()) + " s (step " + std::to_string(sim_.counters().steps) + ")");
   }
 
   void restore() {
@@ -133,7 +141,8 @@ class SpreadingRun {
       if (s % thermo_every_ == 0 || s == total_steps_) thermo_->write(sim_, stage);
       if (s % guard_every_steps == 0 || s == total_steps_) {
         guard();
-        if (std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= checkpoint_every) {
+        if (std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >=
+            checkpoint_every) {
           checkpoint(session_start);
           last_checkpoint = Clock::now();
         }
@@ -141,7 +150,8 @@ class SpreadingRun {
       if (options_.pause_at_s && sim_.time() >= *options_.pause_at_s) {
         guard();
         checkpoint(session_start);
-        log("paused at t = " + format_number(sim_.time()) + " s; continue with --restart " + folder_.path().string());
+        log("paused at t = " + format_number(sim_.time()) + " s; continue with --restart " +
+            folder_.path().string());
         return false;
       }
       if (const int signal = StopSignals::requested()) stop_for(signal, session_start);
@@ -158,24 +168,28 @@ class SpreadingRun {
     guard();
     checkpoint(wall_before_ + wall_session_);
     if (frames_) frames_->finish();
-    log("prepared at t = " + format_number(sim_.time()) + " s (step " + std::to_string(sim_.counters().steps) +
-        "), the last step before the spread stage");
+    log("prepared at t = " + format_number(sim_.time()) + " s (step " +
+        std::to_string(sim_.counters().steps) + "), the last step before the spread stage");
     folder_.commit();
-    return {{"time_s", sim_.time()}, {"steps", sim_.counters().steps}, {"wall_time_s", wall_before_ + wall_session_},
+    return {{"time_s", sim_.time()},
+            {"steps", sim_.counters().steps},
+            {"wall_time_s", wall_before_ + wall_session_},
             {"particles", sim_.particles().size()}};
   }
 
   nlohmann::json finish() {
     if (frames_) frames_->finish();
     io::write_particle_csv(folder_.file(setup_.resolved.output.final_state_csv), sim_.particles());
-    const auto layer = layer_spheres(sim_.particles(), setup_.simulation.domain, *setup_.resolved.analysis.layer_top_m);
+    const auto layer = layer_spheres(sim_.particles(), setup_.simulation.domain,
+                                     *setup_.resolved.analysis.layer_top_m);
     const auto quality = analysis::analyse_layer(layer, setup_.analysis);
     nlohmann::json metrics = state_metrics(sim_);
     const nlohmann::json layer_numbers = io::layer_metrics(quality, setup_.analysis);
     for (const auto& [key, value] : layer_numbers.items()) metrics[key] = value;
     metrics["particles_above_layer"] = sim_.particles().size() - layer.size();
     add_process_metrics(metrics);
-    io::write_layer_report(folder_.path(), quality, setup_.analysis, {{"particles", sim_.particles().size()}});
+    io::write_layer_report(folder_.path(), quality, setup_.analysis,
+                           {{"particles", sim_.particles().size()}});
     io::write_json_file(folder_.file("metrics.json"), metrics);
     std::error_code ec;
     fs::remove(checkpoint_file(), ec);
@@ -196,7 +210,8 @@ class SpreadingRun {
   }
 
   void log(const std::string& line) {
-    if (options_.progress) *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;
+    if (options_.progress)
+      *options_.progress << setup_.resolved.name << ": " << line << "\n" << std::flush;
     std::ofstream(folder_.file("log.txt"), std::ios::app) << line << "\n";
   }
 
@@ -204,7 +219,8 @@ class SpreadingRun {
   [[noreturn]] void stop_for(int signal, Clock::time_point session_start) {
     guard();
     checkpoint(session_start);
-    const std::string line = "stopped by signal " + std::to_string(signal) + " at t = " + format_number(sim_.time()) +
+    const std::string line = "stopped by signal " + std::to_string(signal) +
+                             " at t = " + format_number(sim_.time()) +
                              " s; continue with spreadsim run --restart " + folder_.path().string();
     log(line);
     throw Stopped(signal, line);
@@ -214,20 +230,24 @@ class SpreadingRun {
     const auto bad = sim_.find_instability(setup_.resolved.numerics.max_particle_speed_m_s);
     if (!bad) return;
     const fs::path last = checkpoint_file();
-    throw RunFailed("the run went unstable at t = " + format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
-                "): particle " + std::to_string(bad->particle_id) + " at (" + format_number(bad->position.x) + ", " +
-                format_number(bad->position.y) + ", " + format_number(bad->position.z) + ") m moves at " +
-                format_number(bad->speed_m_s) + " m/s (limit simulation.max_particle_speed_m_s = " +
-                format_number(setup_.resolved.numerics.max_particle_speed_m_s) + "); " +
-                (fs::exists(last) ? "the last good checkpoint is " + last.string() : "no checkpoint was written yet") +
-                "; a smaller simulation.time_step_s usually cures it");
+    throw RunFailed("the run went unstable at t = " + format_number(sim_.time()) + " s (" +
+                    stage_at(setup_.stages, sim_.time()) + "): particle " +
+                    std::to_string(bad->particle_id) + " at (" + format_number(bad->position.x) +
+                    ", " + format_number(bad->position.y) + ", " + format_number(bad->position.z) +
+                    ") m moves at " + format_number(bad->speed_m_s) +
+                    " m/s (limit simulation.max_particle_speed_m_s = " +
+                    format_number(setup_.resolved.numerics.max_particle_speed_m_s) + "); " +
+                    (fs::exists(last) ? "the last good checkpoint is " + last.string()
+                                      : "no checkpoint was written yet") +
+                    "; a smaller simulation.time_step_s usually cures it");
   }
 
   void checkpoint(Clock::time_point session_start) {
     checkpoint(wall_before_ + std::chrono::duration<double>(Clock::now() - session_start).count());
   }
   void checkpoint(double wall_time_s) {
-    io::write_checkpoint(checkpoint_file(), sim_, {frames_ ? frames_->times() : std::vector<double>{}, wall_time_s}, key_);
+    io::write_checkpoint(checkpoint_file(), sim_,
+                         {frames_ ? frames_->times() : std::vector<double>{}, wall_time_s}, key_);
   }
 
   void add_process_metrics(nlohmann::json& m) const {
@@ -236,15 +256,18 @@ class SpreadingRun {
     const auto& st = setup_.stages;
     m["wall_time_s"] = wall;
     m["threads"] = omp_get_max_threads();
-    m["particle_steps_per_s"] = wall_session_ > 0 ? static_cast<double>(particle_steps_) / wall_session_ : 0.0;
+    m["particle_steps_per_s"] =
+        wall_session_ > 0 ? static_cast<double>(particle_steps_) / wall_session_ : 0.0;
     m["particles_initial"] = sc.powder.particles;
     m["particles_removed"] = sim_.counters().particles_removed;
     m["kinematics"] = to_string(sc.kinematics.type);
-    m["stage_end_times_s"] = {{"settle", st.settle_end_s}, {"lift", st.lift_end_s}, {"spread", st.spread_end_s},
+    m["stage_end_times_s"] = {{"settle", st.settle_end_s},
+                              {"lift", st.lift_end_s},
+                              {"spread", st.spread_end_s},
                               {"relax", st.relax_end_s}};
     m["reservoir_depth_mm"] = setup_.reservoir_depth_m * 1e3;
-    m["powder_supply_ratio"] = setup_.powder_solid_volume_m3 /
-                               (sc.bed.bed_length_m * sc.bed.width_m * sc.bed.gap_m * 0.5);
+    m["powder_supply_ratio"] =
+        setup_.powder_solid_volume_m3 / (sc.bed.bed_length_m * sc.bed.width_m * sc.bed.gap_m * 0.5);
     m["frames"] = frames_ ? frames_->count() : 0;
     if (preparation_) {
       m["preparation"] = preparation_->folder.string();
@@ -280,12 +303,14 @@ class SpreadingRun {
 
 SpreadingScenario scenario_of_work_folder(const fs::path& partial_folder) {
   if (!fs::is_regular_file(partial_folder / "scenario.toml"))
-    throw Error(partial_folder.string() + ": no unfinished run to continue (no scenario.toml there)");
+    throw Error(partial_folder.string() +
+                ": no unfinished run to continue (no scenario.toml there)");
   ConfigDocument document = ConfigDocument::from_file(partial_folder / "scenario.toml");
   return read_spreading_scenario(document);
 }
 
-SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const SpreadingRunOptions& options) {
+SpreadingOutcome run_spreading(const SpreadingScenario& scenario,
+                               const SpreadingRunOptions& options) {
   if (options.from_preparation && (options.restart || options.preparation_only))
     throw Error("a run from a preparation neither continues a checkpoint nor prepares");
   std::optional<SpreadingScenario> resolved;
@@ -293,9 +318,11 @@ SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const Spreadin
   if (options.from_preparation) check_preparation_fits(*options.from_preparation, *resolved);
   const StopSignals stop_signals;  // Ctrl-C and SIGTERM end the run with a checkpoint
   io::RunFolder folder = io::RunFolder::resumable(options.out_dir, options.restart);
-  const std::string name = options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
+  const std::string name =
+      options.restart ? fs::path(options.out_dir).filename().string() : scenario.name;
   if (resolved) write_resolved_scenario(folder.file("scenario.toml"), scenario_table(*resolved));
-  if (resolved && options.preparation_only) write_preparation_table(folder.file(preparation_file), *resolved);
+  if (resolved && options.preparation_only)
+    write_preparation_table(folder.file(preparation_file), *resolved);
   // A restart goes on as what it was started as.
   const bool preparing = fs::is_regular_file(folder.file(preparation_file));
   SpreadingSetup setup = [&] {
@@ -307,9 +334,12 @@ SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const Spreadin
     }
   }();
   SpreadingRun run(std::move(setup), std::move(folder), options, preparing);
-  if (options.restart) run.restore();
-  else if (options.from_preparation) run.start_from(*options.from_preparation);
-  else run.start_fresh();
+  if (options.restart)
+    run.restore();
+  else if (options.from_preparation)
+    run.start_from(*options.from_preparation);
+  else
+    run.start_fresh();
   if (!run.advance()) return {false, false, run.work_folder(), {}};
   const fs::path destination = fs::absolute(options.out_dir);
   if (preparing) return {true, true, destination, run.finish_preparation()};

@@ -14,9 +14,9 @@ namespace spreadsim::process {
 
 struct SpreadingRunOptions {
   std::filesystem::path out_dir;
-  std::ostream* progress = nullptr;   // progress lines; null for silence
-  bool restart = false;               // continue `<out_dir>.partial` from its checkpoint
-  std::optional<double> pause_at_s;   // write a checkpoint at this simulated time and stop
+  std::ostream* progress = nullptr;  // progress lines; null for silence
+  bool restart = false;              // continue `<out_dir>.partial` from its checkpoint
+  std::optional<double> pause_at_s;  // write a checkpoint at this simulated time and stop
   // Stop after the last step before the spread stage and keep the state as a preparation
   // (process/preparation.hpp): `out_dir` becomes a preparation folder.
   bool preparation_only = false;
@@ -26,15 +26,16 @@ struct SpreadingRunOptions {
 };
 
 struct SpreadingOutcome {
-  bool finished = false;              // false: paused, the work folder holds a checkpoint
-  bool preparation = false;           // a finished preparation (SpreadingRunOptions::preparation_only)
-  std::filesystem::path folder;       // the run (or preparation) folder, or the work folder when paused
-  nlohmann::json metrics;             // metrics.json (finished runs); time, steps, wall time (preparations)
+  bool finished = false;         // false: paused, the work folder holds a checkpoint
+  bool preparation = false;      // a finished preparation (SpreadingRunOptions::preparation_only)
+  std::filesystem::path folder;  // the run (or preparation) folder, or the work folder when paused
+  nlohmann::json metrics;  // metrics.json (finished runs); time, steps, wall time (preparations)
 };
 
 // A restart continues a preparation as a preparation. Throws spreadsim::Error when the run goes
 // unstable (the work folder keeps the last good checkpoint) or cannot be written.
-SpreadingOutcome run_spreading(const SpreadingScenario& scenario, const SpreadingRunOptions& options);
+SpreadingOutcome run_spreading(const SpreadingScenario& scenario,
+                               const SpreadingRunOptions& options);
 
 // The scenario a work folder was started with (its resolved scenario.toml).
 SpreadingScenario scenario_of_work_folder(const std::filesystem::path& partial_folder);

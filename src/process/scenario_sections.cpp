@@ -13,7 +13,8 @@ namespace spreadsim::process {
 
 void write_resolved_scenario(const std::filesystem::path& file, const toml::table& resolved) {
   std::ofstream out(file);
-  out << "# Resolved scenario: every value spreadsim used, defaults filled in.\n" << resolved << "\n";
+  out << "# Resolved scenario: every value spreadsim used, defaults filled in.\n"
+      << resolved << "\n";
   if (!out) throw Error(file.string() + ": write failed");
 }
 
@@ -26,18 +27,22 @@ nlohmann::json to_json(const toml::table& table) {
 std::int64_t steps_for(double duration, double time_step) {
   const double steps = std::ceil(duration / time_step - 1e-9);
   if (!(steps <= kMaxSteps))
-    throw Error("a run of " + format_number(duration) + " s at simulation.time_step_s = " + format_number(time_step) +
-                " s takes " + format_number(steps) + " steps, more than the " + format_number(kMaxSteps) +
+    throw Error("a run of " + format_number(duration) +
+                " s at simulation.time_step_s = " + format_number(time_step) + " s takes " +
+                format_number(steps) + " steps, more than the " + format_number(kMaxSteps) +
                 " any run can finish; check the time step and the durations");
   return static_cast<std::int64_t>(steps);
 }
 
-std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps) {
-  const std::int64_t every = std::max<std::int64_t>(1, std::llround(std::min(frames_every_s / time_step, kMaxSteps)));
+std::int64_t steps_between_frames(double frames_every_s, double time_step,
+                                  std::int64_t total_steps) {
+  const std::int64_t every =
+      std::max<std::int64_t>(1, std::llround(std::min(frames_every_s / time_step, kMaxSteps)));
   const std::int64_t frames = total_steps / every + 1;
   if (frames > kMaxFrames)
-    throw Error("output.frames_every_s = " + format_number(frames_every_s) + " s would write " + std::to_string(frames) +
-                " frames, more than " + std::to_string(kMaxFrames) + "; write them less often");
+    throw Error("output.frames_every_s = " + format_number(frames_every_s) + " s would write " +
+                std::to_string(frames) + " frames, more than " + std::to_string(kMaxFrames) +
+                "; write them less often");
   return every;
 }
 
@@ -52,12 +57,15 @@ std::optional<double> optional_positive(const ConfigSection& s, const std::strin
 std::string read_final_state_csv(const ConfigSection& output, const std::string& fallback) {
   const std::string name = output.string("final_state_csv", fallback);
   const std::filesystem::path path(name);
-  require(!name.empty() && path.filename() == name && name != "." && name != "..", output, "final_state_csv",
-          "must be a plain file name inside the run folder");
-  require(path.extension() == ".csv", output, "final_state_csv", "must end in .csv (it is a particle table)");
+  require(!name.empty() && path.filename() == name && name != "." && name != "..", output,
+          "final_state_csv", "must be a plain file name inside the run folder");
+  require(path.extension() == ".csv", output, "final_state_csv",
+          "must end in .csv (it is a particle table)");
   // The tables of the layer report share the run folder.
-  for (const char* own : {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv"})
-    require(name != own, output, "final_state_csv", "is the name of the run's own " + std::string(own) + "; choose another");
+  for (const char* own :
+       {"packing_field.csv", "effective_depth.csv", "depth_cdf.csv", "depth_psd.csv"})
+    require(name != own, output, "final_state_csv",
+            "is the name of the run's own " + std::string(own) + "; choose another");
   return name;
 }
 
@@ -72,7 +80,8 @@ dem::Material read_material(const ConfigSection& s) {
   m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
   require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
   m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
-  require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio", "must be in (-1, 0.5]");
+  require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio",
+          "must be in (-1, 0.5]");
   if (dem::uses_youngs_modulus(m)) {
     m.youngs_modulus_pa = s.required_number("youngs_modulus_pa");
     require(m.youngs_modulus_pa > 0, s, "youngs_modulus_pa", "must be positive");
@@ -90,8 +99,10 @@ dem::Material read_material(const ConfigSection& s) {
   require(m.rolling_friction >= 0.0, s, "rolling_friction", "must not be negative");
   m.rolling_model = dem::rolling_model_from_string(
       s.choice("rolling_model", dem::to_string(m.rolling_model), {"coulomb", "viscous", "none"}));
-  m.rolling_reference_speed_m_s = s.number("rolling_reference_speed_m_s", m.rolling_reference_speed_m_s);
-  require(m.rolling_reference_speed_m_s > 0.0, s, "rolling_reference_speed_m_s", "must be positive");
+  m.rolling_reference_speed_m_s =
+      s.number("rolling_reference_speed_m_s", m.rolling_reference_speed_m_s);
+  require(m.rolling_reference_speed_m_s > 0.0, s, "rolling_reference_speed_m_s",
+          "must be positive");
   m.surface_energy_j_m2 = s.number("surface_energy_j_m2", m.surface_energy_j_m2);
   require(m.surface_energy_j_m2 >= 0.0, s, "surface_energy_j_m2", "must not be negative");
   m.hamaker_j = s.number("hamaker_j", m.hamaker_j);

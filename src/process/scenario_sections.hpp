@@ -16,11 +16,14 @@
 namespace spreadsim::process {
 
 // Throws ConfigError at `key` of `section` with `why` unless `ok`.
-inline void require(bool ok, const ConfigSection& section, const std::string& key, const std::string& why) {
+inline void require(bool ok, const ConfigSection& section, const std::string& key,
+                    const std::string& why) {
   if (!ok) section.fail(key, why);
 }
 
-inline toml::array to_array(const Vec3& v) { return toml::array{v.x, v.y, v.z}; }
+inline toml::array to_array(const Vec3& v) {
+  return toml::array{v.x, v.y, v.z};
+}
 
 // A resolved scenario in the run folder: `scenario.toml` with a header line saying what it is.
 void write_resolved_scenario(const std::filesystem::path& file, const toml::table& resolved);
@@ -40,7 +43,8 @@ inline constexpr std::int64_t kMaxFrames = 100'000;
 std::int64_t steps_for(double duration, double time_step);
 // Steps between frames written every `frames_every_s`; throws spreadsim::Error naming
 // output.frames_every_s when a run of `total_steps` would write more than kMaxFrames.
-std::int64_t steps_between_frames(double frames_every_s, double time_step, std::int64_t total_steps);
+std::int64_t steps_between_frames(double frames_every_s, double time_step,
+                                  std::int64_t total_steps);
 
 // The value at `key` times `unit` when the key is there; throws ConfigError unless positive.
 std::optional<double> optional_positive(const ConfigSection& section, const std::string& key,

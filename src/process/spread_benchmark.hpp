@@ -23,7 +23,7 @@ std::filesystem::path spread_benchmark_scenario(const std::string& name);
 
 struct SpreadBenchmark {
   std::unique_ptr<dem::Simulation> simulation;
-  std::size_t tool = 0;   // the tool's index among the simulation's meshes
+  std::size_t tool = 0;  // the tool's index among the simulation's meshes
   bool prepared_now = false;
 };
 

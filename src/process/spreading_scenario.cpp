@@ -37,11 +37,13 @@ constexpr double bytes_per_particle = 3000.0;
 // Refuses a particle count whose run could not fit this machine's memory, before any of it is
 // allocated (an allocation failure names no key).
 void require_memory_for(long particles, const ConfigSection& s) {
-  const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
+                           static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   const double needed = static_cast<double>(particles) * bytes_per_particle;
   if (available > 0.0 && needed > 0.8 * available)
     s.fail("particles", "a run of " + std::to_string(particles) + " particles needs about " +
-                            format_number(needed / 1073741824.0) + " GiB of memory; this machine has " +
+                            format_number(needed / 1073741824.0) +
+                            " GiB of memory; this machine has " +
                             format_number(available / 1073741824.0) + " GiB");
 }
 
@@ -52,16 +54,19 @@ PowderSpec read_powder(const ConfigSection& s) {
   p.d10_m = positive(s, "d10_um", p.d10_m, um);
   p.d50_m = positive(s, "d50_um", p.d50_m, um);
   p.d90_m = positive(s, "d90_um", p.d90_m, um);
-  require(p.d10_m < p.d50_m && p.d50_m < p.d90_m, s, "d90_um", "percentiles must increase: D10 < D50 < D90");
+  require(p.d10_m < p.d50_m && p.d50_m < p.d90_m, s, "d90_um",
+          "percentiles must increase: D10 < D50 < D90");
   p.cutoff_m = positive(s, "cutoff_um", p.cutoff_m, um);
   require(p.cutoff_m > p.d90_m, s, "cutoff_um", "must exceed D90");
-  p.basis = s.choice("basis", "number", {"number", "volume"}) == "volume" ? powder::PercentileBasis::volume
-                                                                           : powder::PercentileBasis::number;
+  p.basis = s.choice("basis", "number", {"number", "volume"}) == "volume"
+                ? powder::PercentileBasis::volume
+                : powder::PercentileBasis::number;
   p.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   return p;
 }
 
-BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate, const dem::Material& material) {
+BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate,
+                 const dem::Material& material) {
   BedSpec b;
   b.width_m = positive(g, "width_mm", b.width_m, mm);
   b.bed_length_m = positive(g, "bed_length_mm", b.bed_length_m, mm);
@@ -71,17 +76,20 @@ BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate, const d
   b.substrate_friction = substrate.number("friction", material.friction);
   require(b.substrate_friction >= 0.0, substrate, "friction", "must not be negative");
   b.substrate_surface_energy_factor = substrate.number("surface_energy_factor", 1.0);
-  require(b.substrate_surface_energy_factor >= 0.0, substrate, "surface_energy_factor", "must not be negative");
+  require(b.substrate_surface_energy_factor >= 0.0, substrate, "surface_energy_factor",
+          "must not be negative");
   return b;
 }
 
 ToolSpec read_tool(const ConfigSection& s, const dem::Material& material) {
   ToolSpec t;
   const std::string shape = s.choice("type", "roller", {"roller", "cylinder", "blade", "stl"});
-  t.shape = shape == "roller" ? ToolShape::roller
-          : shape == "cylinder" ? ToolShape::cylinder
-          : shape == "blade" ? ToolShape::blade : ToolShape::stl;
-  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder) t.diameter_m = positive(s, "diameter_mm", t.diameter_m, mm);
+  t.shape = shape == "roller"     ? ToolShape::roller
+            : shape == "cylinder" ? ToolShape::cylinder
+            : shape == "blade"    ? ToolShape::blade
+                                  : ToolShape::stl;
+  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder)
+    t.diameter_m = positive(s, "diameter_mm", t.diameter_m, mm);
   if (t.shape == ToolShape::roller) {
     t.segments = static_cast<int>(s.integer("segments", t.segments, 3, 10'000));
   }
@@ -105,7 +113,8 @@ double oscillation_frequency(const ConfigSection& s, double rpm_to_hz) {
   const auto f = s.optional_number("frequency_hz");
   const auto rpm = s.optional_number("rpm");
   if (f && rpm) s.fail("rpm", "give frequency_hz or the equivalent rpm, not both");
-  if (!f && !rpm) s.fail("frequency_hz", "an oscillation needs frequency_hz (or its equivalent rpm)");
+  if (!f && !rpm)
+    s.fail("frequency_hz", "an oscillation needs frequency_hz (or its equivalent rpm)");
   if (f) {
     require(*f > 0.0, s, "frequency_hz", "must be positive");
     return *f;
@@ -117,25 +126,30 @@ double oscillation_frequency(const ConfigSection& s, double rpm_to_hz) {
 KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
   KinematicSpec k;
   const std::string type =
-      s.choice("type", "none", {"none", "counter_rotation", "angular_oscillation", "transverse_oscillation"});
+      s.choice("type", "none",
+               {"none", "counter_rotation", "angular_oscillation", "transverse_oscillation"});
   const double radius = 0.5 * tool.diameter_m;
   const double speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
   if (type == "counter_rotation") {
     k.type = Kinematic::counter_rotation;
     k.rpm = s.required_number("rpm");
-    require(k.rpm > 0.0, s, "rpm", "must be positive (the sense is fixed: the lower surface moves with the traverse)");
+    require(k.rpm > 0.0, s, "rpm",
+            "must be positive (the sense is fixed: the lower surface moves with the traverse)");
   } else if (type == "angular_oscillation") {
     k.type = Kinematic::angular_oscillation;
     k.amplitude_rad = required_positive(s, "amplitude_deg", degree);
-    k.frequency_hz = oscillation_frequency(
-        s, motion::angular_oscillation_frequency_for_surface_speed(speed_per_rpm, k.amplitude_rad, radius));
+    k.frequency_hz =
+        oscillation_frequency(s, motion::angular_oscillation_frequency_for_surface_speed(
+                                     speed_per_rpm, k.amplitude_rad, radius));
   } else if (type == "transverse_oscillation") {
     k.type = Kinematic::transverse_oscillation;
     k.amplitude_m = required_positive(s, "amplitude_mm", mm);
-    k.frequency_hz = oscillation_frequency(s, motion::transverse_frequency_for_surface_speed(speed_per_rpm, k.amplitude_m));
+    k.frequency_hz = oscillation_frequency(
+        s, motion::transverse_frequency_for_surface_speed(speed_per_rpm, k.amplitude_m));
   }
   // Keys of the other kinematics may stay in the file (a study switches type with --set).
-  for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg"}) (void)s.optional_number(key);
+  for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg"})
+    (void)s.optional_number(key);
   return k;
 }
 
@@ -172,7 +186,8 @@ NumericsSpec read_numerics(const ConfigSection& s) {
   n.time_step_s = optional_positive(s, "time_step_s", 1.0);
   n.allow_unstable_time_step = s.boolean("allow_unstable_time_step", false);
   n.neighbour_skin_m = optional_positive(s, "neighbour_skin_m", 1.0);
-  n.resort_every_builds = static_cast<int>(s.integer("resort_every_builds", n.resort_every_builds, 0, 1'000'000));
+  n.resort_every_builds =
+      static_cast<int>(s.integer("resort_every_builds", n.resort_every_builds, 0, 1'000'000));
   n.max_particle_speed_m_s = positive(s, "max_particle_speed_m_s", n.max_particle_speed_m_s, 1.0);
   return n;
 }
@@ -190,23 +205,33 @@ SpreadOutputSpec read_output(const ConfigSection& s) {
 
 std::string to_string(Kinematic kinematic) {
   switch (kinematic) {
-    case Kinematic::counter_rotation: return "counter_rotation";
-    case Kinematic::angular_oscillation: return "angular_oscillation";
-    case Kinematic::transverse_oscillation: return "transverse_oscillation";
-    default: return "none";
+    case Kinematic::counter_rotation:
+      return "counter_rotation";
+    case Kinematic::angular_oscillation:
+      return "angular_oscillation";
+    case Kinematic::transverse_oscillation:
+      return "transverse_oscillation";
+    default:
+      return "none";
   }
 }
 
 std::string to_string(ToolShape shape) {
   switch (shape) {
-    case ToolShape::cylinder: return "cylinder";
-    case ToolShape::blade: return "blade";
-    case ToolShape::stl: return "stl";
-    default: return "roller";
+    case ToolShape::cylinder:
+      return "cylinder";
+    case ToolShape::blade:
+      return "blade";
+    case ToolShape::stl:
+      return "stl";
+    default:
+      return "roller";
   }
 }
 
-bool is_spreading_scenario(ConfigDocument& document) { return document.root().has("spreading"); }
+bool is_spreading_scenario(ConfigDocument& document) {
+  return document.root().has("spreading");
+}
 
 SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   ConfigSection root = document.root();
@@ -222,14 +247,17 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   sc.analysis = read_analysis(root.section("analysis"), sc.bed);
   sc.numerics = read_numerics(root.section("simulation"));
   sc.output = read_output(root.section("output"));
-  if (sc.kinematics.type != Kinematic::none && sc.tool.shape != ToolShape::roller && sc.tool.shape != ToolShape::cylinder &&
+  if (sc.kinematics.type != Kinematic::none && sc.tool.shape != ToolShape::roller &&
+      sc.tool.shape != ToolShape::cylinder &&
       sc.kinematics.type != Kinematic::transverse_oscillation)
-    root.section("kinematics").fail("type", to_string(sc.kinematics.type) + " needs a roller or cylinder tool");
+    root.section("kinematics")
+        .fail("type", to_string(sc.kinematics.type) + " needs a roller or cylinder tool");
   // The tool and the bed reach one width beyond the periodic width on either side, whatever the
   // kinematic, so that the prepared powder does not depend on it (process/preparation.hpp).
   if (sc.kinematics.amplitude_m > sc.bed.width_m)
-    root.section("kinematics").fail("amplitude_mm", "must not exceed geometry.width_mm (" +
-                                                        format_number(sc.bed.width_m * 1e3) + " mm)");
+    root.section("kinematics")
+        .fail("amplitude_mm",
+              "must not exceed geometry.width_mm (" + format_number(sc.bed.width_m * 1e3) + " mm)");
   document.reject_unknown_keys();
   return sc;
 }
@@ -249,7 +277,8 @@ double in_unit(double value, double unit) {
   return exact;
 }
 
-void insert_optional(toml::table& t, const char* key, const std::optional<double>& value, double unit) {
+void insert_optional(toml::table& t, const char* key, const std::optional<double>& value,
+                     double unit) {
   if (value) t.insert(key, in_unit(*value, unit));
 }
 
@@ -258,14 +287,19 @@ toml::table kinematics_table(const KinematicSpec& k) {
   if (k.type == Kinematic::counter_rotation) t.insert("rpm", k.rpm);
   if (k.type == Kinematic::angular_oscillation || k.type == Kinematic::transverse_oscillation)
     t.insert("frequency_hz", k.frequency_hz);
-  if (k.type == Kinematic::angular_oscillation) t.insert("amplitude_deg", in_unit(k.amplitude_rad, degree));
-  if (k.type == Kinematic::transverse_oscillation) t.insert("amplitude_mm", in_unit(k.amplitude_m, mm));
+  if (k.type == Kinematic::angular_oscillation)
+    t.insert("amplitude_deg", in_unit(k.amplitude_rad, degree));
+  if (k.type == Kinematic::transverse_oscillation)
+    t.insert("amplitude_mm", in_unit(k.amplitude_m, mm));
   return t;
 }
 
 toml::table tool_table(const ToolSpec& t) {
-  toml::table out{{"type", to_string(t.shape)}, {"friction", t.friction}, {"surface_energy_factor", t.surface_energy_factor}};
-  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder) out.insert("diameter_mm", in_unit(t.diameter_m, mm));
+  toml::table out{{"type", to_string(t.shape)},
+                  {"friction", t.friction},
+                  {"surface_energy_factor", t.surface_energy_factor}};
+  if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder)
+    out.insert("diameter_mm", in_unit(t.diameter_m, mm));
   if (t.shape == ToolShape::roller) out.insert("segments", t.segments);
   if (t.shape == ToolShape::blade) {
     out.insert("thickness_mm", in_unit(t.blade_thickness_m, mm));
@@ -288,7 +322,8 @@ toml::table scenario_table(const SpreadingScenario& sc) {
                        {"gap_um", in_unit(b.gap_m, um)},
                        {"reservoir_length_mm", in_unit(b.reservoir_length_m, mm)}};
   insert_optional(geometry, "piston_end_height_um", b.piston_end_height_m, um);
-  toml::table spreading{{"traverse_velocity_mm_s", in_unit(sc.stages.traverse_velocity_m_s, mm)}, {"relax_s", sc.stages.relax_s}};
+  toml::table spreading{{"traverse_velocity_mm_s", in_unit(sc.stages.traverse_velocity_m_s, mm)},
+                        {"relax_s", sc.stages.relax_s}};
   insert_optional(spreading, "settle_s", sc.stages.settle_s, 1.0);
   insert_optional(spreading, "lift_s", sc.stages.lift_s, 1.0);
   insert_optional(spreading, "tool_start_x_mm", sc.stages.tool_start_x_m, mm);
@@ -300,14 +335,16 @@ toml::table scenario_table(const SpreadingScenario& sc) {
                          {"max_particle_speed_m_s", n.max_particle_speed_m_s}};
   insert_optional(simulation, "time_step_s", n.time_step_s, 1.0);
   insert_optional(simulation, "neighbour_skin_m", n.neighbour_skin_m, 1.0);
-  toml::table output{{"checkpoint_every_min", sc.output.checkpoint_every_min}, {"final_state_csv", sc.output.final_state_csv}};
+  toml::table output{{"checkpoint_every_min", sc.output.checkpoint_every_min},
+                     {"final_state_csv", sc.output.final_state_csv}};
   insert_optional(output, "frames_every_s", sc.output.frames_every_s, 1.0);
   insert_optional(output, "thermo_every_s", sc.output.thermo_every_s, 1.0);
   const auto& a = sc.analysis;
   toml::table table{
       {"spreading", spreading},
       {"geometry", geometry},
-      {"substrate", toml::table{{"friction", b.substrate_friction}, {"surface_energy_factor", b.substrate_surface_energy_factor}}},
+      {"substrate", toml::table{{"friction", b.substrate_friction},
+                                {"surface_energy_factor", b.substrate_surface_energy_factor}}},
       {"powder", toml::table{{"particles", p.particles},
                              {"d10_um", in_unit(p.d10_m, um)},
                              {"d50_um", in_unit(p.d50_m, um)},

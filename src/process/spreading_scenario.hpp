@@ -29,7 +29,7 @@ struct PowderSpec {
 struct BedSpec {
   double width_m = 1e-3;
   double bed_length_m = 12e-3;
-  double gap_m = 100e-6;              // tool's lowest point above the substrate
+  double gap_m = 100e-6;  // tool's lowest point above the substrate
   double reservoir_length_m = 2e-3;
   std::optional<double> piston_end_height_m;  // piston top after the lift; default: the gap
   double substrate_friction = 0.8;
@@ -41,21 +41,21 @@ std::string to_string(ToolShape shape);
 
 struct ToolSpec {
   ToolShape shape = ToolShape::roller;
-  double diameter_m = 10e-3;   // roller and cylinder
-  int segments = 125;          // roller
+  double diameter_m = 10e-3;  // roller and cylinder
+  int segments = 125;         // roller
   double blade_thickness_m = 1e-3, blade_height_m = 5e-3;
   std::filesystem::path stl_file;
-  double stl_unit_m = 1e-3;    // STL coordinates are millimetres unless told
+  double stl_unit_m = 1e-3;  // STL coordinates are millimetres unless told
   double friction = 0.8;
   double surface_energy_factor = 1.0;
 };
 
 struct KinematicSpec {
   Kinematic type = Kinematic::none;
-  double frequency_hz = 0.0;       // oscillations
-  double amplitude_m = 0.0;        // transverse oscillation
-  double amplitude_rad = 0.0;      // angular oscillation
-  double rpm = 0.0;                // counter-rotation
+  double frequency_hz = 0.0;   // oscillations
+  double amplitude_m = 0.0;    // transverse oscillation
+  double amplitude_rad = 0.0;  // angular oscillation
+  double rpm = 0.0;            // counter-rotation
 };
 
 // Stage durations and tool travel; absent values are derived when the set-up is built.
@@ -79,11 +79,11 @@ struct AnalysisSpec {
 
 struct NumericsSpec {
   Vec3 gravity{0.0, 0.0, -9.81};
-  std::optional<double> time_step_s;      // default: 0.75 * 0.22 * sqrt(m_min / k_n)
+  std::optional<double> time_step_s;  // default: 0.75 * 0.22 * sqrt(m_min / k_n)
   bool allow_unstable_time_step = false;
   std::optional<double> neighbour_skin_m;  // default: a quarter of the largest diameter
   int resort_every_builds = 20;
-  double max_particle_speed_m_s = 5.0;    // the runaway guard
+  double max_particle_speed_m_s = 5.0;  // the runaway guard
 };
 
 struct SpreadOutputSpec {

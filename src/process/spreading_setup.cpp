@@ -23,7 +23,9 @@ constexpr double pi = std::numbers::pi;
 constexpr double loosest_pile_packing = 0.25;
 
 // Uniform in [0, 1) from the 53 high bits: the same numbers with every standard library.
-double unit_uniform(std::mt19937_64& bits) { return static_cast<double>(bits() >> 11) * 0x1.0p-53; }
+double unit_uniform(std::mt19937_64& bits) {
+  return static_cast<double>(bits() >> 11) * 0x1.0p-53;
+}
 
 struct FillGrid {
   int nx = 0, ny = 0, layers = 0;
@@ -38,8 +40,9 @@ FillGrid fill_grid(const BedSpec& bed, std::size_t count, double largest_diamete
   g.nx = static_cast<int>(std::floor(bed.reservoir_length_m / pitch));
   g.ny = static_cast<int>(std::floor(bed.width_m / pitch));
   if (g.nx < 1 || g.ny < 1)
-    throw Error("geometry.reservoir_length_mm and geometry.width_mm must each hold the largest particle (" +
-                format_number(largest_diameter * 1e6) + " um)");
+    throw Error(
+        "geometry.reservoir_length_mm and geometry.width_mm must each hold the largest particle (" +
+        format_number(largest_diameter * 1e6) + " um)");
   g.pitch_x = bed.reservoir_length_m / g.nx;
   g.pitch_y = bed.width_m / g.ny;
   g.pitch_z = pitch;
@@ -50,8 +53,8 @@ FillGrid fill_grid(const BedSpec& bed, std::size_t count, double largest_diamete
 
 // Particles at random positions on the grid: site k (bottom layer first), nudged at random
 // within the room the site leaves around it, so no two overlap.
-dem::ParticleStore fill_reservoir(const std::vector<double>& diameters, const FillGrid& g, const BedSpec& bed,
-                                  double density, std::uint64_t seed) {
+dem::ParticleStore fill_reservoir(const std::vector<double>& diameters, const FillGrid& g,
+                                  const BedSpec& bed, double density, std::uint64_t seed) {
   std::mt19937_64 bits(seed ^ 0x5eed'f111'0000'0001ull);
   dem::ParticleStore store;
   const double bottom = -g.depth();
@@ -60,7 +63,8 @@ dem::ParticleStore fill_reservoir(const std::vector<double>& diameters, const Fi
     const std::size_t column = k % (static_cast<std::size_t>(g.nx) * g.ny);
     const std::size_t layer = k / (static_cast<std::size_t>(g.nx) * g.ny);
     const auto nudge = [&](double pitch) { return (unit_uniform(bits) - 0.5) * (pitch - d); };
-    const Vec3 centre{-bed.reservoir_length_m + (static_cast<double>(column % g.nx) + 0.5) * g.pitch_x + nudge(g.pitch_x),
+    const Vec3 centre{-bed.reservoir_length_m +
+                          (static_cast<double>(column % g.nx) + 0.5) * g.pitch_x + nudge(g.pitch_x),
                       (static_cast<double>(column / g.nx) + 0.5) * g.pitch_y + nudge(g.pitch_y),
                       bottom + (static_cast<double>(layer) + 0.5) * g.pitch_z + nudge(g.pitch_z)};
     store.add(static_cast<std::int64_t>(k + 1), centre, 0.5 * d, density);
@@ -80,16 +84,21 @@ using ToolGeometry = std::variant<geometry::TriangleMesh, geometry::Cylinder>;
 
 ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
   switch (t.shape) {
-    case ToolShape::cylinder: return geometry::Cylinder{0.5 * t.diameter_m};
-    case ToolShape::blade: return geometry::make_blade(t.blade_thickness_m, t.blade_height_m, y_begin, y_end);
-    case ToolShape::stl: return geometry::read_stl(t.stl_file, t.stl_unit_m);
-    default: return geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end);
+    case ToolShape::cylinder:
+      return geometry::Cylinder{0.5 * t.diameter_m};
+    case ToolShape::blade:
+      return geometry::make_blade(t.blade_thickness_m, t.blade_height_m, y_begin, y_end);
+    case ToolShape::stl:
+      return geometry::read_stl(t.stl_file, t.stl_unit_m);
+    default:
+      return geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end);
   }
 }
 
 dem::BodySurface indexed(ToolGeometry tool, double query_radius) {
   if (const auto* c = std::get_if<geometry::Cylinder>(&tool)) return *c;
-  return std::make_shared<const geometry::MeshIndex>(std::get<geometry::TriangleMesh>(std::move(tool)), query_radius);
+  return std::make_shared<const geometry::MeshIndex>(
+      std::get<geometry::TriangleMesh>(std::move(tool)), query_radius);
 }
 
 // Lowest point and the foremost point below `height` above the lowest, in the body frame.
@@ -111,9 +120,13 @@ ToolExtent tool_extent(const ToolGeometry& tool, double height) {
   return e;
 }
 
-dem::MeshWall static_body(std::string name, geometry::TriangleMesh mesh, double query_radius, const BedSpec& bed) {
-  return {std::move(name), std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius), {},
-          bed.substrate_friction, bed.substrate_surface_energy_factor};
+dem::MeshWall static_body(std::string name, geometry::TriangleMesh mesh, double query_radius,
+                          const BedSpec& bed) {
+  return {std::move(name),
+          std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius),
+          {},
+          bed.substrate_friction,
+          bed.substrate_surface_energy_factor};
 }
 
 // Everything derived from the scenario before the world is built: the drawn powder, the fill
@@ -137,16 +150,19 @@ void require_analysis_grid(double cell_m, const char* key, const SpreadingScenar
 // counts and the analysis grids (errors naming the key).
 void require_feasible_run(const SpreadingScenario& sc) {
   const std::int64_t steps = steps_for(stage_times(sc).relax_end_s, *sc.numerics.time_step_s);
-  if (sc.output.frames_every_s) steps_between_frames(*sc.output.frames_every_s, *sc.numerics.time_step_s, steps);
+  if (sc.output.frames_every_s)
+    steps_between_frames(*sc.output.frames_every_s, *sc.numerics.time_step_s, steps);
   if (sc.analysis.voxel_m > sc.analysis.bin_m)
-    throw Error("analysis.voxel_um = " + format_number(sc.analysis.voxel_m * 1e6) + " must not exceed analysis.bin_um = " +
-                format_number(sc.analysis.bin_m * 1e6));
+    throw Error("analysis.voxel_um = " + format_number(sc.analysis.voxel_m * 1e6) +
+                " must not exceed analysis.bin_um = " + format_number(sc.analysis.bin_m * 1e6));
   require_analysis_grid(sc.analysis.voxel_m, "voxel_um", sc);
   require_analysis_grid(sc.analysis.pixel_m, "pixel_um", sc);
 }
 
 Resolution resolve(const SpreadingScenario& scenario) {
-  Resolution r{scenario, sample_diameters(scenario.powder), {}, 0.0, 0.0, 0.0, 0.0, geometry::Cylinder{}, {}};
+  Resolution r{
+      scenario, sample_diameters(scenario.powder), {}, 0.0, 0.0, 0.0, 0.0, geometry::Cylinder{},
+      {}};
   SpreadingScenario& sc = r.sc;
   const BedSpec& bed = sc.bed;
   const double g = norm(sc.numerics.gravity);
@@ -166,8 +182,9 @@ Resolution resolve(const SpreadingScenario& scenario) {
   const double stable = dem::default_time_step(sc.material, smallest.smallest_mass());
   if (!sc.numerics.time_step_s) sc.numerics.time_step_s = stable;
   if (*sc.numerics.time_step_s > stable && !sc.numerics.allow_unstable_time_step)
-    throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) + " s exceeds the stable step " +
-                format_number(stable) + " s; set simulation.allow_unstable_time_step = true to force it");
+    throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) +
+                " s exceeds the stable step " + format_number(stable) +
+                " s; set simulation.allow_unstable_time_step = true to force it");
   if (!sc.numerics.neighbour_skin_m) sc.numerics.neighbour_skin_m = 0.25 * d_max;
   if (!sc.bed.piston_end_height_m) sc.bed.piston_end_height_m = bed.gap_m;
   if (!sc.analysis.layer_top_m) sc.analysis.layer_top_m = 2.0 * bed.gap_m;
@@ -178,14 +195,16 @@ Resolution resolve(const SpreadingScenario& scenario) {
   // cohesion (about 100 times its weight) holds on the piston.
   const double g_safe = std::max(g, 1e-9);
   if (!sc.stages.settle_s) sc.stages.settle_s = std::sqrt(2.0 * depth / g_safe) + 5e-3;
-  if (!sc.stages.lift_s) sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * (depth + piston_end) / (4.0 * g_safe)));
+  if (!sc.stages.lift_s)
+    sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * (depth + piston_end) / (4.0 * g_safe)));
 
   // The tool: its lowest point at the gap, starting behind the pile (estimated at its loosest).
   // Beyond the width by the largest transverse amplitude (the width itself), two particles and
   // the skin: the same bodies for every kinematic.
   r.margin = bed.width_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
   r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
-  r.pile_top = piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  r.pile_top =
+      piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
   if (r.pile_top <= bed.gap_m)
     throw Error("geometry.gap_um = " + format_number(bed.gap_m * 1e6) +
                 " puts the tool's lowest point above the lifted pile (its top about " +
@@ -234,7 +253,9 @@ std::string stage_at(const StageTimes& s, double t) {
   return "analyse";
 }
 
-SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario) { return resolve(scenario).sc; }
+SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario) {
+  return resolve(scenario).sc;
+}
 
 SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   Resolution r = resolve(scenario);
@@ -244,7 +265,8 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double d_max = setup.largest_diameter_m = r.d_max;
   setup.powder_solid_volume_m3 = r.solid_volume;
   const double depth = setup.reservoir_depth_m = r.grid.depth();
-  setup.particles = fill_reservoir(r.diameters, r.grid, bed, sc.material.density_kg_m3, sc.powder.seed);
+  setup.particles =
+      fill_reservoir(r.diameters, r.grid, bed, sc.material.density_kg_m3, sc.powder.seed);
   const double piston_end = *sc.bed.piston_end_height_m;
   const double lift = depth + piston_end;
   const double margin = r.margin;
@@ -263,26 +285,32 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   if (k.type == Kinematic::counter_rotation)
     tool_motion.rotations.push_back(motion::Rotation{-k.rpm * 2.0 * pi / 60.0, spreading});
   if (k.type == Kinematic::angular_oscillation)
-    tool_motion.rotations.push_back(motion::AngularOscillation{k.amplitude_rad, k.frequency_hz, spreading});
+    tool_motion.rotations.push_back(
+        motion::AngularOscillation{k.amplitude_rad, k.frequency_hz, spreading});
   if (k.type == Kinematic::transverse_oscillation)
-    tool_motion.translations.push_back(motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, spreading});
+    tool_motion.translations.push_back(
+        motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, spreading});
 
   // The bed: substrate, reservoir walls and the frame behind the reservoir, one rigid body.
   // The substrate is a block's top with a face at its far end: powder falling off the end meets
   // that face, never the underside of an open sheet, which would shoot it up through the bed.
   const double y0 = -margin, wide = bed.width_m + 2.0 * margin;
   const double floor_z = -depth - 2.0 * d_max;
-  const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) - 0.5 * sc.tool.diameter_m - 1e-3;
+  const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) -
+                             0.5 * sc.tool.diameter_m - 1e-3;
   geometry::TriangleMesh frame;
-  frame.append(geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));            // substrate
+  frame.append(
+      geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));  // substrate
   frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, -floor_z}));  // far end
-  frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));             // front wall
+  frame.append(
+      geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));  // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
-                                        {0, 0, piston_end - floor_z}));                                  // back wall
+                                        {0, 0, piston_end - floor_z}));  // back wall
   // The frame ends where the piston's top begins, so that the two do not overlap when level.
   frame.append(geometry::make_rectangle({frame_begin, y0, piston_end},
-                                        {-bed.reservoir_length_m - d_max - frame_begin, 0, 0}, {0, wide, 0}));  // frame
+                                        {-bed.reservoir_length_m - d_max - frame_begin, 0, 0},
+                                        {0, wide, 0}));  // frame
   frame.name = "bed";
   setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, bed));
 
@@ -294,20 +322,26 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double block = depth + piston_end + 4.0 * d_max;
   const double back = -bed.reservoir_length_m - d_max, front = d_max;
   geometry::TriangleMesh block_mesh;
-  block_mesh.append(geometry::make_rectangle({back, y0, -depth}, {front - back, 0, 0}, {0, wide, 0}));         // top, +z
-  block_mesh.append(geometry::make_rectangle({front, y0, -depth - block}, {0, wide, 0}, {0, 0, block}));      // front, +x
-  block_mesh.append(geometry::make_rectangle({back, y0, -depth - block}, {0, 0, block}, {0, wide, 0}));       // back, -x
+  block_mesh.append(
+      geometry::make_rectangle({back, y0, -depth}, {front - back, 0, 0}, {0, wide, 0}));  // top, +z
+  block_mesh.append(geometry::make_rectangle({front, y0, -depth - block}, {0, wide, 0},
+                                             {0, 0, block}));  // front, +x
+  block_mesh.append(geometry::make_rectangle({back, y0, -depth - block}, {0, 0, block},
+                                             {0, wide, 0}));  // back, -x
   block_mesh.name = "piston";
   dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, bed);
-  piston.motion.translations.push_back(motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
+  piston.motion.translations.push_back(
+      motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
   setup.bodies.push_back(std::move(piston));
-  setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction, sc.tool.surface_energy_factor});
+  setup.bodies.push_back(
+      {"tool", tool, tool_motion, sc.tool.friction, sc.tool.surface_energy_factor});
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
   // falling below the substrate's level is removed.
   dem::SimulationSettings& sim = setup.simulation;
   sim.domain.min = {frame_begin, 0.0, floor_z - d_max};
-  sim.domain.max = {bed.bed_length_m + 4.0 * d_max, bed.width_m, std::max(pile_top, piston_end) + 2e-3};
+  sim.domain.max = {bed.bed_length_m + 4.0 * d_max, bed.width_m,
+                    std::max(pile_top, piston_end) + 2e-3};
   sim.domain.periodic = {false, true, false};
   sim.gravity = sc.numerics.gravity;
   sim.material = sc.material;
@@ -316,15 +350,22 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   sim.neighbours.skin = *sc.numerics.neighbour_skin_m;
   sim.neighbours.resort_every_builds = sc.numerics.resort_every_builds;
   constexpr double huge = dem::Bounds::huge;
-  sim.keep_regions = {dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},                           // reservoir, frame
-                      dem::Bounds{{0.0, -huge, -d_max}, {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
-  const double needed = 3.0 * dem::cell_size_for(0.5 * d_max, dem::with_reach_of(sim.material, sim.neighbours));
+  sim.keep_regions = {dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
+                      dem::Bounds{{0.0, -huge, -d_max},
+                                  {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
+  const double needed =
+      3.0 * dem::cell_size_for(0.5 * d_max, dem::with_reach_of(sim.material, sim.neighbours));
   if (bed.width_m < needed)
-    throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) + " mm) must be at least three interaction ranges (" +
-                format_number(needed * 1e3) + " mm) for a periodic width");
+    throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) +
+                " mm) must be at least three interaction ranges (" + format_number(needed * 1e3) +
+                " mm) for a periodic width");
 
   analysis::LayerAnalysisSettings& a = setup.analysis;
-  a.window = {sc.analysis.window_start_m, sc.analysis.window_start_m + sc.analysis.window_length_m, 0.0, bed.width_m, 0.0,
+  a.window = {sc.analysis.window_start_m,
+              sc.analysis.window_start_m + sc.analysis.window_length_m,
+              0.0,
+              bed.width_m,
+              0.0,
               bed.width_m};
   a.packing = {sc.analysis.bin_m, sc.analysis.voxel_m};
   a.pixel_m = sc.analysis.pixel_m;

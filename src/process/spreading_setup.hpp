@@ -29,7 +29,7 @@ struct SpreadingSetup {
   dem::ParticleStore particles;
   std::vector<dem::MeshWall> bodies;  // "bed" (substrate and reservoir walls), "piston", "tool"
   StageTimes stages;
-  double reservoir_depth_m = 0.0;     // piston top below the substrate before the lift
+  double reservoir_depth_m = 0.0;  // piston top below the substrate before the lift
   double largest_diameter_m = 0.0;
   double powder_solid_volume_m3 = 0.0;
   analysis::LayerAnalysisSettings analysis;

@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 
 // The command line of one case: the base scenario with the case's overrides (from its shared
 // preparation, if it has one), or the restart of its checkpoint.
-std::vector<std::string> case_command(const StudyPlan& plan, const StudyCase& c, const CaseStore& store,
-                                      const RunnerSettings& settings, bool resume) {
+std::vector<std::string> case_command(const StudyPlan& plan, const StudyCase& c,
+                                      const CaseStore& store, const RunnerSettings& settings,
+                                      bool resume) {
   std::vector<std::string> args{settings.program.string(), "run", "--quiet", "--threads",
                                 std::to_string(settings.threads_per_case)};
   if (resume) {
@@ -25,15 +26,16 @@ std::vector<std::string> case_command(const StudyPlan& plan, const StudyCase& c,
   }
   args.insert(args.end(), {plan.base_scenario.string(), "--out", store.run_folder(c).string()});
   for (const auto& assignment : c.assignments()) args.insert(args.end(), {"--set", assignment});
-  if (const auto shared = settings.preparation_of.find(c.index); shared != settings.preparation_of.end())
+  if (const auto shared = settings.preparation_of.find(c.index);
+      shared != settings.preparation_of.end())
     args.insert(args.end(), {"--from-preparation", shared->second.string()});
   return args;
 }
 
 }  // namespace
 
-CasePool::CasePool(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-                   const RunnerSettings& settings)
+CasePool::CasePool(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                   const CaseStore& store, const RunnerSettings& settings)
     : plan_(plan), cases_(cases), store_(store), settings_(settings) {}
 
 CasePool::~CasePool() {
@@ -44,7 +46,8 @@ CasePool::~CasePool() {
 void CasePool::start(std::size_t position, bool resume) {
   const StudyCase& c = cases_.at(position);
   fs::remove(store_.failure_file(c));
-  running_[spawn_child(case_command(plan_, c, store_, settings_, resume), store_.log_file(c))] = position;
+  running_[spawn_child(case_command(plan_, c, store_, settings_, resume), store_.log_file(c))] =
+      position;
 }
 
 std::optional<FinishedCase> CasePool::reap(bool wait) {
@@ -62,7 +65,8 @@ std::optional<FinishedCase> CasePool::reap(bool wait) {
     running_.erase(it);
     if (!finished.ok && !finished.stopped) {
       const StudyCase& c = cases_[finished.position];
-      std::ofstream(store_.failure_file(c)) << describe_exit(status) << "\n" << tail_of(store_.log_file(c));
+      std::ofstream(store_.failure_file(c)) << describe_exit(status) << "\n"
+                                            << tail_of(store_.log_file(c));
     }
     return finished;
   }

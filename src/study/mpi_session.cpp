@@ -39,9 +39,11 @@ class OtherRanks : public RemoteWorkers {
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &status);
     if (!arrived) return std::nullopt;
     long long payload[2] = {0, 0};
-    MPI_Recv(payload, 2, MPI_LONG_LONG, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(payload, 2, MPI_LONG_LONG, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
     if (status.MPI_TAG == finished)
-      return Message{Message::Kind::finished, status.MPI_SOURCE, static_cast<std::size_t>(payload[0]), payload[1] != 0};
+      return Message{Message::Kind::finished, status.MPI_SOURCE,
+                     static_cast<std::size_t>(payload[0]), payload[1] != 0};
     return Message{Message::Kind::ready, status.MPI_SOURCE};
   }
 
@@ -66,7 +68,9 @@ void send_to_dispatcher(Tag tag, long long first = 0, long long second = 0) {
 
 }  // namespace
 
-bool MpiSession::launched() { return launcher_environment(); }
+bool MpiSession::launched() {
+  return launcher_environment();
+}
 
 MpiSession::MpiSession() {
   MPI_Init(nullptr, nullptr);
@@ -74,7 +78,9 @@ MpiSession::MpiSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
 
 void MpiSession::abort(const std::string& why) const {
   std::cerr << "spreadsim study, MPI rank " << rank_ << ": " << why << "\n" << std::flush;
@@ -82,10 +88,12 @@ void MpiSession::abort(const std::string& why) const {
   std::abort();
 }
 
-std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const { return std::make_unique<OtherRanks>(size_); }
+std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const {
+  return std::make_unique<OtherRanks>(size_);
+}
 
-void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-                       const RunnerSettings& settings) const {
+void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                       const CaseStore& store, const RunnerSettings& settings) const {
   CasePool pool(plan, cases, store, settings);
   bool stopped = false;
   for (;;) {
@@ -100,7 +108,8 @@ void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& case
         pool.start(static_cast<std::size_t>(payload[0]), payload[1] != 0);
     }
     if (pool.empty()) return;
-    if (const auto done = pool.reap(true)) send_to_dispatcher(Tag::finished, static_cast<long long>(done->position), done->ok);
+    if (const auto done = pool.reap(true))
+      send_to_dispatcher(Tag::finished, static_cast<long long>(done->position), done->ok);
   }
 }
 
@@ -108,15 +117,23 @@ void MpiSession::serve(const StudyPlan& plan, const std::vector<StudyCase>& case
 
 bool MpiSession::launched() {
   if (launcher_environment())
-    throw Error("spreadsim study was started by an MPI launcher, but this spreadsim was built without MPI "
-                "(install libopenmpi-dev and rebuild)");
+    throw Error(
+        "spreadsim study was started by an MPI launcher, but this spreadsim was built without MPI "
+        "(install libopenmpi-dev and rebuild)");
   return false;
 }
-MpiSession::MpiSession() { throw Error("this spreadsim was built without MPI"); }
+MpiSession::MpiSession() {
+  throw Error("this spreadsim was built without MPI");
+}
 MpiSession::~MpiSession() = default;
-void MpiSession::abort(const std::string&) const { std::abort(); }
-std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const { return nullptr; }
-void MpiSession::serve(const StudyPlan&, const std::vector<StudyCase>&, const CaseStore&, const RunnerSettings&) const {}
+void MpiSession::abort(const std::string&) const {
+  std::abort();
+}
+std::unique_ptr<RemoteWorkers> MpiSession::other_ranks() const {
+  return nullptr;
+}
+void MpiSession::serve(const StudyPlan&, const std::vector<StudyCase>&, const CaseStore&,
+                       const RunnerSettings&) const {}
 
 #endif
 

@@ -13,7 +13,8 @@ namespace spreadsim::study {
 
 struct RunnerReport {
   std::size_t ran = 0, failed = 0, skipped = 0;
-  std::size_t stopped = 0;  // stopped by a signal with their checkpoint: the next run continues them
+  std::size_t stopped =
+      0;  // stopped by a signal with their checkpoint: the next run continues them
 };
 
 // Processes elsewhere that run cases for the dispatcher (the other ranks of an MPI run). A
@@ -33,7 +34,8 @@ class RemoteWorkers {
   virtual void stop(int worker) = 0;
 };
 
-RunnerReport run_cases(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store,
-                       const RunnerSettings& settings, RemoteWorkers* remote = nullptr);
+RunnerReport run_cases(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                       const CaseStore& store, const RunnerSettings& settings,
+                       RemoteWorkers* remote = nullptr);
 
 }  // namespace spreadsim::study

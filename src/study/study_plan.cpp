@@ -42,7 +42,8 @@ std::string toml_text(const toml::node& node) {
 std::vector<std::string> axis_values(const ConfigSection& axis, const toml::table& table) {
   std::vector<std::string> values;
   const bool listed = table.contains("values"), ranged = table.contains("range");
-  if (listed == ranged) axis.fail("values", "an axis has either values = [...] or range = {start, stop, count}");
+  if (listed == ranged)
+    axis.fail("values", "an axis has either values = [...] or range = {start, stop, count}");
   if (listed) {
     const toml::array* array = axis.array("values");
     if (array->empty()) axis.fail("values", "expected a non-empty array");
@@ -61,7 +62,9 @@ std::vector<Assignment> assignments_of(const ConfigSection& section, const toml:
   std::vector<Assignment> out;
   if (!table) return out;
   for (const auto& [key, node] : *table) {
-    if (node.is_table()) section.fail(std::string(key.str()), "write scenario keys dotted and quoted: \"kinematics.rpm\" = 500");
+    if (node.is_table())
+      section.fail(std::string(key.str()),
+                   "write scenario keys dotted and quoted: \"kinematics.rpm\" = 500");
     out.emplace_back(std::string(key.str()), toml_text(node));
   }
   return out;
@@ -70,10 +73,12 @@ std::vector<Assignment> assignments_of(const ConfigSection& section, const toml:
 // Whether the plan gives `key` a value anywhere: an exclusion of any other key matches nothing.
 bool sets_key(const StudyPlan& plan, const std::string& key) {
   const auto in = [&](const std::vector<Assignment>& assignments) {
-    return std::any_of(assignments.begin(), assignments.end(), [&](const Assignment& a) { return a.first == key; });
+    return std::any_of(assignments.begin(), assignments.end(),
+                       [&](const Assignment& a) { return a.first == key; });
   };
   return in(plan.fixed) || std::any_of(plan.listed.begin(), plan.listed.end(), in) ||
-         std::any_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == key; });
+         std::any_of(plan.axes.begin(), plan.axes.end(),
+                     [&](const Axis& a) { return a.key == key; });
 }
 
 // Two TOML values of a study are the same when their texts are, or both are numbers of equal
@@ -103,8 +108,10 @@ StudyPlan read_study(ConfigDocument& document) {
   StudyPlan plan;
   plan.name = root.string("name", std::filesystem::path(document.source_name()).stem().string());
   // The name is the default study folder's (runs/<name>): a plain file name, never a path.
-  if (plan.name.empty() || plan.name == "." || plan.name == ".." || plan.name.find('/') != std::string::npos)
-    root.fail("name", "must be a plain folder name (no '/', not '.' or '..'), got '" + plan.name + "'");
+  if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
+      plan.name.find('/') != std::string::npos)
+    root.fail("name",
+              "must be a plain folder name (no '/', not '.' or '..'), got '" + plan.name + "'");
   plan.base_scenario = root.existing_file("base");
   // [set] and [[exclude]] hold scenario keys, which are checked when the cases run.
   const ConfigSection set = root.section("set");
@@ -112,9 +119,11 @@ StudyPlan read_study(ConfigDocument& document) {
   for (const ConfigSection& axis : root.table_array("axis")) {
     Axis a;
     a.key = axis.string("key", "");
-    if (a.key.empty()) axis.fail("key", "an axis needs the scenario key it varies, e.g. key = \"kinematics.rpm\"");
+    if (a.key.empty())
+      axis.fail("key", "an axis needs the scenario key it varies, e.g. key = \"kinematics.rpm\"");
     for (const Axis& earlier : plan.axes)
-      if (earlier.key == a.key) axis.fail("key", "'" + a.key + "' is varied by an earlier axis already");
+      if (earlier.key == a.key)
+        axis.fail("key", "'" + a.key + "' is varied by an earlier axis already");
     a.values = axis_values(axis, *axis.raw_table());
     axis.mark_all_used();
     plan.axes.push_back(std::move(a));
@@ -128,7 +137,9 @@ StudyPlan read_study(ConfigDocument& document) {
     plan.excludes.push_back(assignments_of(exclude, exclude.raw_table()));
     for (const auto& [key, value] : plan.excludes.back())
       if (!sets_key(plan, key))
-        exclude.fail(key, "no axis, [set] or [[case]] of the study sets this key, so the exclusion would never match");
+        exclude.fail(key,
+                     "no axis, [set] or [[case]] of the study sets this key, so the exclusion "
+                     "would never match");
     exclude.mark_all_used();
   }
   std::size_t cases = std::max<std::size_t>(1, plan.listed.size());

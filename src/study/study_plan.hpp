@@ -21,16 +21,17 @@ struct Axis {
 struct StudyPlan {
   std::string name;
   std::filesystem::path base_scenario;
-  std::vector<Assignment> fixed;                   // [set]
+  std::vector<Assignment> fixed;  // [set]
   // [[case]]: cases named one by one, each with its keys; the axes multiply each of them.
   std::vector<std::vector<Assignment>> listed;
-  std::vector<Axis> axes;                          // [[axis]], the first varies slowest
-  std::vector<std::vector<Assignment>> excludes;   // [[exclude]]: a case matching all of one is dropped
+  std::vector<Axis> axes;  // [[axis]], the first varies slowest
+  std::vector<std::vector<Assignment>>
+      excludes;  // [[exclude]]: a case matching all of one is dropped
 };
 
 struct StudyCase {
-  std::size_t index = 0;             // position in the full product, stable when exclusions change
-  std::string name;                  // case_0007
+  std::size_t index = 0;              // position in the full product, stable when exclusions change
+  std::string name;                   // case_0007
   std::vector<Assignment> overrides;  // fixed keys, the listed case's, then one value per axis
   // `key=value` strings for ConfigDocument::apply_override.
   std::vector<std::string> assignments() const;

@@ -20,9 +20,11 @@ nlohmann::json equivalent_rpm(const nlohmann::json& scenario) {
   const double to_rpm = 60.0 / (2.0 * std::numbers::pi);
   if (type == "counter_rotation") return k.value("rpm", 0.0);
   if (type == "angular_oscillation")
-    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_deg", 0.0) * std::numbers::pi / 180.0 * to_rpm;
+    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_deg", 0.0) *
+           std::numbers::pi / 180.0 * to_rpm;
   if (type == "transverse_oscillation")
-    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_mm", 0.0) / radius_mm * to_rpm;
+    return 2.0 * std::numbers::pi * k.value("frequency_hz", 0.0) * k.value("amplitude_mm", 0.0) /
+           radius_mm * to_rpm;
   return 0.0;
 }
 
@@ -49,7 +51,8 @@ nlohmann::json motion_of(const nlohmann::json& metrics) {
 
 // A TOML value for reading: strings without their quotes.
 std::string plain(const std::string& toml_value) {
-  const bool quoted = toml_value.size() >= 2 && (toml_value.front() == '"' || toml_value.front() == '\'') &&
+  const bool quoted = toml_value.size() >= 2 &&
+                      (toml_value.front() == '"' || toml_value.front() == '\'') &&
                       toml_value.back() == toml_value.front();
   return quoted ? toml_value.substr(1, toml_value.size() - 2) : toml_value;
 }
@@ -63,7 +66,8 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
-nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store) {
+nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                         const CaseStore& store) {
   nlohmann::json rows = nlohmann::json::array();
   for (const StudyCase& c : cases) {
     nlohmann::json row{{"case", c.name}, {"index", c.index}, {"state", to_string(store.state(c))}};
@@ -71,7 +75,8 @@ nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& ca
     for (const auto& [key, value] : c.overrides) parameters[key] = plain(value);
     row["parameters"] = parameters;
     if (row["state"] == "done") {
-      const nlohmann::json metrics = nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
+      const nlohmann::json metrics =
+          nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
       for (const char* key : summary_metrics) row[key] = metrics.value(key, nlohmann::json());
       row["equivalent_rpm"] = equivalent_rpm(metrics.value("scenario", nlohmann::json::object()));
       row.update(motion_of(metrics));
@@ -86,7 +91,8 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   const auto& rows = summary["cases"];
   std::ofstream out(store.folder() / "summary.csv");
   out << "case,state";
-  // Every key any case sets (listed cases may set different ones); a case without it leaves it empty.
+  // Every key any case sets (listed cases may set different ones); a case without it leaves it
+  // empty.
   std::set<std::string> keys;
   for (const auto& row : rows)
     for (const auto& [key, value] : row["parameters"].items()) keys.insert(key);
@@ -102,7 +108,9 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
     out << row["case"].get<std::string>() << "," << row["state"].get<std::string>();
     const auto& parameters = row["parameters"];
     for (const auto& key : keys)
-      out << "," << (parameters.contains(key) ? csv_field(parameters[key].get<std::string>()) : std::string());
+      out << ","
+          << (parameters.contains(key) ? csv_field(parameters[key].get<std::string>())
+                                       : std::string());
     for (const char* key : summary_motion) {
       const nlohmann::json value = row.value(key, nlohmann::json());
       out << "," << (value.is_string() ? csv_field(value.get<std::string>()) : number(value));

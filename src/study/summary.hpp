@@ -28,7 +28,8 @@ inline constexpr const char* summary_motion[] = {
     "kinematics_type", "frequency_hz", "amplitude_mm",           "amplitude_um",
     "amplitude_deg",   "rpm",          "traverse_velocity_mm_s", "wavelength_mm"};
 
-nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases, const CaseStore& store);
+nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases,
+                         const CaseStore& store);
 void write_summary(const nlohmann::json& summary, const CaseStore& store);
 
 }  // namespace spreadsim::study

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "core/csv_table.hpp"
 #include "xray/interpolation.hpp"
 
 namespace spreadsim::xray {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
 #include "core/csv_table.hpp"
+#include "core/error.hpp"
 
 namespace spreadsim::xray {
 

@@ -13,8 +13,8 @@ struct ContactParameters {
   double mindlin_modulus = 0.0;       // 8 G* [Pa]: Mindlin k_t = 8 G* a
   double damping_factor = 0.0;        // d_n = damping_factor sqrt(m*) (Hertz: times sqrt(a))
   double tangential_damping_ratio = 1.0;  // d_t / d_n of the Hertz damping
-  double friction = 0.0;              // mu
-  double rolling_friction = 0.0;      // mu_r
+  double friction = 0.0;                  // mu
+  double rolling_friction = 0.0;          // mu_r
   double rolling_reference_speed = 1e-3;
   double surface_energy = 0.0;   // gamma [J/m^2]
   double hamaker = 0.0;          // A [J]
