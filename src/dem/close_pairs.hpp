@@ -9,10 +9,10 @@
 // set keeps the list's order, so the forces are summed as over the whole list: the results are
 // the same bit for bit. Each entry carries its pair's particles and periodic image, copied from
 // the list when the set is made, so that the force loop reads one stream in order instead of
-// three arrays at the pair's index (on the pile 6 to 9 % of a step). While a set stands it holds
+// three arrays at the pair's index. While a set stands it holds
 // its pairs' contact history too, in its own order: the force loop then reads and writes the
 // history as one dense stream, not at the pairs' places among all the listed pairs, whose gaps it
-// had to ask for ahead (the pile 3 to 4 % faster). The list gets the history back before it is
+// had to ask for ahead. The list gets the history back before it is
 // rebuilt, before the set is made again, and in a checkpoint (see Simulation::return_history).
 #include <cstdint>
 #include <limits>

@@ -204,7 +204,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   const auto stencil = forward_stencil(axes_by_stride_);
   const auto& nc = cells_per_axis_;
   // The bound (widened by far more than its rounding) turns away most candidates before the exact
-  // reach is computed: the same list, built 7 to 9 % faster (pile and collapsed pack, in-process).
+  // reach is computed: the same list, built faster.
   const ReachBound reach_bound(settings);
   // The arrays in locals: through the store, each push_back (which may alias anything) made the
   // loop load their data pointers again for every candidate.

@@ -97,8 +97,7 @@ void Simulation::rebuild_neighbours() {
 // run, the second half kick of a step waits for the first of the next, and both are done in the
 // pass that drifts: a pass through memory fewer per step (a large system does not fit in cache).
 // The two kicks are applied one after the other, as in separate steps, so the results are the
-// same bit for bit; the run's last step closes at once. (In-process against step by step: the
-// collapsing pack 6 to 11 % faster at 1 thread and 6 % at 2, the pile 3 % at 1 thread.)
+// same bit for bit; the run's last step closes at once (bench/README.md, "Design choices").
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
     const Moved moved = kick_and_drift(s == 0 ? 1 : 2);
@@ -120,7 +119,7 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
   const Vec3* const refreshed = close_pairs_.position_at_refresh.data();
   const double skin_limit = NeighbourList::move_limit_squared(settings_.neighbours.skin);
   const double margin_limit = close_pairs_.limit_squared();
-  const double suspect_limit = skin_suspect_limit();
+  const double needs_a_test_beyond = squared_drift_needing_a_test();
   int beyond_skin = !neighbours_.built_for(n);
   // A stale set is made again anyway (and its positions may be for other particles). A reduction's
   // private copies start from zero, so the loop asks whether to check, not the flag.
@@ -140,7 +139,7 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
       if (!check_margin) return;
       const double moved = norm_squared(x - refreshed[i]);
       margin |= moved > margin_limit;
-      suspect |= moved > suspect_limit;
+      suspect |= moved > needs_a_test_beyond;
     };
     const auto [begin, end] = particle_share(omp_get_thread_num(), omp_get_num_threads());
     if (kicks == 2)
@@ -158,12 +157,12 @@ Simulation::Moved Simulation::kick_and_drift(int kicks) {
 // A particle lies from its build position at most its distance from where the close pairs were
 // made plus the farthest any particle then lay from its build position. So while each stays
 // within half the skin less that farthest distance of its refresh position, none can have moved
-// half the skin, and the drift reads the refresh positions alone (one stream fewer: the pack 4 to
-// 8 % faster, the pile 2 %, in-process); a particle beyond it asks for the exact test of its
-// thread's particles. The bound is shrunk by a millionth, far more than rounding in the
-// distances, so the exact test decides every rebuild as it would alone: the same steps rebuild.
-// Negative (always suspect) once the farthest distance reaches half the skin.
-double Simulation::skin_suspect_limit() const {
+// half the skin, and the drift reads the refresh positions alone (one stream fewer); a particle
+// beyond it asks for the exact test of its thread's particles. The bound is shrunk by a millionth,
+// far more than rounding in the distances, so the exact test decides every rebuild as it would
+// alone: the same steps rebuild. Negative (always suspect) once the farthest distance reaches half
+// the skin.
+double Simulation::squared_drift_needing_a_test() const {
   double farthest = 0.0;
   for (const double d : close_pairs_.farthest_from_build) farthest = std::max(farthest, d);
   const double allowance = 0.5 * settings_.neighbours.skin - farthest;
@@ -198,8 +197,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
       const ClosePair& pair = close[s];
       // The pass that fills the batch reads the partner's motion, and the batch then adds to its
       // force and torque, which this pass does not touch: asking for them now lets the misses on
-      // partners in other cell layers overlap (the motion: a tenth faster on the pile at one
-      // thread; the loads: 3.5 % more at one thread, none at two).
+      // partners in other cell layers overlap.
       __builtin_prefetch(&a.velocity[pair.j]);
       __builtin_prefetch(&a.angular_velocity[pair.j]);
       __builtin_prefetch(&a.force[pair.j], 1);
@@ -290,8 +288,7 @@ void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
 
 // A plane wall's contacts run on the lanes like pairs: the wall is a partner of radius zero at the
 // particle's foot on the plane (offset -height n), with R* = R_i, sqrt(m*) = sqrt(m_i) and the
-// plane's velocity; its spin is zero, so the partner's lever does not matter. One contact at a
-// time the law took about 70 ns per floor contact (the collapsed pack runs 3 % faster on lanes).
+// plane's velocity; its spin is zero, so the partner's lever does not matter.
 template <typename Law>
 void Simulation::wall_forces(int range, long begin, long end) {
   auto& p = particles_;
@@ -496,7 +493,7 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
     history.push_back(nl.history[k]);
   }
   // The positions the drift measures from, and how far the farthest lies from its build position
-  // (see skin_suspect_limit).
+  // (see squared_drift_needing_a_test).
   const std::vector<Vec3>& built = nl.positions_at_build();
   double farthest = 0.0;  // squared
   for (std::uint32_t i = row_begin; i < row_end; ++i) {
@@ -567,15 +564,15 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
   }
 }
 
-// The particles a thread kicks and drifts: an even share, since each costs the same. (With the
-// closing share, one thread drifted 53 % of the pack: 2 to 4 % slower at 2 threads.)
+// The particles a thread kicks and drifts: an even share, since each costs the same (the
+// deferred-load ranges are uneven on a pack).
 std::pair<long, long> Simulation::particle_share(int thread, int team) const {
   const long n = static_cast<long>(particles_.size());
   return {n * thread / team, n * (thread + 1) / team};
 }
 
 // The particles whose deferred loads a thread adds after the barrier (see plan_closing_pass).
-std::pair<long, long> Simulation::closing_share(int thread, int team) const {
+std::pair<long, long> Simulation::deferred_load_range(int thread, int team) const {
   if (team + 1 == static_cast<int>(closing_bounds_.size()))
     return {closing_bounds_[thread], closing_bounds_[thread + 1]};
   return particle_share(thread, team);
@@ -615,7 +612,7 @@ void Simulation::compute_forces(bool close_step) {
 #pragma omp barrier
           // The loads on particles of other ranges; then these particles' forces are complete.
           // At a run's last step they get the closing half kick here (else the next drift does).
-          const auto [begin, end] = closing_share(thread, team);
+          const auto [begin, end] = deferred_load_range(thread, team);
           apply_deferred_loads(begin, end);
           if (close_step) {
             const Kick kick = half_kick();

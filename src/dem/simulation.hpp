@@ -165,7 +165,7 @@ class Simulation {
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);
   void apply_deferred_loads(long begin, long end);
   std::pair<long, long> particle_share(int thread, int team) const;
-  std::pair<long, long> closing_share(int thread, int team) const;
+  std::pair<long, long> deferred_load_range(int thread, int team) const;
   void sum_mesh_loads();
   struct Moved {
     bool beyond_skin, beyond_margin;  // some particle, since the last rebuild and the last set
@@ -175,7 +175,7 @@ class Simulation {
   Moved kick_and_drift(int kicks);
   // Squared distance from its close-pair position beyond which a particle may have moved half the
   // skin since the neighbour build.
-  double skin_suspect_limit() const;
+  double squared_drift_needing_a_test() const;
   // What a kick reads and writes, in locals: through the members, each velocity store could alias
   // gravity (doubles in the settings), which would then be loaded again for every particle.
   struct Kick {
