@@ -40,6 +40,65 @@ TEST(ContactParameters, WallScalesSurfaceEnergyAndKeepsBranchesContinuous) {
   EXPECT_NEAR(DmtAdhesion::force(p.saturation_gap * (1 + 1e-9), r, p), saturated, 1e-6 * saturated);
 }
 
+// A pair of one material has that material's constants, bit for bit.
+void expect_same_constants(const ContactParameters& a, const ContactParameters& b) {
+  EXPECT_EQ(a.normal_stiffness, b.normal_stiffness);
+  EXPECT_EQ(a.tangential_stiffness, b.tangential_stiffness);
+  EXPECT_EQ(a.hertz_modulus, b.hertz_modulus);
+  EXPECT_EQ(a.mindlin_modulus, b.mindlin_modulus);
+  EXPECT_EQ(a.damping_factor, b.damping_factor);
+  EXPECT_EQ(a.tangential_damping_ratio, b.tangential_damping_ratio);
+  EXPECT_EQ(a.friction, b.friction);
+  EXPECT_EQ(a.rolling_friction, b.rolling_friction);
+  EXPECT_EQ(a.surface_energy, b.surface_energy);
+  EXPECT_EQ(a.hamaker, b.hamaker);
+  EXPECT_EQ(a.saturation_gap, b.saturation_gap);
+}
+
+Material hertz_material();
+
+TEST(MaterialPair, APairOfOneMaterialHasItsConstants) {
+  expect_same_constants(derive_pair_parameters(Material{}, Material{}),
+                        derive_contact_parameters(Material{}));
+  expect_same_constants(derive_pair_parameters(hertz_material(), hertz_material()),
+                        derive_contact_parameters(hertz_material()));
+}
+
+TEST(MaterialPair, UnsetValuesFollowFromTheTwoMaterials) {
+  const Material powder = hertz_material();
+  Material coating = powder;
+  coating.youngs_modulus_pa = 3e9;
+  coating.poisson_ratio = 0.45;
+  coating.normal_stiffness_n_m = 1.0;
+  coating.restitution = 0.9;
+  coating.friction = 0.1;
+  coating.rolling_friction = 0.2;
+  coating.surface_energy_j_m2 = 0.04e-3;
+  coating.hamaker_j = 10e-20;
+  const ContactParameters p = derive_pair_parameters(powder, coating);
+  const double e_star = 1.0 / ((1 - 0.09) / 1e9 + (1 - 0.45 * 0.45) / 3e9);
+  const double g_star = 1.0 / ((2 - 0.3) * 2 * 1.3 / 1e9 + (2 - 0.45) * 2 * 1.45 / 3e9);
+  EXPECT_NEAR(p.hertz_modulus, 4.0 / 3.0 * e_star, 1e-12 * e_star);
+  EXPECT_NEAR(p.mindlin_modulus, 8.0 * g_star, 1e-12 * g_star);
+  EXPECT_NEAR(p.normal_stiffness, 2 * 0.34 * 1.0 / 1.34, 1e-15);  // springs in series
+  EXPECT_EQ(p.friction, 0.1);                                     // the smaller
+  EXPECT_EQ(p.rolling_friction, 0.07);
+  EXPECT_EQ(p.damping_factor, derive_pair_parameters(powder, coating, {}).damping_factor);
+  EXPECT_NEAR(p.surface_energy, std::sqrt(0.64e-3 * 0.04e-3), 1e-18);  // geometric means
+  EXPECT_NEAR(p.hamaker, std::sqrt(40e-20 * 10e-20), 1e-33);
+  // The restitution is the smaller, the powder's 0.4: the same damping as a pair that sets it.
+  PairValues set;
+  set.restitution = 0.4;
+  EXPECT_EQ(derive_pair_parameters(powder, coating, set).damping_factor, p.damping_factor);
+  set.restitution = 0.9;
+  set.friction = 0.5;
+  set.surface_energy_j_m2 = 0.1e-3;
+  const ContactParameters given = derive_pair_parameters(powder, coating, set);
+  EXPECT_LT(given.damping_factor, p.damping_factor);
+  EXPECT_EQ(given.friction, 0.5);
+  EXPECT_EQ(given.surface_energy, 0.1e-3);
+}
+
 TEST(DefaultTimeStep, IsTheCriticalStepWithMargin) {
   Material m;
   m.normal_stiffness_n_m = 0.5;

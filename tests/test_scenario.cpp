@@ -398,6 +398,39 @@ TEST_F(Scenario, HertzWithoutModulusOrWithZeroRestitutionNamesTheKey) {
             "material.normal_model");
 }
 
+TEST_F(Scenario, AWallOfItsOwnMaterialHasThePairsConstantsAndRoundTrips) {
+  const ExplicitScenario sc =
+      read(write_scenario(
+          basic() + "[materials.ptfe]\nfriction = 0.05\nsurface_energy_j_m2 = 0.01e-3\n"
+                    "[[material_pairs]]\nmaterials = [\"ptfe\", \"powder\"]\nrestitution = 0.2\n"
+                    "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]\nmaterial = \"ptfe\"\n"
+                    "[[walls]]\npoint_m = [0, 0, 1e-3]\nnormal = [0, 0, -1]\n"));
+  ASSERT_EQ(sc.walls.size(), 2u);
+  ASSERT_TRUE(sc.walls[0].contact);
+  EXPECT_FALSE(sc.walls[1].contact);
+  dem::Material ptfe = sc.simulation.material;
+  ptfe.friction = 0.05;
+  ptfe.surface_energy_j_m2 = 0.01e-3;
+  dem::PairValues pair;
+  pair.restitution = 0.2;
+  const dem::ContactParameters expected =
+      dem::derive_pair_parameters(sc.simulation.material, ptfe, pair);
+  EXPECT_EQ(sc.walls[0].contact->friction, expected.friction);
+  EXPECT_EQ(sc.walls[0].contact->damping_factor, expected.damping_factor);
+  EXPECT_EQ(sc.walls[0].contact->surface_energy, expected.surface_energy);
+  const fs::path copy = dir_ / "resolved.toml";
+  {
+    std::ofstream out(copy);
+    out << sc.resolved() << "\n";
+  }
+  EXPECT_EQ(read(copy).resolved(), sc.resolved());
+  EXPECT_EQ(
+      error_reading(write_scenario(basic() + "[[walls]]\npoint_m = [0, 0, 0]\nnormal = [0, 0, 1]\n"
+                                             "material = \"ptfe\"\n"))
+          .key(),
+      "walls[0].material");
+}
+
 TEST_F(Scenario, ResolvedTableRoundTrips) {
   const ExplicitScenario first = read(write_scenario(
       basic("neighbour_skin_m = 6e-6\nresort_every_builds = 5\n") +

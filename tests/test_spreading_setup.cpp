@@ -142,6 +142,62 @@ double highest_z(const geometry::TriangleMesh& mesh) {
   return z;
 }
 
+// The roller coated with a low-friction, low-adhesion material: the tool's contacts have the
+// pair's constants, the bed's and the piston's the powder's, and the resolved scenario reads back.
+const std::vector<std::string> kCoatedRoller = {
+    "materials.coating.friction=0.1", "materials.coating.surface_energy_j_m2=0.0064e-3",
+    "material_pairs=[{materials=[\"powder\", \"coating\"], rolling_friction=0.01}]",
+    "tool.material=\"coating\""};
+
+TEST(SpreadingSetup, ACoatedRollerTouchesThePowderWithThePairsConstants) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini(kCoatedRoller));
+  ASSERT_EQ(setup.bodies.size(), 3u);
+  const dem::MeshWall& tool = setup.bodies[2];
+  ASSERT_EQ(tool.name, "tool");
+  ASSERT_TRUE(tool.contact);
+  EXPECT_EQ(tool.contact->friction, 0.1);
+  EXPECT_EQ(tool.contact->rolling_friction, 0.01);
+  EXPECT_NEAR(tool.contact->surface_energy, 0.064e-3, 1e-15);  // sqrt(0.64e-3 * 0.0064e-3)
+  EXPECT_EQ(tool.contact->normal_stiffness, 0.1);              // the powder's, not set for it
+  EXPECT_FALSE(setup.bodies[0].contact);
+  EXPECT_FALSE(setup.bodies[1].contact);
+  std::ostringstream first;
+  first << scenario_table(setup.resolved);
+  ConfigDocument again = ConfigDocument::from_string(first.str(), "resolved.toml");
+  std::ostringstream second;
+  second << scenario_table(read_spreading_scenario(again));
+  EXPECT_EQ(first.str(), second.str());
+  EXPECT_NE(first.str().find("[materials.coating]"), std::string::npos) << first.str();
+}
+
+TEST(SpreadingScenario, BodyMaterialMistakesNameTheirKeys) {
+  const auto key_of = [](std::vector<std::string> overrides) {
+    try {
+      read_mini(overrides);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(key_of({"tool.material=\"coating\""}), "tool.material");  // not defined
+  EXPECT_EQ(
+      key_of({"materials.coating.friction=0.1", "tool.material=\"coating\"", "tool.friction=0.2"}),
+      "tool.friction");
+  EXPECT_EQ(key_of({"materials.coating.normal_model=\"hertz\"",
+                    "materials.coating.youngs_modulus_pa=1e9"}),
+            "materials.coating.normal_model");
+  EXPECT_EQ(key_of({"materials.powder.friction=0.1"}), "materials.powder");
+  EXPECT_EQ(key_of({"materials.coating.friction=0.1",
+                    "material_pairs=[{materials=[\"coating\", \"coating\"]}]"}),
+            "material_pairs[0].materials");
+  EXPECT_EQ(key_of({"materials.coating.friction=0.1",
+                    "material_pairs=[{materials=[\"powder\", \"coating\"], restitution=2}]"}),
+            "material_pairs[0].restitution");
+  EXPECT_EQ(key_of({"materials.coating.friction=0.1", "substrate.material=\"coating\"",
+                    "substrate.surface_energy_factor=0.5"}),
+            "substrate.surface_energy_factor");
+}
+
 TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
   const SpreadingSetup setup = build_spreading_setup(read_mini());
   const auto& st = setup.stages;

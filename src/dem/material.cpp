@@ -130,24 +130,39 @@ std::string time_step_rule(const Material& m) {
   return uses_linear_stiffness(m) ? "the smaller of " + linear + " and " + rayleigh : rayleigh;
 }
 
-ContactParameters derive_contact_parameters(const Material& m) {
+namespace {
+
+// The elastic constants of a contact between two bodies: 1/E* = (1 - nu_a^2)/E_a +
+// (1 - nu_b^2)/E_b and 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b (Johnson 1985; Mindlin 1949).
+struct ReducedModuli {
+  double normal, shear;
+};
+// Zero where the law uses no modulus.
+ReducedModuli reduced_moduli(const Material& a, const Material& b) {
+  if (!uses_youngs_modulus(a)) return {};
+  const auto compliance = [](const Material& m) {
+    const double shear_modulus = m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
+    return ReducedModuli{(1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus_pa,
+                         (2.0 - m.poisson_ratio) / shear_modulus};
+  };
+  const ReducedModuli ca = compliance(a), cb = compliance(b);
+  return {1.0 / (ca.normal + cb.normal), 1.0 / (ca.shear + cb.shear)};
+}
+
+// The constants of a contact of material `m` (the contact's own values: its restitution,
+// friction, surface energy, ...) with the reduced moduli of its two bodies.
+ContactParameters contact_parameters(const Material& m, const ReducedModuli& moduli) {
   // Tangential-to-normal stiffness ratio of Hertz-Mindlin theory for equal materials.
   const double kappa = (1.0 - m.poisson_ratio) / (1.0 - 0.5 * m.poisson_ratio);
   ContactParameters p;
   p.normal_stiffness = m.normal_stiffness_n_m;
   p.tangential_stiffness = kappa * m.normal_stiffness_n_m;
-  // Two bodies of this material: 1/E* = 2 (1 - nu^2) / E, 1/G* = 2 (2 - nu) / G.
-  const double reduced_modulus =
-      m.youngs_modulus_pa / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-  const double shear_modulus = m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
-  const double reduced_shear_modulus = shear_modulus / (2.0 * (2.0 - m.poisson_ratio));
-  p.hertz_modulus = 4.0 / 3.0 * reduced_modulus;
-  p.mindlin_modulus = 8.0 * reduced_shear_modulus;
+  p.hertz_modulus = 4.0 / 3.0 * moduli.normal;
+  p.mindlin_modulus = 8.0 * moduli.shear;
   if (m.normal_model == NormalModel::hertz) {
     p.damping_factor =
         hertz_damping_coefficient(m.restitution, m.tension_cutoff) * std::sqrt(p.hertz_modulus);
-    p.tangential_damping_ratio =
-        std::sqrt(4.0 * reduced_shear_modulus / reduced_modulus);  // sqrt(S_t / S_n)
+    p.tangential_damping_ratio = std::sqrt(4.0 * moduli.shear / moduli.normal);  // sqrt(S_t / S_n)
   } else {
     p.damping_factor = restitution_damping_factor(m.restitution, m.normal_stiffness_n_m);
   }
@@ -164,6 +179,35 @@ ContactParameters derive_contact_parameters(const Material& m) {
   p.cutoff_relative = m.adhesion_cutoff_m > 0.0 ? 0.0 : m.adhesion_cutoff_relative;
   p.cutoff_absolute = m.adhesion_cutoff_m;
   return p;
+}
+
+// Equal values stay exact: a pair of one material has that material's constants bit for bit.
+double series(double a, double b) {
+  return a == b ? a : 2.0 * a * b / (a + b);
+}
+double geometric_mean(double a, double b) {
+  return a == b ? a : std::sqrt(a * b);
+}
+
+}  // namespace
+
+ContactParameters derive_contact_parameters(const Material& m) {
+  return contact_parameters(m, reduced_moduli(m, m));
+}
+
+ContactParameters derive_pair_parameters(const Material& powder, const Material& body,
+                                         const PairValues& pair) {
+  Material contact = powder;
+  contact.normal_stiffness_n_m = pair.normal_stiffness_n_m.value_or(
+      series(powder.normal_stiffness_n_m, body.normal_stiffness_n_m));
+  contact.restitution = pair.restitution.value_or(std::min(powder.restitution, body.restitution));
+  contact.friction = pair.friction.value_or(std::min(powder.friction, body.friction));
+  contact.rolling_friction =
+      pair.rolling_friction.value_or(std::min(powder.rolling_friction, body.rolling_friction));
+  contact.surface_energy_j_m2 = pair.surface_energy_j_m2.value_or(
+      geometric_mean(powder.surface_energy_j_m2, body.surface_energy_j_m2));
+  contact.hamaker_j = geometric_mean(powder.hamaker_j, body.hamaker_j);
+  return contact_parameters(contact, reduced_moduli(powder, body));
 }
 
 ContactParameters with_wall(ContactParameters p, double wall_friction,

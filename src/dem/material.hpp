@@ -1,6 +1,7 @@
 #pragma once
 // Material parameters as the user gives them, and the contact constants derived from them once
 // per run (parameters apart from per-contact state).
+#include <optional>
 #include <string>
 
 #include "dem/kernels/contact_parameters.hpp"
@@ -41,8 +42,22 @@ struct Material {
   bool tension_cutoff = true;
 };
 
-// Particle-particle constants. Walls use `with_wall(friction, surface_energy_factor)`.
+// Particle-particle constants. Walls use `with_wall(friction, surface_energy_factor)`, or the
+// constants of a pair of materials.
 ContactParameters derive_contact_parameters(const Material& material);
+
+// The values a scenario sets for one pair of materials; the others follow from the two.
+struct PairValues {
+  std::optional<double> normal_stiffness_n_m, restitution, friction, rolling_friction,
+      surface_energy_j_m2;
+};
+// The constants of a contact between the powder and a body of another material: E* and G* of
+// the two; where `pair` does not set them, k_n of the two springs in series, the smaller
+// restitution, friction and rolling friction, and the geometric mean of the surface energies
+// and Hamaker constants. The contact law (its models, the tension and adhesion cut-offs) is the
+// powder's: one per run. A pair of one material gives derive_contact_parameters' constants.
+ContactParameters derive_pair_parameters(const Material& powder, const Material& body,
+                                         const PairValues& pair = {});
 ContactParameters with_wall(ContactParameters particle, double wall_friction,
                             double surface_energy_factor);
 

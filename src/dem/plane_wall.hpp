@@ -1,7 +1,10 @@
 #pragma once
 // An infinite plane wall, optionally moving with a constant velocity. Particles live on the side
 // its normal points to; a wall uses the particle law with R* = R_i and m* = m_i.
+#include <optional>
+
 #include "core/vec3.hpp"
+#include "dem/kernels/contact_parameters.hpp"
 
 namespace spreadsim::dem {
 
@@ -11,6 +14,7 @@ struct PlaneWall {
   Vec3 velocity;  // constant velocity of the plane (its motion along the plane slides its surface)
   double friction = 0.8;
   double surface_energy_factor = 1.0;
+  std::optional<ContactParameters> contact;  // of its own material (see MeshWall)
 
   Vec3 point_at(double time) const { return point + time * velocity; }
   // Distance of `position` from the plane at `time` along the normal (negative behind it).

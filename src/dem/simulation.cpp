@@ -38,16 +38,18 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
     throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " +
                 format_number(stable, "s") + " (" + time_step_rule(settings_.material) +
                 "); set allow_unstable_time_step = true to force it");
-  const auto add_boundary = [&](double friction, double surface_energy_factor) {
-    wall_parameters_.push_back(with_wall(pair_parameters_, friction, surface_energy_factor));
+  const auto add_boundary = [&](const auto& boundary) {
+    wall_parameters_.push_back(boundary.contact ? *boundary.contact
+                                                : with_wall(pair_parameters_, boundary.friction,
+                                                            boundary.surface_energy_factor));
     wall_history_.emplace_back(particles_.size());
     wall_touching_.emplace_back(particles_.size(), 0);
   };
-  for (const auto& wall : walls_) add_boundary(wall.friction, wall.surface_energy_factor);
+  for (const auto& wall : walls_) add_boundary(wall);
   for (const auto& mesh : meshes_) {
     const auto* triangles = std::get_if<std::shared_ptr<const geometry::MeshIndex>>(&mesh.surface);
     if (triangles && !*triangles) throw Error("body '" + mesh.name + "' has no surface");
-    add_boundary(mesh.friction, mesh.surface_energy_factor);
+    add_boundary(mesh);
   }
   mesh_loads_.assign(meshes_.size(), {});
   for (const auto& mesh : meshes_)

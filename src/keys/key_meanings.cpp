@@ -42,6 +42,29 @@ const std::vector<KeyMeaning>& key_meanings() {
       {"scenario explicit", "material.tension_cutoff",
        "the contact force is never attractive (adhesion is separate)"},
 
+      // Bodies and walls of their own material.
+      {"scenario explicit", "materials",
+       "materials of bodies and walls, one table [materials.<name>] each; a body names its own "
+       "with `material`"},
+      {"scenario explicit", "materials.<name>",
+       "a material: [material]'s keys, each defaulting to the powder's; the contact law (its "
+       "models and cut-offs) must be the powder's, and a body has no density"},
+      {"scenario explicit", "material_pairs",
+       "values set for the contact of the powder and one material; unset ones follow from the "
+       "two (docs/model.md)"},
+      {"scenario explicit", "material_pairs[].materials",
+       "the pair: \"powder\" and a name in [materials]"},
+      {"scenario explicit", "material_pairs[].normal_stiffness_n_m", "the pair's k_n",
+       "the two springs in series"},
+      {"scenario explicit", "material_pairs[].restitution", "the pair's restitution",
+       "the smaller of the two"},
+      {"scenario explicit", "material_pairs[].friction", "the pair's sliding friction",
+       "the smaller of the two"},
+      {"scenario explicit", "material_pairs[].rolling_friction", "the pair's rolling friction",
+       "the smaller of the two"},
+      {"scenario explicit", "material_pairs[].surface_energy_j_m2", "the pair's surface energy",
+       "the geometric mean of the two"},
+
       // Spreading scenarios.
       {"scenario", "powder", "the powder drawn into the reservoir"},
       {"scenario", "powder.particles", "number of particles drawn"},
@@ -63,6 +86,10 @@ const std::vector<KeyMeaning>& key_meanings() {
       {"scenario", "geometry.piston_end_height_um", "height the piston lifts the powder's floor to",
        "the gap"},
       {"scenario", "substrate", "the substrate, the reservoir walls and the piston"},
+      {"scenario", "substrate.material",
+       "a name in [materials]: the substrate, reservoir and piston are of it (instead of friction "
+       "and surface_energy_factor)",
+       "the powder's material"},
       {"scenario", "substrate.friction", "particle-substrate friction coefficient",
        "material.friction"},
       {"scenario", "substrate.surface_energy_factor",
@@ -79,6 +106,10 @@ const std::vector<KeyMeaning>& key_meanings() {
        "stl tool: its surface, placed with its lowest point at the gap; the body's y axis through "
        "its origin is its rotation axis"},
       {"scenario", "tool.stl_unit_m", "stl tool: metres per unit of the file"},
+      {"scenario", "tool.material",
+       "a name in [materials]: the tool is of it, e.g. a coating (instead of friction and "
+       "surface_energy_factor)",
+       "the powder's material"},
       {"scenario", "tool.friction", "particle-tool friction coefficient", "material.friction"},
       {"scenario", "tool.surface_energy_factor",
        "tool surface energy as a multiple of the material's"},
@@ -148,6 +179,9 @@ const std::vector<KeyMeaning>& key_meanings() {
       {"explicit", "walls[].point_m", "a point of the plane"},
       {"explicit", "walls[].normal", "the side the particles live on"},
       {"explicit", "walls[].velocity_m_s", "constant velocity of the plane"},
+      {"explicit", "walls[].material",
+       "a name in [materials]: the wall is of it (instead of friction and surface_energy_factor)",
+       "the powder's material"},
       {"explicit", "walls[].friction", "particle-wall friction coefficient", "material.friction"},
       {"explicit", "walls[].surface_energy_factor",
        "wall surface energy as a multiple of the material's"},

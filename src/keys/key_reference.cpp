@@ -82,6 +82,12 @@ std::vector<KeyRead> reads_of(const Reader& reader, const std::vector<std::strin
   return log->reads();
 }
 
+// A named material, and every key of a pair set for it.
+constexpr const char* kMaterialsProbe =
+    "[materials.'<name>']\n[[material_pairs]]\nmaterials = ['powder', '<name>']\n"
+    "normal_stiffness_n_m = 1\nrestitution = 0.5\nfriction = 0.5\nrolling_friction = 0.05\n"
+    "surface_energy_j_m2 = 1e-4\n";
+
 std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   const ProbeStl stl;
   const fs::path scenarios = data_dir() / "scenarios";
@@ -90,6 +96,8 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
       reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
                {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
                 "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
+                "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
+                    std::string(kMaterialsProbe),
                 "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path())});
   const std::string explicit_probe =
       "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
@@ -99,7 +107,8 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   reads["explicit"] =
       reads_of([](ConfigDocument& d) { process::read_explicit_scenario(d); },
                {explicit_probe,
-                explicit_probe + "\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9"});
+                explicit_probe + "\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
+                explicit_probe + "\nmaterial = '<name>'\n" + kMaterialsProbe});
   reads["study"] =
       reads_of([](ConfigDocument& d) { study::read_study(d); },
                {"name = 'probe'\nbase = " + literal(scenarios / "study_demo/base.toml") +
@@ -124,13 +133,19 @@ bool holds(const char* documents, const std::string& id) {
   return false;
 }
 
+// A named material's keys mean what [material]'s do.
+constexpr const char* kNamedMaterial = "materials.<name>.";
+
 const KeyMeaning* meaning_of(const std::string& document, const std::string& key) {
+  if (key.rfind(kNamedMaterial, 0) == 0)
+    return meaning_of(document, "material." + key.substr(std::string(kNamedMaterial).size()));
   for (const KeyMeaning& m : key_meanings())
     if (m.key == key && holds(m.documents, document)) return &m;
   return nullptr;
 }
 
 std::string shown_default(const KeyRead& read, const KeyMeaning* meaning) {
+  if (read.key.rfind(kNamedMaterial, 0) == 0) return "the powder's";
   if (meaning && meaning->derived_default) return meaning->derived_default;
   if (read.required) return "required";
   return read.fallback.empty() ? "none" : read.fallback;

@@ -22,7 +22,10 @@ dem::Domain read_domain(const ConfigSection& s) {
   return d;
 }
 
-dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material) {
+// A wall of the powder's material with its own friction and surface energy factor, or of a
+// material of `bodies` (its name in `material_name`).
+dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material,
+                         const BodyMaterials& bodies, std::string& material_name) {
   s.choice("type", "plane", {"plane"});
   dem::PlaneWall w;
   w.point = s.required_vec3("point_m");
@@ -32,6 +35,11 @@ dem::PlaneWall read_wall(const ConfigSection& s, const dem::Material& material) 
   const double length = norm(normal);
   w.normal = std::abs(length - 1.0) > 4e-16 ? (1.0 / length) * normal : normal;
   w.velocity = s.vec3("velocity_m_s", {});
+  material_name = read_material_name(s, bodies);
+  if (!material_name.empty()) {
+    w.contact = bodies.contact(material, material_name);
+    return w;
+  }
   w.friction = s.number("friction", material.friction);
   require(w.friction >= 0.0, s, "friction", "must not be negative");
   w.surface_energy_factor = s.number("surface_energy_factor", 1.0);
@@ -113,8 +121,10 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
                                 dem::time_step_rule(sc.simulation.material) +
                                 "); set simulation.allow_unstable_time_step = true to force it");
 
+  sc.body_materials = read_body_materials(root, sc.simulation.material);
   for (const auto& wall : root.table_array("walls"))
-    sc.walls.push_back(read_wall(wall, sc.simulation.material));
+    sc.walls.push_back(read_wall(wall, sc.simulation.material, sc.body_materials,
+                                 sc.wall_materials.emplace_back()));
 
   const ConfigSection output = root.section("output");
   sc.output.final_state_csv = read_final_state_csv(output, sc.output.final_state_csv);
@@ -135,13 +145,20 @@ dem::ParticleStore ExplicitScenario::particle_store() const {
 toml::table ExplicitScenario::resolved() const {
   const auto& d = simulation.domain;
   toml::array walls_out;
-  for (const auto& w : walls)
-    walls_out.push_back(toml::table{{"type", "plane"},
-                                    {"point_m", to_array(w.point)},
-                                    {"normal", to_array(w.normal)},
-                                    {"velocity_m_s", to_array(w.velocity)},
-                                    {"friction", w.friction},
-                                    {"surface_energy_factor", w.surface_energy_factor}});
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const dem::PlaneWall& w = walls[k];
+    toml::table wall{{"type", "plane"},
+                     {"point_m", to_array(w.point)},
+                     {"normal", to_array(w.normal)},
+                     {"velocity_m_s", to_array(w.velocity)}};
+    if (!wall_materials[k].empty()) {
+      wall.insert("material", wall_materials[k]);
+    } else {
+      wall.insert("friction", w.friction);
+      wall.insert("surface_energy_factor", w.surface_energy_factor);
+    }
+    walls_out.push_back(std::move(wall));
+  }
   toml::table output_out{{"final_state_csv", output.final_state_csv}};
   if (output.frames_every_s) output_out.insert("frames_every_s", *output.frames_every_s);
   if (output.thermo_every_s) output_out.insert("thermo_every_s", *output.thermo_every_s);
@@ -161,6 +178,7 @@ toml::table ExplicitScenario::resolved() const {
       {"particles", toml::table{{"file", std::filesystem::absolute(particles_file).string()}}},
       {"output", output_out}};
   if (!walls_out.empty()) t.insert("walls", walls_out);
+  insert_body_materials(t, body_materials);
   return t;
 }
 

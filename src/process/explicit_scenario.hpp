@@ -10,6 +10,7 @@
 #include "core/config.hpp"
 #include "dem/simulation.hpp"
 #include "io/particle_table.hpp"
+#include "process/body_materials.hpp"
 
 namespace spreadsim::process {
 
@@ -26,6 +27,8 @@ struct ExplicitScenario {
   std::filesystem::path particles_file;
   std::vector<io::ParticleRecord> particles;
   std::vector<dem::PlaneWall> walls;
+  std::vector<std::string> wall_materials;  // each wall's name in [materials], or empty
+  BodyMaterials body_materials;
   OutputSettings output;
 
   dem::ParticleStore particle_store() const;

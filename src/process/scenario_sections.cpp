@@ -69,21 +69,25 @@ std::string read_final_state_csv(const ConfigSection& output, const std::string&
   return name;
 }
 
-dem::Material read_material(const ConfigSection& s) {
-  dem::Material m;
-  m.normal_model =
-      dem::normal_model_from_string(s.choice("normal_model", "linear", {"linear", "hertz"}));
-  const char* matching_tangential =
-      m.normal_model == dem::NormalModel::hertz ? "mindlin" : "linear";
+dem::Material read_material(const ConfigSection& s, const dem::Material& defaults) {
+  dem::Material m = defaults;
+  m.normal_model = dem::normal_model_from_string(
+      s.choice("normal_model", dem::to_string(defaults.normal_model), {"linear", "hertz"}));
+  const dem::TangentialModel matching =
+      m.normal_model == defaults.normal_model     ? defaults.tangential_model
+      : m.normal_model == dem::NormalModel::hertz ? dem::TangentialModel::mindlin
+                                                  : dem::TangentialModel::linear;
   m.tangential_model = dem::tangential_model_from_string(
-      s.choice("tangential_model", matching_tangential, {"linear", "mindlin"}));
+      s.choice("tangential_model", dem::to_string(matching), {"linear", "mindlin"}));
   m.density_kg_m3 = s.number("density_kg_m3", m.density_kg_m3);
   require(m.density_kg_m3 > 0, s, "density_kg_m3", "must be positive");
   m.poisson_ratio = s.number("poisson_ratio", m.poisson_ratio);
   require(m.poisson_ratio > -1.0 && m.poisson_ratio <= 0.5, s, "poisson_ratio",
           "must be in (-1, 0.5]");
   if (dem::uses_youngs_modulus(m)) {
-    m.youngs_modulus_pa = s.required_number("youngs_modulus_pa");
+    m.youngs_modulus_pa = defaults.youngs_modulus_pa > 0.0
+                              ? s.number("youngs_modulus_pa", defaults.youngs_modulus_pa)
+                              : s.required_number("youngs_modulus_pa");
     require(m.youngs_modulus_pa > 0, s, "youngs_modulus_pa", "must be positive");
   }
   m.normal_stiffness_n_m = s.number("normal_stiffness_n_m", m.normal_stiffness_n_m);

@@ -54,8 +54,9 @@ std::optional<double> optional_positive(const ConfigSection& section, const std:
 // files has (or `fallback`); throws ConfigError at the key otherwise.
 std::string read_final_state_csv(const ConfigSection& output, const std::string& fallback);
 
-// [material]: the contact law's parameters, defaults from the reference study.
-dem::Material read_material(const ConfigSection& section);
+// [material]: the contact law's parameters, defaults from the reference study (or `defaults`:
+// a body's material defaults to the powder's).
+dem::Material read_material(const ConfigSection& section, const dem::Material& defaults = {});
 toml::table material_table(const dem::Material& material);
 
 }  // namespace spreadsim::process

@@ -66,13 +66,15 @@ PowderSpec read_powder(const ConfigSection& s) {
 }
 
 BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate,
-                 const dem::Material& material) {
+                 const dem::Material& material, const BodyMaterials& bodies) {
   BedSpec b;
   b.width_m = positive(g, "width_mm", b.width_m, mm);
   b.bed_length_m = positive(g, "bed_length_mm", b.bed_length_m, mm);
   b.gap_m = positive(g, "gap_um", b.gap_m, um);
   b.reservoir_length_m = positive(g, "reservoir_length_mm", b.reservoir_length_m, mm);
   if (const auto h = g.optional_number("piston_end_height_um")) b.piston_end_height_m = *h * um;
+  b.substrate_material = read_material_name(substrate, bodies);
+  if (!b.substrate_material.empty()) return b;
   b.substrate_friction = substrate.number("friction", material.friction);
   require(b.substrate_friction >= 0.0, substrate, "friction", "must not be negative");
   b.substrate_surface_energy_factor = substrate.number("surface_energy_factor", 1.0);
@@ -81,7 +83,8 @@ BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate,
   return b;
 }
 
-ToolSpec read_tool(const ConfigSection& s, const dem::Material& material) {
+ToolSpec read_tool(const ConfigSection& s, const dem::Material& material,
+                   const BodyMaterials& bodies) {
   ToolSpec t;
   const std::string shape = s.choice("type", "roller", {"roller", "cylinder", "blade", "stl"});
   t.shape = shape == "roller"     ? ToolShape::roller
@@ -101,6 +104,8 @@ ToolSpec read_tool(const ConfigSection& s, const dem::Material& material) {
     t.stl_file = s.existing_file("stl_file");
     t.stl_unit_m = positive(s, "stl_unit_m", t.stl_unit_m, 1.0);
   }
+  t.material = read_material_name(s, bodies);
+  if (!t.material.empty()) return t;
   t.friction = s.number("friction", material.friction);
   require(t.friction >= 0.0, s, "friction", "must not be negative");
   t.surface_energy_factor = s.number("surface_energy_factor", 1.0);
@@ -239,9 +244,11 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   sc.source = document.source_name();
   sc.name = std::filesystem::path(document.source_name()).stem().string();
   sc.material = read_material(root.section("material"));
+  sc.body_materials = read_body_materials(root, sc.material);
   sc.powder = read_powder(root.section("powder"));
-  sc.bed = read_bed(root.section("geometry"), root.section("substrate"), sc.material);
-  sc.tool = read_tool(root.section("tool"), sc.material);
+  sc.bed =
+      read_bed(root.section("geometry"), root.section("substrate"), sc.material, sc.body_materials);
+  sc.tool = read_tool(root.section("tool"), sc.material, sc.body_materials);
   sc.kinematics = read_kinematics(root.section("kinematics"), sc.tool);
   sc.stages = read_stages(root.section("spreading"));
   sc.analysis = read_analysis(root.section("analysis"), sc.bed);
@@ -294,10 +301,16 @@ toml::table kinematics_table(const KinematicSpec& k) {
   return t;
 }
 
+// A body's own material, or its friction and surface energy factor.
+toml::table surface_table(const std::string& material, double friction,
+                          double surface_energy_factor) {
+  if (!material.empty()) return toml::table{{"material", material}};
+  return toml::table{{"friction", friction}, {"surface_energy_factor", surface_energy_factor}};
+}
+
 toml::table tool_table(const ToolSpec& t) {
-  toml::table out{{"type", to_string(t.shape)},
-                  {"friction", t.friction},
-                  {"surface_energy_factor", t.surface_energy_factor}};
+  toml::table out = surface_table(t.material, t.friction, t.surface_energy_factor);
+  out.insert("type", to_string(t.shape));
   if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder)
     out.insert("diameter_mm", in_unit(t.diameter_m, mm));
   if (t.shape == ToolShape::roller) out.insert("segments", t.segments);
@@ -340,29 +353,29 @@ toml::table scenario_table(const SpreadingScenario& sc) {
   insert_optional(output, "frames_every_s", sc.output.frames_every_s, 1.0);
   insert_optional(output, "thermo_every_s", sc.output.thermo_every_s, 1.0);
   const auto& a = sc.analysis;
-  toml::table table{
-      {"spreading", spreading},
-      {"geometry", geometry},
-      {"substrate", toml::table{{"friction", b.substrate_friction},
-                                {"surface_energy_factor", b.substrate_surface_energy_factor}}},
-      {"powder", toml::table{{"particles", p.particles},
-                             {"d10_um", in_unit(p.d10_m, um)},
-                             {"d50_um", in_unit(p.d50_m, um)},
-                             {"d90_um", in_unit(p.d90_m, um)},
-                             {"cutoff_um", in_unit(p.cutoff_m, um)},
-                             {"basis", powder::basis_name(p.basis)},
-                             {"seed", static_cast<std::int64_t>(p.seed)}}},
-      {"material", material_table(sc.material)},
-      {"tool", tool_table(sc.tool)},
-      {"kinematics", kinematics_table(sc.kinematics)},
-      {"analysis", toml::table{{"window_start_mm", in_unit(a.window_start_m, mm)},
-                               {"window_length_mm", in_unit(a.window_length_m, mm)},
-                               {"bin_um", in_unit(a.bin_m, um)},
-                               {"voxel_um", in_unit(a.voxel_m, um)},
-                               {"pixel_um", in_unit(a.pixel_m, um)}}},
-      {"simulation", simulation},
-      {"output", output}};
+  toml::table table{{"spreading", spreading},
+                    {"geometry", geometry},
+                    {"substrate", surface_table(b.substrate_material, b.substrate_friction,
+                                                b.substrate_surface_energy_factor)},
+                    {"powder", toml::table{{"particles", p.particles},
+                                           {"d10_um", in_unit(p.d10_m, um)},
+                                           {"d50_um", in_unit(p.d50_m, um)},
+                                           {"d90_um", in_unit(p.d90_m, um)},
+                                           {"cutoff_um", in_unit(p.cutoff_m, um)},
+                                           {"basis", powder::basis_name(p.basis)},
+                                           {"seed", static_cast<std::int64_t>(p.seed)}}},
+                    {"material", material_table(sc.material)},
+                    {"tool", tool_table(sc.tool)},
+                    {"kinematics", kinematics_table(sc.kinematics)},
+                    {"analysis", toml::table{{"window_start_mm", in_unit(a.window_start_m, mm)},
+                                             {"window_length_mm", in_unit(a.window_length_m, mm)},
+                                             {"bin_um", in_unit(a.bin_m, um)},
+                                             {"voxel_um", in_unit(a.voxel_m, um)},
+                                             {"pixel_um", in_unit(a.pixel_m, um)}}},
+                    {"simulation", simulation},
+                    {"output", output}};
   insert_optional(*table["analysis"].as_table(), "layer_top_um", a.layer_top_m, um);
+  insert_body_materials(table, sc.body_materials);
   return table;
 }
 

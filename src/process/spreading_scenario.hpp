@@ -11,6 +11,7 @@
 #include "core/config.hpp"
 #include "dem/material.hpp"
 #include "powder/size_distribution.hpp"
+#include "process/body_materials.hpp"
 
 namespace spreadsim::process {
 
@@ -34,6 +35,7 @@ struct BedSpec {
   std::optional<double> piston_end_height_m;  // piston top after the lift; default: the gap
   double substrate_friction = 0.8;
   double substrate_surface_energy_factor = 1.0;
+  std::string substrate_material;  // a name in [materials] (then the two above are unused)
 };
 
 enum class ToolShape { roller, cylinder, blade, stl };
@@ -48,6 +50,7 @@ struct ToolSpec {
   double stl_unit_m = 1e-3;  // STL coordinates are millimetres unless told
   double friction = 0.8;
   double surface_energy_factor = 1.0;
+  std::string material;  // a name in [materials] (then the two above are unused)
 };
 
 struct KinematicSpec {
@@ -96,7 +99,8 @@ struct SpreadOutputSpec {
 struct SpreadingScenario {
   std::string name;
   std::filesystem::path source;
-  dem::Material material;
+  dem::Material material;  // the powder's
+  BodyMaterials body_materials;
   PowderSpec powder;
   BedSpec bed;
   ToolSpec tool;

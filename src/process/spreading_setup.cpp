@@ -120,13 +120,22 @@ ToolExtent tool_extent(const ToolGeometry& tool, double height) {
   return e;
 }
 
+// The contact constants of a body of material `name`; none (the powder's, with the body's
+// friction and surface energy factor) when the name is empty.
+std::optional<dem::ContactParameters> body_contact(const SpreadingScenario& sc,
+                                                   const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  return sc.body_materials.contact(sc.material, name);
+}
+
 dem::MeshWall static_body(std::string name, geometry::TriangleMesh mesh, double query_radius,
-                          const BedSpec& bed) {
+                          const SpreadingScenario& sc) {
   return {std::move(name),
           std::make_shared<const geometry::MeshIndex>(std::move(mesh), query_radius),
           {},
-          bed.substrate_friction,
-          bed.substrate_surface_energy_factor};
+          sc.bed.substrate_friction,
+          sc.bed.substrate_surface_energy_factor,
+          body_contact(sc, sc.bed.substrate_material)};
 }
 
 // Everything derived from the scenario before the world is built: the drawn powder, the fill
@@ -312,7 +321,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
                                         {-bed.reservoir_length_m - d_max - frame_begin, 0, 0},
                                         {0, wide, 0}));  // frame
   frame.name = "bed";
-  setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, bed));
+  setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, sc));
 
   // The piston is a solid block: its top lifts the powder and, once above the substrate, its
   // front face is the step of one gap down onto the bed (the bed is a layer below the supply).
@@ -329,12 +338,12 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   block_mesh.append(geometry::make_rectangle({back, y0, -depth - block}, {0, 0, block},
                                              {0, wide, 0}));  // back, -x
   block_mesh.name = "piston";
-  dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, bed);
+  dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, sc);
   piston.motion.translations.push_back(
       motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
   setup.bodies.push_back(std::move(piston));
-  setup.bodies.push_back(
-      {"tool", tool, tool_motion, sc.tool.friction, sc.tool.surface_energy_factor});
+  setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction,
+                          sc.tool.surface_energy_factor, body_contact(sc, sc.tool.material)});
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
   // falling below the substrate's level is removed.
