@@ -92,16 +92,22 @@ TEST(SpreadingScenario, ErrorsNameFileLineAndKey) {
   EXPECT_NE(located.find("must be positive"), std::string::npos);
 }
 
-TEST(SpreadingScenario, ResolvedScenarioReadsBackToItself) {
-  const SpreadingSetup setup = build_spreading_setup(read_mini());
+// The resolved scenario as text, expecting that reading it gives the same text.
+std::string resolved_text_reading_back_to_itself(const SpreadingSetup& setup) {
   std::ostringstream first;
   first << scenario_table(setup.resolved);
   ConfigDocument again = ConfigDocument::from_string(first.str(), "resolved.toml");
   std::ostringstream second;
   second << scenario_table(read_spreading_scenario(again));
   EXPECT_EQ(first.str(), second.str());
-  EXPECT_NE(first.str().find("time_step_s"), std::string::npos);
-  EXPECT_NE(first.str().find("tool_start_x_mm"), std::string::npos);
+  return first.str();
+}
+
+TEST(SpreadingScenario, ResolvedScenarioReadsBackToItself) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini());
+  const std::string first = resolved_text_reading_back_to_itself(setup);
+  EXPECT_NE(first.find("time_step_s"), std::string::npos);
+  EXPECT_NE(first.find("tool_start_x_mm"), std::string::npos);
 }
 
 TEST(SpreadingSetup, FillGridHoldsEveryParticleInTheReservoirWithoutOverlap) {
@@ -161,13 +167,8 @@ TEST(SpreadingSetup, ACoatedRollerTouchesThePowderWithThePairsConstants) {
   EXPECT_EQ(tool.contact->normal_stiffness, 0.1);              // the powder's, not set for it
   EXPECT_FALSE(setup.bodies[0].contact);
   EXPECT_FALSE(setup.bodies[1].contact);
-  std::ostringstream first;
-  first << scenario_table(setup.resolved);
-  ConfigDocument again = ConfigDocument::from_string(first.str(), "resolved.toml");
-  std::ostringstream second;
-  second << scenario_table(read_spreading_scenario(again));
-  EXPECT_EQ(first.str(), second.str());
-  EXPECT_NE(first.str().find("[materials.coating]"), std::string::npos) << first.str();
+  const std::string first = resolved_text_reading_back_to_itself(setup);
+  EXPECT_NE(first.find("[materials.coating]"), std::string::npos) << first;
 }
 
 TEST(SpreadingScenario, BodyMaterialMistakesNameTheirKeys) {
