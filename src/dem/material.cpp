@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/format.hpp"
+
 namespace spreadsim::dem {
 
 const char* to_string(RollingModel model) {
@@ -190,6 +192,12 @@ double geometric_mean(double a, double b) {
 }
 
 }  // namespace
+
+std::string time_step_excess(const Material& m, double time_step, double stable) {
+  if (!(time_step > stable)) return {};
+  return format_number(time_step) + " s exceeds the stable step " + format_number(stable) + " s (" +
+         time_step_rule(m) + ")";
+}
 
 ContactParameters derive_contact_parameters(const Material& m) {
   return contact_parameters(m, reduced_moduli(m, m));

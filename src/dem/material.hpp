@@ -76,5 +76,8 @@ bool uses_youngs_modulus(const Material& material);
 // (0.1631 nu + 0.8766) of the smallest particle. `time_step_rule` says which, for messages.
 double default_time_step(const Material& material, double smallest_mass);
 std::string time_step_rule(const Material& material);
+// "DT s exceeds the stable step S s (rule)" when `time_step` exceeds `stable`, else empty: the
+// words of every check of a time step against its stable step.
+std::string time_step_excess(const Material& material, double time_step, double stable);
 
 }  // namespace spreadsim::dem

@@ -23,6 +23,11 @@ NeighbourSettings with_reach_of(const Material& material, NeighbourSettings sett
   return settings;
 }
 
+double shortest_periodic_length(const Material& material, const NeighbourSettings& settings,
+                                double largest_radius) {
+  return 3.0 * cell_size_for(largest_radius, with_reach_of(material, settings));
+}
+
 Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
                        std::vector<PlaneWall> walls, std::vector<MeshWall> meshes)
     : settings_(std::move(settings)),
@@ -34,10 +39,9 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   if (particles_.size() == 0) throw Error("the simulation has no particles");
   const double stable = stable_time_step();
   time_step_ = settings_.time_step > 0.0 ? settings_.time_step : stable;
-  if (time_step_ > stable && !settings_.allow_unstable_time_step)
-    throw Error("time step " + format_number(time_step_, "s") + " exceeds the stable step " +
-                format_number(stable, "s") + " (" + time_step_rule(settings_.material) +
-                "); set allow_unstable_time_step = true to force it");
+  const std::string excess = time_step_excess(settings_.material, time_step_, stable);
+  if (!excess.empty() && !settings_.allow_unstable_time_step)
+    throw Error("time step " + excess + "; set allow_unstable_time_step = true to force it");
   const auto add_boundary = [&](const auto& boundary) {
     wall_parameters_.push_back(boundary.contact ? *boundary.contact
                                                 : with_wall(pair_parameters_, boundary.friction,

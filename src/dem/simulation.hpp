@@ -53,6 +53,10 @@ struct Instability {
 
 // The neighbour settings with the pair reach of the material's contact law filled in.
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings);
+// The shortest periodic length a run allows: three cells of the grid of particles up to
+// `largest_radius` (a pair's partners must lie in the neighbouring cells, once each).
+double shortest_periodic_length(const Material& material, const NeighbourSettings& settings,
+                                double largest_radius);
 
 class Simulation {
  public:

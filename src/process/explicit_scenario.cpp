@@ -65,9 +65,8 @@ void check_inside(const ExplicitScenario& sc, const ConfigSection& particles) {
 void check_periodic_lengths(const ExplicitScenario& sc, const ConfigSection& domain) {
   double r_max = 0.0;
   for (const auto& p : sc.particles) r_max = std::max(r_max, 0.5 * p.diameter);
-  const dem::NeighbourSettings n =
-      dem::with_reach_of(sc.simulation.material, sc.simulation.neighbours);
-  const double needed = 3.0 * dem::cell_size_for(r_max, n);
+  const double needed =
+      dem::shortest_periodic_length(sc.simulation.material, sc.simulation.neighbours, r_max);
   for (int axis = 0; axis < 3; ++axis)
     if (sc.simulation.domain.periodic[axis] && sc.simulation.domain.length(axis) < needed)
       domain.fail("periodic", "periodic length along " + std::string(1, "xyz"[axis]) + " (" +
@@ -115,11 +114,11 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
       sc.simulation.material, smallest_mass(sc.particles, sc.simulation.material.density_kg_m3));
   sc.simulation.time_step = sim.number("time_step_s", stable);
   require(sc.simulation.time_step > 0.0, sim, "time_step_s", "must be positive");
-  if (sc.simulation.time_step > stable && !sc.simulation.allow_unstable_time_step)
-    sim.fail("time_step_s", format_number(sc.simulation.time_step) + " s exceeds the stable step " +
-                                format_number(stable) + " s (" +
-                                dem::time_step_rule(sc.simulation.material) +
-                                "); set simulation.allow_unstable_time_step = true to force it");
+  const std::string excess =
+      dem::time_step_excess(sc.simulation.material, sc.simulation.time_step, stable);
+  if (!excess.empty() && !sc.simulation.allow_unstable_time_step)
+    sim.fail("time_step_s",
+             excess + "; set simulation.allow_unstable_time_step = true to force it");
 
   sc.body_materials = read_body_materials(root, sc.simulation.material);
   for (const auto& wall : root.table_array("walls"))

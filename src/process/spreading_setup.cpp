@@ -190,10 +190,10 @@ Resolution resolve(const SpreadingScenario& scenario) {
   smallest.add(0, {}, 0.5 * d_min, sc.material.density_kg_m3);
   const double stable = dem::default_time_step(sc.material, smallest.smallest_mass());
   if (!sc.numerics.time_step_s) sc.numerics.time_step_s = stable;
-  if (*sc.numerics.time_step_s > stable && !sc.numerics.allow_unstable_time_step)
-    throw Error("simulation.time_step_s = " + format_number(*sc.numerics.time_step_s) +
-                " s exceeds the stable step " + format_number(stable) +
-                " s; set simulation.allow_unstable_time_step = true to force it");
+  const std::string excess = dem::time_step_excess(sc.material, *sc.numerics.time_step_s, stable);
+  if (!excess.empty() && !sc.numerics.allow_unstable_time_step)
+    throw Error("simulation.time_step_s = " + excess +
+                "; set simulation.allow_unstable_time_step = true to force it");
   if (!sc.numerics.neighbour_skin_m) sc.numerics.neighbour_skin_m = 0.25 * d_max;
   if (!sc.bed.piston_end_height_m) sc.bed.piston_end_height_m = bed.gap_m;
   if (!sc.analysis.layer_top_m) sc.analysis.layer_top_m = 2.0 * bed.gap_m;
@@ -362,8 +362,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   sim.keep_regions = {dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
                       dem::Bounds{{0.0, -huge, -d_max},
                                   {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
-  const double needed =
-      3.0 * dem::cell_size_for(0.5 * d_max, dem::with_reach_of(sim.material, sim.neighbours));
+  const double needed = dem::shortest_periodic_length(sim.material, sim.neighbours, 0.5 * d_max);
   if (bed.width_m < needed)
     throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) +
                 " mm) must be at least three interaction ranges (" + format_number(needed * 1e3) +
