@@ -19,7 +19,7 @@ struct MeshWall {
   double surface_energy_factor = 1.0;
   // A body of its own material: the contact's constants (derive_pair_parameters), in place of
   // the powder's with the friction and surface energy factor above.
-  std::optional<ContactParameters> contact;
+  std::optional<ContactParameters> contact = std::nullopt;
 };
 
 // Total load the particles put on a body at the last force evaluation.

@@ -14,7 +14,7 @@ struct PlaneWall {
   Vec3 velocity;  // constant velocity of the plane (its motion along the plane slides its surface)
   double friction = 0.8;
   double surface_energy_factor = 1.0;
-  std::optional<ContactParameters> contact;  // of its own material (see MeshWall)
+  std::optional<ContactParameters> contact = std::nullopt;  // of its own material (see MeshWall)
 
   Vec3 point_at(double time) const { return point + time * velocity; }
   // Distance of `position` from the plane at `time` along the normal (negative behind it).
