@@ -150,7 +150,7 @@ toml::table ExplicitScenario::resolved() const {
                      {"point_m", to_array(w.point)},
                      {"normal", to_array(w.normal)},
                      {"velocity_m_s", to_array(w.velocity)}};
-    if (!wall_materials[k].empty()) {
+    if (k < wall_materials.size() && !wall_materials[k].empty()) {
       wall.insert("material", wall_materials[k]);
     } else {
       wall.insert("friction", w.friction);

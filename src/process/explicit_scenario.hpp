@@ -27,7 +27,7 @@ struct ExplicitScenario {
   std::filesystem::path particles_file;
   std::vector<io::ParticleRecord> particles;
   std::vector<dem::PlaneWall> walls;
-  std::vector<std::string> wall_materials;  // each wall's name in [materials], or empty
+  std::vector<std::string> wall_materials;  // beside walls: a name in [materials], or empty
   BodyMaterials body_materials;
   OutputSettings output;
 
