@@ -63,7 +63,7 @@ struct LinearRestitutionDamping {
 // Hertz: d_n = factor sqrt(m*) sqrt(a), proportional to sqrt(m* S_n) with the contact stiffness
 // S_n = 2 E* a (Tsuji et al. 1992, Powder Technol. 71:239), which makes the restitution the same
 // at every impact speed; the factor is solved for the material's restitution
-// (material.cpp: hertz_damping_factor). d_t follows sqrt(S_t / S_n) of Mindlin's stiffness.
+// (material.cpp: hertz_damping_coefficient). d_t follows sqrt(S_t / S_n) of Mindlin's stiffness.
 struct HertzRestitutionDamping {
   SPREADSIM_KERNEL static DampingCoefficients coefficients(const ContactState& s,
                                                            const ContactParameters& p) {
@@ -129,9 +129,10 @@ struct LinearTangential {
 
 // Mindlin: k_t = 8 G* a (Mindlin 1949, the no-slip stiffness), which changes with the overlap. The
 // spring's own force -k_t xi is capped at mu F_n and the spring shortened to it, and the dashpot is
-// added after, the total capped again (as LIGGGHTS' tangential history does): a spring reset to
-// include the dashpot, as the linear role does, would point against the sliding when the dashpot
-// alone exceeds mu F_n, and the changing k_t would then turn a gross slide into a false stick.
+// added after, the total capped again (LIGGGHTS' tangential history, similarly, adds the dashpot
+// only while the spring sticks): a spring reset to include the dashpot, as the linear role does,
+// would point against the sliding when the dashpot alone exceeds mu F_n, and the changing k_t
+// would then turn a gross slide into a false stick.
 // Apart, k_t is zero and the reset is never selected (nor kept: contact_law.hpp).
 struct MindlinTangential {
   SPREADSIM_KERNEL static double stiffness(const ContactState& s, const ContactParameters& p) {
