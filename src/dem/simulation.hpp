@@ -91,7 +91,7 @@ class Simulation {
   void restore_state(BinaryReader& in);
 
   // Elastic energy stored in the normal springs of all overlapping pairs and wall contacts.
-  double elastic_energy() const;  // stored in the contacts with particles and plane walls
+  double elastic_energy() const;
   std::size_t touching_pairs() const;
   // Per particle: how many other particles and boundaries it touches (saturating at 65,535).
   std::vector<std::uint16_t> contact_counts() const;
