@@ -192,6 +192,14 @@ TEST_F(StudyCli, SharedPreparationGivesTheSummaryOfCasesPreparedAlone) {
   EXPECT_EQ(results[2].rfind("case_0001,transverse_oscillation,477.0,0.087,", 0), 0u) << results[2];
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "packing_vs_frequency.png"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "report" / "top_views_477hz.png"));
+  // The figure drawn again from results.csv alone, when the study folder is gone.
+  std::filesystem::create_directories(dir_ / "redrawn");
+  const std::string redraw = std::string("/usr/bin/python3 ") + build_info::source_dir +
+                             "/tools/validation_report.py --from-results " +
+                             (dir_ / "report" / "results.csv").string() + " " +
+                             (dir_ / "redrawn").string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(redraw.c_str()), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "redrawn" / "packing_vs_frequency.png"));
 }
 
 TEST_F(StudyCli, MpiRunsWithTwoAndThreeRanksGiveTheSerialSummary) {

@@ -9,6 +9,9 @@
                                without a kinematic, side by side
 
 Usage: python3 tools/validation_report.py STUDY_FOLDER [OUT]   (OUT defaults to docs/validation)
+       python3 tools/validation_report.py --from-results RESULTS_CSV [OUT]
+The second form redraws packing_vs_frequency.png from a results.csv alone (rows gathered from
+study folders that are gone; the roller of the study's set-up, 10 mm, is assumed).
 Needs Debian's python3-matplotlib. Cases not finished yet are left out and listed on stderr."""
 import csv
 import json
@@ -128,7 +131,33 @@ def plot_top_views(rows, study, out):
     return True
 
 
+def rows_of_results(path):
+    """The rows of a results.csv as row_of gives them, for plot_packing."""
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            for key in ("frequency_hz", "amplitude_mm", "amplitude_deg", "rpm", "gamma_factor",
+                        "packing_fraction_mean", "packing_fraction_std"):
+                r[key] = float(r[key]) if r[key] != "" else ""
+            kinematics = {"type": r["kinematics_type"]}
+            for key in ("frequency_hz", "amplitude_mm", "amplitude_deg", "rpm"):
+                if r[key] != "":
+                    kinematics[key] = r[key]
+            r["_kinematics"], r["_radius_mm"] = kinematics, 5.0
+            rows.append(r)
+    return rows
+
+
+def redraw_from_results(argv):
+    results = Path(argv[0])
+    out = Path(argv[1]) if len(argv) == 2 else results.parent
+    plot_packing(rows_of_results(results), out)
+    print(out / "packing_vs_frequency.png")
+
+
 def main():
+    if len(sys.argv) in (3, 4) and sys.argv[1] == "--from-results":
+        return redraw_from_results(sys.argv[2:])
     if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     study = Path(sys.argv[1])
