@@ -84,9 +84,12 @@ double dimensionless_hertz_rebound(double c, bool tension_cutoff) {
   return 0.0;
 }
 
+double shear_modulus(const Material& m) {
+  return m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
+}
+
 double rayleigh_time(const Material& m, double radius) {
-  const double shear_modulus = m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
-  return std::numbers::pi * radius * std::sqrt(m.density_kg_m3 / shear_modulus) /
+  return std::numbers::pi * radius * std::sqrt(m.density_kg_m3 / shear_modulus(m)) /
          (0.1631 * m.poisson_ratio + 0.8766);
 }
 
@@ -143,9 +146,8 @@ struct ReducedModuli {
 ReducedModuli reduced_moduli(const Material& a, const Material& b) {
   if (!uses_youngs_modulus(a)) return {};
   const auto compliance = [](const Material& m) {
-    const double shear_modulus = m.youngs_modulus_pa / (2.0 * (1.0 + m.poisson_ratio));
     return ReducedModuli{(1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus_pa,
-                         (2.0 - m.poisson_ratio) / shear_modulus};
+                         (2.0 - m.poisson_ratio) / shear_modulus(m)};
   };
   const ReducedModuli ca = compliance(a), cb = compliance(b);
   return {1.0 / (ca.normal + cb.normal), 1.0 / (ca.shear + cb.shear)};
@@ -178,8 +180,9 @@ ContactParameters contact_parameters(const Material& m, const ReducedModuli& mod
       m.surface_energy_j_m2 > 0.0
           ? std::sqrt(m.hamaker_j / (24.0 * std::numbers::pi * m.surface_energy_j_m2))
           : 0.0;
-  p.cutoff_relative = m.adhesion_cutoff_m > 0.0 ? 0.0 : m.adhesion_cutoff_relative;
-  p.cutoff_absolute = m.adhesion_cutoff_m;
+  const AdhesionCutoff cutoff = adhesion_cutoff(m);
+  p.cutoff_relative = cutoff.relative;
+  p.cutoff_absolute = cutoff.absolute;
   return p;
 }
 
@@ -197,6 +200,10 @@ std::string time_step_excess(const Material& m, double time_step, double stable)
   if (!(time_step > stable)) return {};
   return format_number(time_step) + " s exceeds the stable step " + format_number(stable) + " s (" +
          time_step_rule(m) + ")";
+}
+
+AdhesionCutoff adhesion_cutoff(const Material& m) {
+  return {m.adhesion_cutoff_m > 0.0 ? 0.0 : m.adhesion_cutoff_relative, m.adhesion_cutoff_m};
 }
 
 ContactParameters derive_contact_parameters(const Material& m) {

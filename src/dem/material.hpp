@@ -42,6 +42,13 @@ struct Material {
   bool tension_cutoff = true;
 };
 
+// The adhesion cut-off g_cut = relative R* + absolute: an absolute cut-off replaces the relative
+// one. Also what the neighbour search must reach (simulation.hpp: with_reach_of).
+struct AdhesionCutoff {
+  double relative, absolute;
+};
+AdhesionCutoff adhesion_cutoff(const Material& material);
+
 // Particle-particle constants. Walls use `with_wall(friction, surface_energy_factor)`, or the
 // constants of a pair of materials.
 ContactParameters derive_contact_parameters(const Material& material);

@@ -17,9 +17,9 @@ namespace spreadsim::dem {
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
                                    choose_contact_law(material));
-  const ContactParameters p = derive_contact_parameters(material);
-  settings.cutoff_relative = adhesive ? p.cutoff_relative : 0.0;
-  settings.cutoff_absolute = adhesive ? p.cutoff_absolute : 0.0;
+  const AdhesionCutoff cutoff = adhesion_cutoff(material);
+  settings.cutoff_relative = adhesive ? cutoff.relative : 0.0;
+  settings.cutoff_absolute = adhesive ? cutoff.absolute : 0.0;
   return settings;
 }
 

@@ -24,7 +24,6 @@ template <NormalRole Normal, DampingRole Damping, TangentialRole Tangential, Rol
           AdhesionRole Adhesion>
 struct ContactLaw {
   using normal_role = Normal;
-  using rolling_role = Rolling;
   static constexpr bool has_adhesion = Adhesion::enabled;
 
   // Furthest gap at which the law still acts.
