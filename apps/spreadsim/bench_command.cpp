@@ -39,6 +39,7 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
   sim.run(args.warmup);
   const auto builds_before = sim.counters().neighbour_builds;
   const auto refreshes_before = sim.close_pair_refreshes();
+  const auto local_refreshes_before = sim.close_pair_refreshes_near_moved();
   const auto removed_before = sim.counters().particles_removed;
   const double n = static_cast<double>(sim.particles().size());
   const double t0 = sim.time();
@@ -56,6 +57,9 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
               static_cast<long long>(sim.counters().neighbour_builds - builds_before));
   std::printf("close_pair_refreshes: %lld\n",
               static_cast<long long>(sim.close_pair_refreshes() - refreshes_before));
+  std::printf(
+      "close_pair_refreshes_near_moved: %lld\n",
+      static_cast<long long>(sim.close_pair_refreshes_near_moved() - local_refreshes_before));
   std::printf("neighbour_pairs: %zu\n", sim.neighbours().pair_count());
   std::printf("close_pairs: %zu\n", sim.close_pair_count());
   std::printf("touching_pairs: %zu\n", sim.touching_pairs());

@@ -14,8 +14,17 @@
 // history as one dense stream, not at the pairs' places among all the listed pairs, whose gaps it
 // had to ask for ahead. The list gets the history back before it is
 // rebuilt, before the set is made again, and in a checkpoint (see Simulation::return_history).
+//
+// Between rebuilds a set is made again only near the particles that moved: each particle keeps
+// the position it had when its pairs were last looked at (its reference), and a pair is left out
+// only while its particles' references lie beyond reach plus the margin. A particle that then
+// moves margin / 2 from its reference has its pairs looked at again, from the references as they
+// become (its own is its position now), so a pair left out stays beyond reach while neither of
+// its particles has moved margin / 2 from its reference. In the spread stage a few particles by
+// the tool move, while the bed lies still: the rows of the others are not read.
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -40,22 +49,43 @@ struct ClosePair {
   double effective_radius, root_effective_mass;
 };
 
+// For each particle, the listed pairs where it is the partner, in ascending order: the pairs of a
+// particle that moved are its own row and these.
+class PartnerIndex {
+ public:
+  void build(const std::vector<std::uint32_t>& partner, std::size_t particle_count);
+  void clear() { start_.clear(); }
+  bool built() const { return !start_.empty(); }
+  std::span<const std::uint32_t> pairs_of(std::uint32_t particle) const {
+    return {pairs_.data() + start_[particle], pairs_.data() + start_[particle + 1]};
+  }
+
+ private:
+  std::vector<std::uint32_t> start_, pairs_;
+};
+
 struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
   std::vector<std::vector<ClosePair>> per_range;            // each range's, in ascending pair index
   // Beside each entry of per_range: its pair's history, live while the list marks it touching.
   std::vector<std::vector<ContactHistory>> history;
-  std::vector<Vec3> position_at_refresh;
+  std::vector<Vec3> position_at_refresh;  // each particle's reference
   // Per range: the farthest any of its particles lay from its position at the neighbour build
   // when the set was made.
   std::vector<double> farthest_from_build;
-  bool stale = true;
+  bool stale = true;        // made again from every listed pair at the next forces
+  bool some_moved = false;  // made again near the particles that moved, at the next forces
+  // While the sets are made again near them: the particles that moved (ascending), flagged.
+  std::vector<std::uint32_t> moved;
+  std::vector<std::uint8_t> is_moved;
+  PartnerIndex partners;  // of the list the sets are of; built when first needed
 
   // Drops every range's set with its history: at a rebuild, once the list has the history back,
   // and at a restore, whose list brings its own.
   void clear_sets() {
     per_range.clear();
     history.clear();
+    partners.clear();
   }
 
   // A particle that has moved further than this (squared) since the set was made asks for it to
@@ -66,5 +96,17 @@ struct ClosePairs {
     return limit * limit;
   }
 };
+
+// When some particle has moved the limit from its reference, the pairs of every particle that has
+// moved this share of it are looked at again: those that would pass the limit in the next steps
+// take new references with it, so that the sets are not made again at every step.
+inline constexpr double kMovedShareOfLimit = 0.5;
+// Beyond this share of the particles moved, a set is made from the whole list.
+inline constexpr double kMostParticlesMoved = 0.25;
+
+// The particles that have moved further than `share` of the set's limit from their references,
+// ascending.
+std::vector<std::uint32_t> particles_beyond(double share, const ClosePairs& sets,
+                                            const std::vector<Vec3>& position);
 
 }  // namespace spreadsim::dem

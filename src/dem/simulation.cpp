@@ -109,7 +109,7 @@ void Simulation::run(std::int64_t steps) {
     const Moved moved = kick_and_drift(s == 0 ? 1 : 2);
     time_ += time_step_;
     if (moved.beyond_skin) rebuild_neighbours();
-    if (moved.beyond_margin) close_pairs_.stale = true;
+    if (moved.beyond_margin) close_pairs_.some_moved = true;
     compute_forces(s + 1 == steps);
     ++steps_;
   }
@@ -477,50 +477,6 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
   return cost;
 }
 
-// This range's part of the close pairs, from its rows of the neighbour list, with their history.
-// A pair left out is beyond reach until the set is next made, so it is not touching. The range's
-// old set is of the same rows (a rebuild, which may move the ranges, empties the sets first).
-void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  const auto& p = particles_;
-  auto& nl = neighbours_;
-  return_history(range, nl);
-  std::vector<ClosePair>& close = close_pairs_.per_range[range];
-  std::vector<ContactHistory>& history = close_pairs_.history[range];
-  close.clear();
-  history.clear();
-  for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
-    if (!within_reach(k, close_pairs_.margin)) {
-      nl.touching[k] = 0;
-      continue;
-    }
-    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-    close.push_back({k, i, j, nl.image[k], effective_radius(p.radius[i], p.radius[j]),
-                     root_effective_mass(p.mass[i], p.mass[j])});
-    history.push_back(nl.history[k]);
-  }
-  // The positions the drift measures from, and how far the farthest lies from its build position
-  // (see squared_drift_needing_a_test).
-  const std::vector<Vec3>& built = nl.positions_at_build();
-  double farthest = 0.0;  // squared
-  for (std::uint32_t i = row_begin; i < row_end; ++i) {
-    close_pairs_.position_at_refresh[i] = p.position[i];
-    farthest = std::max(farthest, norm_squared(p.position[i] - built[i]));
-  }
-  close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
-}
-
-void Simulation::return_history(int range, NeighbourList& list) const {
-  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
-  const std::vector<ContactHistory>& history = close_pairs_.history[range];
-  for (std::size_t s = 0; s < close.size(); ++s)
-    if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
-}
-
-void Simulation::return_history(NeighbourList& list) const {
-  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
-    return_history(range, list);
-}
-
 // Whether listed pair k lies within the force loop's reach bound plus `extra` now.
 bool Simulation::within_reach(std::size_t k, double extra) const {
   const auto& p = particles_;
@@ -589,7 +545,9 @@ void Simulation::compute_forces(bool close_step) {
   const int ranges = static_cast<int>(bounds.size()) - 1;
   const std::size_t n = particles_.size();
   deferred_loads_.resize(ranges);
+  if (close_pairs_.some_moved && !close_pairs_.stale) find_moved_particles();
   const bool refresh_close_pairs_now = close_pairs_.stale;
+  const bool refresh_near_moved = !refresh_close_pairs_now && close_pairs_.some_moved;
   if (refresh_close_pairs_now) {
     ++close_pair_refreshes_;
     close_pairs_.per_range.resize(ranges);
@@ -597,6 +555,7 @@ void Simulation::compute_forces(bool close_step) {
     close_pairs_.farthest_from_build.resize(ranges);
     close_pairs_.position_at_refresh.resize(n);
   }
+  if (refresh_near_moved) ++close_pair_refreshes_near_moved_;
   range_mesh_loads_.assign(ranges, std::vector<BodyLoad>(meshes_.size()));
   boundary_candidates_.resize(ranges, std::vector<BodyCandidates>(walls_.size() + meshes_.size()));
   std::visit(
@@ -611,6 +570,7 @@ void Simulation::compute_forces(bool close_step) {
             const std::uint32_t first = bounds[range], last = bounds[range + 1];
             deferred_loads_[range].clear();
             if (refresh_close_pairs_now) refresh_close_pairs(range, first, last);
+            if (refresh_near_moved) refresh_close_pairs_near_moved(range, first, last);
             pair_forces<Law>(range, first, last);
             wall_forces<Law>(range, first, last);
             mesh_forces<Law>(range, first, last);
@@ -627,7 +587,9 @@ void Simulation::compute_forces(bool close_step) {
         }
       },
       law_);
+  if (refresh_near_moved) take_references_of_moved_particles();
   close_pairs_.stale = false;
+  close_pairs_.some_moved = false;
   sum_mesh_loads();
 }
 

@@ -101,7 +101,9 @@ class Simulation {
   // How many listed pairs the force loop reads at present, and how often that set was made.
   std::size_t close_pair_count() const;
   const ClosePairs& close_pairs() const { return close_pairs_; }
+  // From every listed pair (after each rebuild or restore) and near the particles that moved.
   std::int64_t close_pair_refreshes() const { return close_pair_refreshes_; }
+  std::int64_t close_pair_refreshes_near_moved() const { return close_pair_refreshes_near_moved_; }
 
  private:
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
@@ -116,7 +118,16 @@ class Simulation {
   // Forces and torques on every particle; with close_step, each particle then gets the closing
   // half kick of the step from the thread that added its deferred loads.
   void compute_forces(bool close_step = false);
+  ClosePair close_pair(std::uint32_t k) const;  // listed pair k's entry of a set
   void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  void find_moved_particles();
+  std::vector<std::uint32_t> pairs_of_moved_particles(std::uint32_t row_begin,
+                                                      std::uint32_t row_end) const;
+  bool references_within_margin(std::uint32_t k) const;
+  void refresh_close_pairs_near_moved(int range, std::uint32_t row_begin, std::uint32_t row_end);
+  void insert_close_pairs(const std::vector<std::uint32_t>& entering, std::vector<ClosePair>& close,
+                          std::vector<ContactHistory>& history) const;
+  void take_references_of_moved_particles();
   // Writes the history of the range's close pairs that touch back into `list` (the neighbour
   // list, or a copy of it for a checkpoint).
   void return_history(int range, NeighbourList& list) const;
@@ -238,6 +249,7 @@ class Simulation {
   std::int64_t steps_ = 0;
   std::int64_t removed_ = 0;
   std::int64_t close_pair_refreshes_ = 0;
+  std::int64_t close_pair_refreshes_near_moved_ = 0;
 };
 
 }  // namespace spreadsim::dem

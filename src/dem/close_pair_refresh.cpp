@@ -1,0 +1,176 @@
+// How the force loop's close pairs are made again: from every listed pair of a range after a
+// rebuild or a restore, and near the particles that moved in between (dem/close_pairs.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "dem/simulation.hpp"
+
+namespace spreadsim::dem {
+
+ClosePair Simulation::close_pair(std::uint32_t k) const {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+  return {k,
+          i,
+          j,
+          nl.image[k],
+          effective_radius(p.radius[i], p.radius[j]),
+          root_effective_mass(p.mass[i], p.mass[j])};
+}
+
+// This range's part of the close pairs, from its rows of the neighbour list, with their history.
+// A pair left out is beyond reach until the set is next made, so it is not touching. The range's
+// old set is of the same rows (a rebuild, which may move the ranges, empties the sets first).
+void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
+  const auto& p = particles_;
+  auto& nl = neighbours_;
+  return_history(range, nl);
+  std::vector<ClosePair>& close = close_pairs_.per_range[range];
+  std::vector<ContactHistory>& history = close_pairs_.history[range];
+  close.clear();
+  history.clear();
+  for (std::uint32_t k = nl.row_start[row_begin]; k < nl.row_start[row_end]; ++k) {
+    if (!within_reach(k, close_pairs_.margin)) {
+      nl.touching[k] = 0;
+      continue;
+    }
+    close.push_back(close_pair(k));
+    history.push_back(nl.history[k]);
+  }
+  // The positions the drift measures from, and how far the farthest lies from its build position
+  // (see squared_drift_needing_a_test).
+  const std::vector<Vec3>& built = nl.positions_at_build();
+  double farthest = 0.0;  // squared
+  for (std::uint32_t i = row_begin; i < row_end; ++i) {
+    close_pairs_.position_at_refresh[i] = p.position[i];
+    farthest = std::max(farthest, norm_squared(p.position[i] - built[i]));
+  }
+  close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
+}
+
+// The listed pairs of the range's rows with a particle that moved, ascending: the moved owners'
+// rows and the pairs where a moved particle is the partner.
+std::vector<std::uint32_t> Simulation::pairs_of_moved_particles(std::uint32_t row_begin,
+                                                                std::uint32_t row_end) const {
+  const auto& nl = neighbours_;
+  const auto& moved = close_pairs_.moved;
+  const std::uint32_t first_pair = nl.row_start[row_begin], end_pair = nl.row_start[row_end];
+  std::vector<std::uint32_t> pairs;
+  const auto own_begin = std::lower_bound(moved.begin(), moved.end(), row_begin);
+  const auto own_end = std::lower_bound(own_begin, moved.end(), row_end);
+  for (auto i = own_begin; i != own_end; ++i)
+    for (std::uint32_t k = nl.row_start[*i]; k < nl.row_start[*i + 1]; ++k) pairs.push_back(k);
+  for (const std::uint32_t j : moved)
+    for (const std::uint32_t k : close_pairs_.partners.pairs_of(j))
+      if (k >= first_pair && k < end_pair) pairs.push_back(k);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// Whether listed pair k must stay in the set: its particles' references, as they are once the
+// moved particles take their positions now, lie within the reach bound plus the margin.
+bool Simulation::references_within_margin(std::uint32_t k) const {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
+  const auto reference = [&](std::uint32_t i) {
+    return close_pairs_.is_moved[i] ? p.position[i] : close_pairs_.position_at_refresh[i];
+  };
+  const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+  const double bound =
+      ReachBound(settings_.neighbours)(p.radius[i], p.radius[j]) + close_pairs_.margin;
+  return norm_squared(reference(j) + nl.image_shift(nl.image[k]) - reference(i)) < bound * bound;
+}
+
+// This range's set made again near the particles that moved: of their pairs, those that are not
+// in the set and now must be go in, in list order; the rest stays as it is, with its history. A
+// pair that has left the margin stays too (the force loop's reach test skips it) until the set is
+// made from the whole list again: so only the entries after the first new pair move.
+void Simulation::refresh_close_pairs_near_moved(int range, std::uint32_t row_begin,
+                                                std::uint32_t row_end) {
+  std::vector<ClosePair>& close = close_pairs_.per_range[range];
+  std::vector<ContactHistory>& history = close_pairs_.history[range];
+  std::vector<std::uint32_t> entering;
+  auto in_set = close.begin();
+  for (const std::uint32_t k : pairs_of_moved_particles(row_begin, row_end)) {
+    in_set = std::lower_bound(
+        in_set, close.end(), k,
+        [](const ClosePair& pair, std::uint32_t index) { return pair.index < index; });
+    const bool listed = in_set != close.end() && in_set->index == k;
+    if (!listed && references_within_margin(k)) entering.push_back(k);
+  }
+  insert_close_pairs(entering, close, history);
+  // The moved particles' references become their positions now: the farthest a reference of the
+  // range lies from its build position grows at most to theirs (a bound is all the drift needs).
+  const auto& moved = close_pairs_.moved;
+  const std::vector<Vec3>& built = neighbours_.positions_at_build();
+  double farthest = close_pairs_.farthest_from_build[range];
+  for (auto i = std::lower_bound(moved.begin(), moved.end(), row_begin);
+       i != moved.end() && *i < row_end; ++i)
+    farthest = std::max(farthest, norm(particles_.position[*i] - built[*i]));
+  close_pairs_.farthest_from_build[range] = farthest;
+}
+
+// Merges the ascending pairs `entering` (none in the set) into a set, from the back: an entry
+// moves only if a new pair comes before it. A pair outside the set was not touching.
+void Simulation::insert_close_pairs(const std::vector<std::uint32_t>& entering,
+                                    std::vector<ClosePair>& close,
+                                    std::vector<ContactHistory>& history) const {
+  std::size_t from = close.size(), to = close.size() + entering.size(), left = entering.size();
+  close.resize(to);
+  history.resize(to);
+  while (left > 0) {
+    --to;
+    if (from > 0 && close[from - 1].index > entering[left - 1]) {
+      --from;
+      close[to] = close[from];
+      history[to] = history[from];
+    } else {
+      --left;
+      close[to] = close_pair(entering[left]);
+      history[to] = {};
+    }
+  }
+}
+
+// Before the forces: which particles moved, and the index of their pairs (once per list). When
+// most have moved (powder carried as a whole, as by the piston), the sets are made from the whole
+// list instead, which costs less than looking at most pairs from both sides.
+void Simulation::find_moved_particles() {
+  auto& sets = close_pairs_;
+  sets.moved = particles_beyond(kMovedShareOfLimit, sets, particles_.position);
+  if (static_cast<double>(sets.moved.size()) >
+      kMostParticlesMoved * static_cast<double>(particles_.size())) {
+    sets.moved.clear();
+    sets.stale = true;
+    return;
+  }
+  if (!sets.partners.built()) sets.partners.build(neighbours_.partner, particles_.size());
+  sets.is_moved.resize(particles_.size());
+  for (const std::uint32_t i : sets.moved) sets.is_moved[i] = 1;
+}
+
+// After the forces, once every range has read the references as they were.
+void Simulation::take_references_of_moved_particles() {
+  auto& sets = close_pairs_;
+  for (const std::uint32_t i : sets.moved) {
+    sets.position_at_refresh[i] = particles_.position[i];
+    sets.is_moved[i] = 0;
+  }
+  sets.moved.clear();
+}
+
+void Simulation::return_history(int range, NeighbourList& list) const {
+  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
+  const std::vector<ContactHistory>& history = close_pairs_.history[range];
+  for (std::size_t s = 0; s < close.size(); ++s)
+    if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
+}
+
+void Simulation::return_history(NeighbourList& list) const {
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
+    return_history(range, list);
+}
+
+}  // namespace spreadsim::dem

@@ -1,0 +1,23 @@
+#include "dem/close_pairs.hpp"
+
+namespace spreadsim::dem {
+
+void PartnerIndex::build(const std::vector<std::uint32_t>& partner, std::size_t particle_count) {
+  start_.assign(particle_count + 1, 0);
+  for (const std::uint32_t j : partner) ++start_[j + 1];
+  for (std::size_t i = 0; i < particle_count; ++i) start_[i + 1] += start_[i];
+  pairs_.resize(partner.size());
+  std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+  for (std::uint32_t k = 0; k < partner.size(); ++k) pairs_[next[partner[k]]++] = k;
+}
+
+std::vector<std::uint32_t> particles_beyond(double share, const ClosePairs& sets,
+                                            const std::vector<Vec3>& position) {
+  const double limit = share * share * sets.limit_squared();
+  std::vector<std::uint32_t> moved;
+  for (std::uint32_t i = 0; i < position.size(); ++i)
+    if (norm_squared(position[i] - sets.position_at_refresh[i]) > limit) moved.push_back(i);
+  return moved;
+}
+
+}  // namespace spreadsim::dem
