@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/candidate_filter.hpp"
 
 namespace spreadsim::dem {
 namespace {
@@ -42,44 +43,21 @@ void bucket_by_cell(const std::vector<std::uint32_t>& cell, std::size_t cell_cou
   for (std::uint32_t i = 0; i < cell.size(); ++i) members[fill[cell[i]]++] = i;
 }
 
-// The particles' centres and radii in cell order (the order of `members`), so that the candidate
-// test of a neighbour cell reads four sequential streams instead of gathering each candidate.
-struct CellOrdered {
-  std::vector<double> x, y, z, radius;
-  CellOrdered(const std::vector<std::uint32_t>& members, const ParticleStore& particles) {
-    const std::size_t n = members.size();
-    x.resize(n);
-    y.resize(n);
-    z.resize(n);
-    radius.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = members[k];
-      x[k] = particles.position[j].x;
-      y[k] = particles.position[j].y;
-      z[k] = particles.position[j].z;
-      radius[k] = particles.radius[j];
-    }
-  }
-};
-
-// Positions k in [begin, end) of the cell-ordered particles that may lie within `reach_bound` plus
-// `skin` of `centre` (the candidate shifted by `shift`), branch-free: far more than rounding wider
-// than the build's own first test, so that it turns away only candidates that test would.
-std::uint32_t near_candidates(const CellOrdered& cells, std::uint32_t begin, std::uint32_t end,
-                              const Vec3& centre, double radius, const Vec3& shift,
-                              const ReachBound& reach_bound, double skin, std::uint32_t* hits) {
-  std::uint32_t count = 0;
-  for (std::uint32_t k = begin; k < end; ++k) {
-    const double dx = cells.x[k] + shift.x - centre.x, dy = cells.y[k] + shift.y - centre.y,
-                 dz = cells.z[k] + shift.z - centre.z;
-    const double bound = reach_bound(radius, cells.radius[k]) + skin;
-    hits[count] = k;
-    count += dx * dx + dy * dy + dz * dz < (1.0 + 1e-6) * bound * bound;
-  }
-  return count;
-}
-
 }  // namespace
+
+CellOrdered::CellOrdered(const std::vector<std::uint32_t>& members, const ParticleStore& particles)
+    : x(members.size() + kCandidateLanes),
+      y(members.size() + kCandidateLanes),
+      z(members.size() + kCandidateLanes),
+      radius(members.size() + kCandidateLanes) {
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const std::uint32_t j = members[k];
+    x[k] = particles.position[j].x;
+    y[k] = particles.position[j].y;
+    z[k] = particles.position[j].z;
+    radius[k] = particles.radius[j];
+  }
+}
 
 void NeighbourList::setup_grid(const Domain& domain, double cell_size,
                                const std::vector<Vec3>& positions) {
@@ -267,9 +245,9 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   // The candidates of cell `other` seen through periodic image `code`, in cell order; in the home
   // cell only those after i (each pair once).
   const auto add_near_in_cell = [&](std::uint32_t i, std::uint32_t other, std::uint8_t code) {
+    const CandidateTest test{position[i] - shifts_[code], radius[i], reach_bound, settings.skin};
     const std::uint32_t found =
-        near_candidates(cells, start[other], start[other + 1], position[i], radius[i],
-                        shifts_[code], reach_bound, settings.skin, hits.data());
+        near_candidates(cells, start[other], start[other + 1], test, hits.data());
     const bool home = code == image_code(0, 0, 0) && other == cell[i];
     for (std::uint32_t h = 0; h < found; ++h) {
       const std::uint32_t j = members[hits[h]];
