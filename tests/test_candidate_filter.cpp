@@ -30,7 +30,8 @@ Cell scattered_cell() {
 
 TEST(CandidateFilter, PassesEveryCandidateWithinReachAndLittleElse) {
   const Cell cell = scattered_cell();
-  const CellOrdered ordered(cell.members, cell.particles);
+  CellOrdered ordered;
+  ordered.fill(cell.members, cell.particles);
   NeighbourSettings settings;
   settings.skin = 8e-6;
   settings.cutoff_relative = 0.01;

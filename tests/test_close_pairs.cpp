@@ -107,7 +107,9 @@ void expect_every_pair_within_reach_in_the_set(Powder kind) {
   }
   // About 40 pairs within reach per step in the thrown powder, 9 in the still one.
   EXPECT_GT(checked, (kind == Powder::thrown ? 20u : 5u) * kSteps);
-  if (kind == Powder::mostly_still) EXPECT_GT(sim.close_pair_refreshes_near_moved(), 10);
+  if (kind == Powder::mostly_still) {
+    EXPECT_GT(sim.close_pair_refreshes_near_moved(), 10);
+  }
 }
 
 TEST(ClosePairs, HoldEveryPairWithinReachAtEveryStep) {

@@ -12,20 +12,10 @@
 #endif
 
 #include "core/vec3.hpp"
+#include "dem/cell_ordered.hpp"
 #include "dem/neighbour_list.hpp"
-#include "dem/particles.hpp"
 
 namespace spreadsim::dem {
-
-inline constexpr std::uint32_t kCandidateLanes = 8;
-
-// The particles' centres and radii in the order of `members`, and a lane's worth of padding
-// after them: a masked load of a last partial lane then stays inside the arrays whatever a
-// checker makes of its masked-off lanes.
-struct CellOrdered {
-  std::vector<double> x, y, z, radius;
-  CellOrdered(const std::vector<std::uint32_t>& members, const ParticleStore& particles);
-};
 
 // A particle whose candidates are tested: its centre less the periodic shift of the cell looked
 // at, and its radius; with the reach bound and the skin.

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "dem/candidate_filter.hpp"
+#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 namespace {
@@ -45,11 +46,8 @@ void bucket_by_cell(const std::vector<std::uint32_t>& cell, std::size_t cell_cou
 
 }  // namespace
 
-CellOrdered::CellOrdered(const std::vector<std::uint32_t>& members, const ParticleStore& particles)
-    : x(members.size() + kCandidateLanes),
-      y(members.size() + kCandidateLanes),
-      z(members.size() + kCandidateLanes),
-      radius(members.size() + kCandidateLanes) {
+void CellOrdered::fill(const std::vector<std::uint32_t>& members, const ParticleStore& particles) {
+  for (auto* array : {&x, &y, &z, &radius}) array->resize(members.size() + kCandidateLanes);
   for (std::size_t k = 0; k < members.size(); ++k) {
     const std::uint32_t j = members[k];
     x[k] = particles.position[j].x;
@@ -225,7 +223,8 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   // loop load their data pointers again for every candidate.
   const Vec3* const position = particles.position.data();
   const double* const radius = particles.radius.data();
-  auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code) {
+  const auto add_if_near = [&](std::uint32_t i, std::uint32_t j, std::uint8_t code,
+                               BuildScratch::Rows& rows) {
     const Vec3 d = position[j] + shifts_[code] - position[i];
     const double ri = radius[i], rj = radius[j];
     const double distance_squared = norm_squared(d);
@@ -234,47 +233,79 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     const double reach = ri + rj + settings.cutoff_relative * ri * rj / (ri + rj) +
                          settings.cutoff_absolute + settings.skin;
     if (distance_squared >= reach * reach) return;
-    partner.push_back(j);
-    image.push_back(code);
+    rows.partner.push_back(j);
+    rows.image.push_back(code);
   };
-  const CellOrdered cells(members, particles);
+  CellOrdered& cells = scratch_.cells;
+  cells.fill(members, particles);
   std::uint32_t largest_cell = 0;
   for (std::size_t c = 0; c < cell_count; ++c)
     largest_cell = std::max(largest_cell, start[c + 1] - start[c]);
-  std::vector<std::uint32_t> hits(largest_cell);
   // The candidates of cell `other` seen through periodic image `code`, in cell order; in the home
   // cell only those after i (each pair once).
-  const auto add_near_in_cell = [&](std::uint32_t i, std::uint32_t other, std::uint8_t code) {
+  const auto add_near_in_cell = [&](std::uint32_t i, std::uint32_t other, std::uint8_t code,
+                                    std::uint32_t* hits, BuildScratch::Rows& rows) {
     const CandidateTest test{position[i] - shifts_[code], radius[i], reach_bound, settings.skin};
-    const std::uint32_t found =
-        near_candidates(cells, start[other], start[other + 1], test, hits.data());
+    const std::uint32_t found = near_candidates(cells, start[other], start[other + 1], test, hits);
     const bool home = code == image_code(0, 0, 0) && other == cell[i];
     for (std::uint32_t h = 0; h < found; ++h) {
       const std::uint32_t j = members[hits[h]];
-      if (!home || j > i) add_if_near(i, j, code);
+      if (!home || j > i) add_if_near(i, j, code, rows);
     }
   };
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const std::uint32_t c = cell[i];
-    const std::array<int, 3> home = cell_coordinates(c);
-    add_near_in_cell(i, c, image_code(0, 0, 0));
-    for (const auto& offset : stencil) {
-      std::array<int, 3> at{home[0] + offset[0], home[1] + offset[1], home[2] + offset[2]};
-      std::array<int, 3> wrap{0, 0, 0};
-      bool inside = true;
-      for (int axis = 0; axis < 3; ++axis) {
-        if (at[axis] >= 0 && at[axis] < nc[axis]) continue;
-        if (!domain.periodic[axis]) {
-          inside = false;
-          break;
+  std::vector<std::uint32_t>& row_end = scratch_.row_end;
+  row_end.resize(n);
+  const auto search_rows = [&](std::uint32_t first, std::uint32_t last, BuildScratch::Rows& rows) {
+    std::vector<std::uint32_t> hits(largest_cell);
+    for (std::uint32_t i = first; i < last; ++i) {
+      const std::uint32_t c = cell[i];
+      const std::array<int, 3> home = cell_coordinates(c);
+      add_near_in_cell(i, c, image_code(0, 0, 0), hits.data(), rows);
+      for (const auto& offset : stencil) {
+        std::array<int, 3> at{home[0] + offset[0], home[1] + offset[1], home[2] + offset[2]};
+        std::array<int, 3> wrap{0, 0, 0};
+        bool inside = true;
+        for (int axis = 0; axis < 3; ++axis) {
+          if (at[axis] >= 0 && at[axis] < nc[axis]) continue;
+          if (!domain.periodic[axis]) {
+            inside = false;
+            break;
+          }
+          wrap[axis] = at[axis] < 0 ? -1 : 1;
+          at[axis] -= wrap[axis] * nc[axis];
         }
-        wrap[axis] = at[axis] < 0 ? -1 : 1;
-        at[axis] -= wrap[axis] * nc[axis];
+        if (!inside) continue;
+        add_near_in_cell(i, cell_index(at), image_code(wrap[0], wrap[1], wrap[2]), hits.data(),
+                         rows);
       }
-      if (!inside) continue;
-      add_near_in_cell(i, cell_index(at), image_code(wrap[0], wrap[1], wrap[2]));
+      row_end[i] = static_cast<std::uint32_t>(rows.partner.size());
     }
-    row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
+  };
+  // Each thread searches an even share of the rows; the shares are joined in row order, so the
+  // list is the same whatever the number of threads.
+  const int team = worth_threading(n) ? omp_get_max_threads() : 1;
+  std::vector<BuildScratch::Rows>& shares = scratch_.shares;
+  shares.resize(static_cast<std::size_t>(team));
+  for (BuildScratch::Rows& rows : shares) {
+    rows.partner.clear();
+    rows.image.clear();
+  }
+  const auto share_begin = [&](int t) {
+    return static_cast<std::uint32_t>(n * static_cast<std::size_t>(t) /
+                                      static_cast<std::size_t>(team));
+  };
+#pragma omp parallel num_threads(team)
+  {
+    const int t = omp_get_thread_num();
+    search_rows(share_begin(t), share_begin(t + 1), shares[static_cast<std::size_t>(t)]);
+  }
+  for (int t = 0; t < team; ++t) {
+    const auto offset = static_cast<std::uint32_t>(partner.size());
+    for (std::uint32_t i = share_begin(t); i < share_begin(t + 1); ++i)
+      row_start[i + 1] = offset + row_end[i];
+    const BuildScratch::Rows& rows = shares[static_cast<std::size_t>(t)];
+    partner.insert(partner.end(), rows.partner.begin(), rows.partner.end());
+    image.insert(image.end(), rows.image.begin(), rows.image.end());
   }
   touching.assign(partner.size(), 0);
   history.assign(partner.size(), ContactHistory{});

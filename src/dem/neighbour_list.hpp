@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/binary_archive.hpp"
+#include "dem/cell_ordered.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/particles.hpp"
@@ -100,6 +101,19 @@ class NeighbourList {
   std::uint32_t cell_index(const std::array<int, 3>& at) const;
   std::array<int, 3> cell_coordinates(std::uint32_t index) const;
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
+
+  // What a build works in, kept from build to build so that its memory is not taken anew (and
+  // faulted in) each time; not part of the list's state.
+  struct BuildScratch {
+    struct Rows {  // a thread's share of the rows: row i ends at row_end[i] of its pairs
+      std::vector<std::uint32_t> partner;
+      std::vector<std::uint8_t> image;
+    };
+    CellOrdered cells;
+    std::vector<Rows> shares;
+    std::vector<std::uint32_t> row_end;
+  };
+  BuildScratch scratch_;
 
   std::array<int, 3> cells_per_axis_{1, 1, 1};
   std::array<int, 3> axes_by_stride_{0, 1, 2};  // in the cell index, from fastest to slowest
