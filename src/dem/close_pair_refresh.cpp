@@ -2,6 +2,7 @@
 // rebuild or a restore, and near the particles that moved in between (dem/close_pairs.hpp).
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "dem/simulation.hpp"
 
@@ -139,13 +140,14 @@ void Simulation::insert_close_pairs(const std::vector<std::uint32_t>& entering,
 // list instead, which costs less than looking at most pairs from both sides.
 void Simulation::find_moved_particles() {
   auto& sets = close_pairs_;
-  sets.moved = particles_beyond(kMovedShareOfLimit, sets, particles_.position);
-  if (static_cast<double>(sets.moved.size()) >
-      kMostParticlesMoved * static_cast<double>(particles_.size())) {
-    sets.moved.clear();
+  const auto at_most =
+      static_cast<std::size_t>(kMostParticlesMoved * static_cast<double>(particles_.size()));
+  auto moved = particles_beyond(kMovedShareOfLimit, sets, particles_.position, at_most);
+  if (!moved) {
     sets.stale = true;
     return;
   }
+  sets.moved = std::move(*moved);
   if (!sets.partners.built()) sets.partners.build(neighbours_.partner, particles_.size());
   sets.is_moved.resize(particles_.size());
   for (const std::uint32_t i : sets.moved) sets.is_moved[i] = 1;

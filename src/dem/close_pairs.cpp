@@ -11,12 +11,16 @@ void PartnerIndex::build(const std::vector<std::uint32_t>& partner, std::size_t 
   for (std::uint32_t k = 0; k < partner.size(); ++k) pairs_[next[partner[k]]++] = k;
 }
 
-std::vector<std::uint32_t> particles_beyond(double share, const ClosePairs& sets,
-                                            const std::vector<Vec3>& position) {
+std::optional<std::vector<std::uint32_t>> particles_beyond(double share, const ClosePairs& sets,
+                                                           const std::vector<Vec3>& position,
+                                                           std::size_t at_most) {
   const double limit = share * share * sets.limit_squared();
   std::vector<std::uint32_t> moved;
   for (std::uint32_t i = 0; i < position.size(); ++i)
-    if (norm_squared(position[i] - sets.position_at_refresh[i]) > limit) moved.push_back(i);
+    if (norm_squared(position[i] - sets.position_at_refresh[i]) > limit) {
+      if (moved.size() == at_most) return std::nullopt;
+      moved.push_back(i);
+    }
   return moved;
 }
 

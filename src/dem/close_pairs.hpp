@@ -24,6 +24,7 @@
 // the tool move, while the bed lies still: the rows of the others are not read.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -105,8 +106,9 @@ inline constexpr double kMovedShareOfLimit = 0.5;
 inline constexpr double kMostParticlesMoved = 0.25;
 
 // The particles that have moved further than `share` of the set's limit from their references,
-// ascending.
-std::vector<std::uint32_t> particles_beyond(double share, const ClosePairs& sets,
-                                            const std::vector<Vec3>& position);
+// ascending; none when more than `at_most` have (the search stops there).
+std::optional<std::vector<std::uint32_t>> particles_beyond(double share, const ClosePairs& sets,
+                                                           const std::vector<Vec3>& position,
+                                                           std::size_t at_most);
 
 }  // namespace spreadsim::dem
