@@ -50,19 +50,24 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
   close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
 }
 
+// The moved particles whose rows are in [row_begin, row_end).
+std::span<const std::uint32_t> Simulation::moved_in_rows(std::uint32_t row_begin,
+                                                         std::uint32_t row_end) const {
+  const auto& moved = close_pairs_.moved;
+  const auto first = std::lower_bound(moved.begin(), moved.end(), row_begin);
+  return {first, std::lower_bound(first, moved.end(), row_end)};
+}
+
 // The listed pairs of the range's rows with a particle that moved, ascending: the moved owners'
 // rows and the pairs where a moved particle is the partner.
 std::vector<std::uint32_t> Simulation::pairs_of_moved_particles(std::uint32_t row_begin,
                                                                 std::uint32_t row_end) const {
   const auto& nl = neighbours_;
-  const auto& moved = close_pairs_.moved;
   const std::uint32_t first_pair = nl.row_start[row_begin], end_pair = nl.row_start[row_end];
   std::vector<std::uint32_t> pairs;
-  const auto own_begin = std::lower_bound(moved.begin(), moved.end(), row_begin);
-  const auto own_end = std::lower_bound(own_begin, moved.end(), row_end);
-  for (auto i = own_begin; i != own_end; ++i)
-    for (std::uint32_t k = nl.row_start[*i]; k < nl.row_start[*i + 1]; ++k) pairs.push_back(k);
-  for (const std::uint32_t j : moved)
+  for (const std::uint32_t i : moved_in_rows(row_begin, row_end))
+    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) pairs.push_back(k);
+  for (const std::uint32_t j : close_pairs_.moved)
     for (const std::uint32_t k : close_pairs_.partners.pairs_of(j))
       if (k >= first_pair && k < end_pair) pairs.push_back(k);
   std::sort(pairs.begin(), pairs.end());
@@ -73,15 +78,11 @@ std::vector<std::uint32_t> Simulation::pairs_of_moved_particles(std::uint32_t ro
 // Whether listed pair k must stay in the set: its particles' references, as they are once the
 // moved particles take their positions now, lie within the reach bound plus the margin.
 bool Simulation::references_within_margin(std::uint32_t k) const {
-  const auto& p = particles_;
-  const auto& nl = neighbours_;
-  const auto reference = [&](std::uint32_t i) {
-    return close_pairs_.is_moved[i] ? p.position[i] : close_pairs_.position_at_refresh[i];
+  const auto reference = [&](std::uint32_t i) -> const Vec3& {
+    return close_pairs_.is_moved[i] ? particles_.position[i] : close_pairs_.position_at_refresh[i];
   };
-  const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-  const double bound =
-      ReachBound(settings_.neighbours)(p.radius[i], p.radius[j]) + close_pairs_.margin;
-  return norm_squared(reference(j) + nl.image_shift(nl.image[k]) - reference(i)) < bound * bound;
+  const auto& nl = neighbours_;
+  return within_reach(k, reference(nl.owner[k]), reference(nl.partner[k]), close_pairs_.margin);
 }
 
 // This range's set made again near the particles that moved: of their pairs, those that are not
@@ -104,12 +105,10 @@ void Simulation::refresh_close_pairs_near_moved(int range, std::uint32_t row_beg
   insert_close_pairs(entering, close, history);
   // The moved particles' references become their positions now: the farthest a reference of the
   // range lies from its build position grows at most to theirs (a bound is all the drift needs).
-  const auto& moved = close_pairs_.moved;
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   double farthest = close_pairs_.farthest_from_build[range];
-  for (auto i = std::lower_bound(moved.begin(), moved.end(), row_begin);
-       i != moved.end() && *i < row_end; ++i)
-    farthest = std::max(farthest, norm(particles_.position[*i] - built[*i]));
+  for (const std::uint32_t i : moved_in_rows(row_begin, row_end))
+    farthest = std::max(farthest, norm(particles_.position[i] - built[i]));
   close_pairs_.farthest_from_build[range] = farthest;
 }
 

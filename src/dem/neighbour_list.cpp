@@ -57,6 +57,19 @@ void CellOrdered::fill(const std::vector<std::uint32_t>& members, const Particle
   }
 }
 
+std::optional<std::pair<std::uint32_t, std::uint8_t>> NeighbourList::neighbour_cell(
+    const std::array<int, 3>& home, const std::array<int, 3>& offset, const Domain& domain) const {
+  std::array<int, 3> at{home[0] + offset[0], home[1] + offset[1], home[2] + offset[2]};
+  std::array<int, 3> wrap{0, 0, 0};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (at[axis] >= 0 && at[axis] < cells_per_axis_[axis]) continue;
+    if (!domain.periodic[axis]) return std::nullopt;
+    wrap[axis] = at[axis] < 0 ? -1 : 1;
+    at[axis] -= wrap[axis] * cells_per_axis_[axis];
+  }
+  return std::pair{cell_index(at), image_code(wrap[0], wrap[1], wrap[2])};
+}
+
 void NeighbourList::setup_grid(const Domain& domain, double cell_size,
                                const std::vector<Vec3>& positions) {
   for (int axis = 0; axis < 3; ++axis) {
@@ -215,7 +228,6 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   partner.clear();
   image.clear();
   const auto stencil = forward_stencil(axes_by_stride_);
-  const auto& nc = cells_per_axis_;
   // The bound (widened by far more than its rounding) turns away most candidates before the exact
   // reach is computed: the same list, built faster.
   const ReachBound reach_bound(settings);
@@ -261,23 +273,9 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
       const std::uint32_t c = cell[i];
       const std::array<int, 3> home = cell_coordinates(c);
       add_near_in_cell(i, c, image_code(0, 0, 0), hits.data(), rows);
-      for (const auto& offset : stencil) {
-        std::array<int, 3> at{home[0] + offset[0], home[1] + offset[1], home[2] + offset[2]};
-        std::array<int, 3> wrap{0, 0, 0};
-        bool inside = true;
-        for (int axis = 0; axis < 3; ++axis) {
-          if (at[axis] >= 0 && at[axis] < nc[axis]) continue;
-          if (!domain.periodic[axis]) {
-            inside = false;
-            break;
-          }
-          wrap[axis] = at[axis] < 0 ? -1 : 1;
-          at[axis] -= wrap[axis] * nc[axis];
-        }
-        if (!inside) continue;
-        add_near_in_cell(i, cell_index(at), image_code(wrap[0], wrap[1], wrap[2]), hits.data(),
-                         rows);
-      }
+      for (const auto& offset : stencil)
+        if (const auto neighbour = neighbour_cell(home, offset, domain))
+          add_near_in_cell(i, neighbour->first, neighbour->second, hits.data(), rows);
       row_end[i] = static_cast<std::uint32_t>(rows.partner.size());
     }
   };

@@ -3,6 +3,8 @@
 // row; contact history lives beside the pair and moves with it when the list is rebuilt.
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/binary_archive.hpp"
@@ -100,6 +102,10 @@ class NeighbourList {
   int cell_coordinate(int axis, double x, const Domain& domain) const;
   std::uint32_t cell_index(const std::array<int, 3>& at) const;
   std::array<int, 3> cell_coordinates(std::uint32_t index) const;
+  // The cell at `offset` from cell `home` and the periodic image it is seen through; none when
+  // the offset leaves the grid across a side that is not periodic.
+  std::optional<std::pair<std::uint32_t, std::uint8_t>> neighbour_cell(
+      const std::array<int, 3>& home, const std::array<int, 3>& offset, const Domain& domain) const;
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
 
   // What a build works in, kept from build to build so that its memory is not taken anew (and

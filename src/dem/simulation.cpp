@@ -481,9 +481,17 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
 bool Simulation::within_reach(std::size_t k, double extra) const {
   const auto& p = particles_;
   const auto& nl = neighbours_;
+  return within_reach(k, p.position[nl.owner[k]], p.position[nl.partner[k]], extra);
+}
+
+// The same, with its owner's centre at `at_i` and its partner's at `at_j`.
+bool Simulation::within_reach(std::size_t k, const Vec3& at_i, const Vec3& at_j,
+                              double extra) const {
+  const auto& p = particles_;
+  const auto& nl = neighbours_;
   const double bound =
       ReachBound(settings_.neighbours)(p.radius[nl.owner[k]], p.radius[nl.partner[k]]) + extra;
-  return norm_squared(nl.offset(k, p.position)) < bound * bound;
+  return norm_squared(at_j + nl.image_shift(nl.image[k]) - at_i) < bound * bound;
 }
 
 std::vector<std::uint8_t> Simulation::pairs_within_reach() const {

@@ -3,6 +3,7 @@
 // It holds state and advances it; it writes no files.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -110,6 +111,7 @@ class Simulation {
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
   bool within_reach(std::size_t k, double extra) const;
+  bool within_reach(std::size_t k, const Vec3& at_i, const Vec3& at_j, double extra) const;
   std::vector<std::uint8_t> pairs_within_reach() const;  // within_reach(k, 0) of every pair
   std::vector<double> estimated_row_costs(const std::vector<std::uint8_t>& within) const;
   // Splits the rows over this run's threads by their estimated work (see work_split.hpp).
@@ -121,6 +123,8 @@ class Simulation {
   ClosePair close_pair(std::uint32_t k) const;  // listed pair k's entry of a set
   void refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end);
   void find_moved_particles();
+  std::span<const std::uint32_t> moved_in_rows(std::uint32_t row_begin,
+                                               std::uint32_t row_end) const;
   std::vector<std::uint32_t> pairs_of_moved_particles(std::uint32_t row_begin,
                                                       std::uint32_t row_end) const;
   bool references_within_margin(std::uint32_t k) const;
