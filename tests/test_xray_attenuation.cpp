@@ -1,5 +1,6 @@
 // From transmission to effective depth: the mixture rule over the reference tables, log-log
-// interpolation in energy, Beer-Lambert and calibration curves, and their input errors.
+// interpolation in energy, Beer-Lambert, calibration curves and polychromatic beams (spectra,
+// filters, detectors), and their input errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "core/error.hpp"
 #include "scratch_folder.hpp"
 #include "xray/attenuation.hpp"
+#include "xray/beam_spectrum.hpp"
 #include "xray/depth_conversion.hpp"
 
 namespace spreadsim::xray {
@@ -133,6 +135,126 @@ TEST_F(XrayAttenuation, BadCalibrationCurvesAreErrors) {
         DepthConversion::calibration({{1.0, 0.0}}, "flat");
       },
       "needs a point with transmission below 1");
+}
+
+TEST_F(XrayAttenuation, ASingleLineSpectrumIsBeerLambert) {
+  const auto line = DepthConversion::polychromatic({{2104.0, 0.7}});
+  const auto b = DepthConversion::beer_lambert(2104.0);
+  for (const double t : {0.999, 0.9, 0.5, 0.1, 1e-6})
+    EXPECT_NEAR(line.depth_m(t), b.depth_m(t), 1e-12 * b.depth_m(t)) << t;
+  EXPECT_FALSE(line.extrapolated(1e-30));
+}
+
+TEST_F(XrayAttenuation, TwoLinesGiveTheirExactTransmissionAtEveryDepth) {
+  // A soft line (mu = 20 / mm) with three times the photons of a hard one (2 / mm). The curve is
+  // linear between its nodes, so -ln T is off by a few millionths where it bends most.
+  const auto c = DepthConversion::polychromatic({{2000.0, 1.0}, {20000.0, 3.0}});
+  for (const double um : {0.5, 1.0, 10.0, 50.0, 200.0, 1000.0, 5000.0}) {
+    const double h = um * 1e-6;
+    const double t = (std::exp(-2000.0 * h) + 3.0 * std::exp(-20000.0 * h)) / 4.0;
+    EXPECT_NEAR(c.depth_m(t), h, 1e-5 * h) << um << " um";
+    EXPECT_NEAR(c.transmission(h), t, 1e-5 * t) << um << " um";
+  }
+  // Deep down only the hard line is left: -ln T grows by its mu.
+  EXPECT_NEAR(std::log(c.transmission(10e-3) / c.transmission(11e-3)), 2.0, 1e-9);
+}
+
+TEST_F(XrayAttenuation, KramersSpectrumFallsAsOneOverEnergyToTheTubeVoltage) {
+  const auto s = kramers_spectrum(50.0, 10.0, 0.25);
+  ASSERT_EQ(s.bins.size(), 160u);
+  EXPECT_NEAR(s.bins.front().energy_kev, 10.125, 1e-12);
+  EXPECT_NEAR(s.bins.back().energy_kev, 49.875, 1e-12);
+  for (const auto& b : s.bins)  // (E0 - E) / E per keV, times the bin width
+    EXPECT_NEAR(b.photons, 0.25 * (50.0 - b.energy_kev) / b.energy_kev, 1e-15);
+  EXPECT_NEAR(s.bins[0].photons / s.bins[80].photons, (39.875 / 10.125) / (19.875 / 30.125), 1e-12);
+  expect_error_containing([] { kramers_spectrum(8.0, 10.0, 0.25); }, "--tube-kv 8");
+}
+
+TEST_F(XrayAttenuation, AFilterTakesOffWhatItAttenuates) {
+  const auto table = read_mass_attenuation_table(default_attenuation_csv());
+  BeamSpectrum s{{{30.0, 1.0}, {50.0, 1.0}}};
+  pass_through(s, table, parse_filter("Al:2"));
+  for (const auto& b : s.bins) {
+    const double mu = attenuation_per_m(mass_attenuation_cm2_g(table, "al", b.energy_kev), 2699.0);
+    EXPECT_NEAR(b.photons, std::exp(-mu * 2e-3), 1e-15) << b.energy_kev;
+  }
+  EXPECT_GT(s.bins[1].photons, s.bins[0].photons);  // the plate hardens the beam
+  EXPECT_GT(s.mean_energy_kev(), 40.0);
+  expect_error_containing([&] { pass_through(s, table, parse_filter("cu:0.1:8960")); },
+                          "no column for 'cu'");
+}
+
+TEST_F(XrayAttenuation, FiltersAreMaterialThicknessAndDensity) {
+  const Filter al = parse_filter("AL:2");
+  EXPECT_EQ(al.material, "al");
+  EXPECT_DOUBLE_EQ(al.thickness_m, 2e-3);
+  EXPECT_DOUBLE_EQ(al.density_kg_m3, 2699.0);
+  const Filter own = parse_filter("ti6al4v:0.05:4420");
+  EXPECT_DOUBLE_EQ(own.thickness_m, 5e-5);
+  EXPECT_DOUBLE_EQ(own.density_kg_m3, 4420.0);
+  expect_error_containing([] { parse_filter("cu:0.1"); }, "no known density");
+  expect_error_containing([] { parse_filter("al"); }, "give MATERIAL:MM");
+  expect_error_containing([] { parse_filter("al:-1"); }, "thickness '-1'");
+  expect_error_containing([] { parse_filter("al:2:dense"); }, "density 'dense'");
+  expect_error_containing([] { parse_filter("al:2:3:4"); }, "give MATERIAL:MM");
+}
+
+TEST_F(XrayAttenuation, DetectorsWeighThePhotonsTheyCount) {
+  BeamSpectrum s{{{20.0, 1.0}, {40.0, 1.0}}};
+  EXPECT_DOUBLE_EQ(s.mean_energy_kev(), 30.0);
+  weight_by_energy(s);  // an integrating detector: twice the signal from a photon of twice the E
+  EXPECT_DOUBLE_EQ(s.bins[1].photons / s.bins[0].photons, 2.0);
+  weight_by_response(s, write("r.csv", "energy_kev,response\n10,1\n50,0\n"));
+  EXPECT_DOUBLE_EQ(s.bins[0].photons, 20.0 * 0.75);
+  EXPECT_DOUBLE_EQ(s.bins[1].photons, 40.0 * 0.25);
+  const auto narrow = write("n.csv", "energy_kev,response\n25,1\n50,1\n");
+  expect_error_containing([&] { weight_by_response(s, narrow); }, "no response at 20 keV");
+}
+
+TEST_F(XrayAttenuation, BeamHardeningLowersTheEffectiveAttenuationWithDepth) {
+  // The study's tube (50 kV) through its 2 mm aluminium plate, on its Ti-6Al-4V powder.
+  const auto table = read_mass_attenuation_table(default_attenuation_csv());
+  const auto powder = read_composition(default_composition_csv());
+  auto s = kramers_spectrum(50.0, table.energy_kev.front(), 0.25);
+  pass_through(s, table, parse_filter("al:2"));
+  std::vector<SpectralShare> shares;
+  double photons = 0.0, mean_mu = 0.0;
+  for (const auto& b : s.bins) {
+    const double mu =
+        attenuation_per_m(mixture_mass_attenuation(table, powder, b.energy_kev).cm2_g, 4430.0);
+    shares.push_back({mu, b.photons});
+    photons += b.photons;
+    mean_mu += b.photons * mu;
+  }
+  mean_mu /= photons;
+  const double hardest = shares.back().attenuation_per_m;
+  const double softest = shares.front().attenuation_per_m;
+  const auto c = DepthConversion::polychromatic(shares);
+  const auto effective = [&](double h) { return -std::log(c.transmission(h)) / h; };
+  EXPECT_NEAR(effective(0.1e-6), mean_mu, 1e-3 * mean_mu);  // the surface sees the mean
+  double before = softest;
+  for (const double um : {1.0, 5.0, 20.0, 50.0, 100.0, 200.0, 500.0}) {
+    const double mu = effective(um * 1e-6);
+    EXPECT_LT(mu, before) << um << " um";
+    EXPECT_GT(mu, hardest) << um << " um";
+    before = mu;
+  }
+  // So Beer-Lambert at the surface's mean attenuation reads a deep layer too thin.
+  const double t = c.transmission(100e-6);
+  EXPECT_GT(c.depth_m(t), -std::log(t) / mean_mu);
+}
+
+TEST_F(XrayAttenuation, BadSpectraNameFileAndLine) {
+  const auto falling = write("f.csv", "energy_kev,relative_photons\n30,1\n20,1\n");
+  expect_error_containing([&] { read_spectrum(falling); }, falling.string() + ":3: energy_kev");
+  const auto negative = write("n.csv", "energy_kev,relative_photons\n30,-1\n");
+  expect_error_containing([&] { read_spectrum(negative); }, negative.string() + ":2");
+  const auto dark = write("d.csv", "energy_kev,relative_photons\n30,0\n40,0\n");
+  expect_error_containing([&] { read_spectrum(dark); }, "no photons");
+  const auto named = write("c.csv", "energy,photons\n30,1\n");
+  expect_error_containing([&] { read_spectrum(named); }, "energy_kev");
+  expect_error_containing([] { DepthConversion::polychromatic({{0.0, 1.0}}); }, "positive");
+  expect_error_containing([] { DepthConversion::polychromatic({{1000.0, 0.0}}); }, "no photons");
 }
 
 }  // namespace

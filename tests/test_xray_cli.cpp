@@ -35,19 +35,21 @@ class XrayCli : public test::CliTest {
     return sum / static_cast<double>(depth.size()) * 1e6;
   }
   // The lattice's images at 2.5 um pixels through `xray simulate` (with `detector` options) into
-  // images/, then `xray analyze` into xray/; returns xray.json. Both convert with `conversion`.
-  nlohmann::json simulate_and_analyze(const std::string& conversion, const std::string& detector) {
+  // images/, then `xray analyze` into xray/; returns xray.json. Both convert with `conversion`
+  // unless `analyzed_with` is given.
+  nlohmann::json simulate_and_analyze(const std::string& conversion, const std::string& detector,
+                                      const std::string& analyzed_with = "") {
     const fs::path images = dir_ / "images";
-    const std::string common = " --pixel-um 2.5 " + conversion + " ";
-    EXPECT_EQ(run("xray simulate " + write_lattice().string() + " --window-mm 0,1,0,0.5" + common +
-                  detector + " --out " + images.string()),
+    const std::string analysis = analyzed_with.empty() ? conversion : analyzed_with;
+    EXPECT_EQ(run("xray simulate " + write_lattice().string() + " --window-mm 0,1,0,0.5" +
+                  " --pixel-um 2.5 " + conversion + " " + detector + " --out " + images.string()),
               0)
         << stderr_text();
-    EXPECT_EQ(
-        run("xray analyze --powder " + (images / "powder.tif").string() + " --bare " +
-            (images / "bare.tif").string() + " --dark " + (images / "dark.tif").string() + common +
-            "--nominal-thickness-um 25 --no-plots --out " + (dir_ / "xray").string()),
-        0)
+    EXPECT_EQ(run("xray analyze --powder " + (images / "powder.tif").string() + " --bare " +
+                  (images / "bare.tif").string() + " --dark " + (images / "dark.tif").string() +
+                  " --pixel-um 2.5 " + analysis + " --nominal-thickness-um 25 --no-plots --out " +
+                  (dir_ / "xray").string()),
+              0)
         << stderr_text();
     return json(dir_ / "xray" / "xray.json");
   }
@@ -97,6 +99,50 @@ TEST_F(XrayCli, CalibrationCurveInsteadOfAnEnergy) {
   const auto m = simulate_and_analyze("--calibration " + curve.string(), "--format float32");
   EXPECT_EQ(m["depth_conversion"], "calibration");
   EXPECT_NEAR(m["effective_depth_mean_um"].get<double>(), true_mean_depth_um(), 1e-3);
+}
+
+TEST_F(XrayCli, APolychromaticBeamAnalyzesBackToItsChordMap) {
+  // The study's tube through its build plate: simulate and analyze share the hardened curve.
+  const auto m = simulate_and_analyze("--tube-kv 50 --filter al:2", "--format float32");
+  EXPECT_EQ(m["depth_conversion"], "polychromatic");
+  EXPECT_NEAR(m["effective_depth_mean_um"].get<double>(), true_mean_depth_um(), 1e-4);
+  EXPECT_EQ(m["filters"][0]["material"], "al");
+  EXPECT_EQ(m["detector_weighting"], "photon-counting");
+  EXPECT_GT(m["effective_attenuation_per_mm_at_1_um"].get<double>(),
+            m["effective_attenuation_per_mm_at_100_um"].get<double>());
+  // The same images read as monochromatic at the detected mean energy come out too thin or too
+  // thick, not the same: the hardening matters at these depths.
+  EXPECT_EQ(run("xray analyze --powder " + (dir_ / "images" / "powder.tif").string() + " --bare " +
+                (dir_ / "images" / "bare.tif").string() + " --dark " +
+                (dir_ / "images" / "dark.tif").string() + " --pixel-um 2.5 --energy-kev " +
+                std::to_string(m["detected_mean_energy_kev"].get<double>()) +
+                " --nominal-thickness-um 25 --no-plots --out " + (dir_ / "mono").string()),
+            0)
+      << stderr_text();
+  const double mono = json(dir_ / "mono" / "xray.json")["effective_depth_mean_um"].get<double>();
+  EXPECT_GT(std::abs(mono - true_mean_depth_um()), 0.01 * true_mean_depth_um()) << mono;
+}
+
+TEST_F(XrayCli, AOneLineSpectrumIsTheMonochromaticBeam) {
+  const fs::path line = write("line.csv", "energy_kev,relative_photons\n30,1\n");
+  const auto m =
+      simulate_and_analyze("--spectrum " + line.string(), "--format float32", "--energy-kev 30");
+  EXPECT_NEAR(m["effective_depth_mean_um"].get<double>(), true_mean_depth_um(), 1e-4);
+  EXPECT_EQ(run("xray simulate " + write_lattice().string() + " --window-mm 0,1,0,0.5 --pixel-um " +
+                "2.5 --energy-kev 30 --filter al:2 --out " + (dir_ / "bad").string()),
+            1);
+  EXPECT_NE(stderr_text().find("give --spectrum or --tube-kv"), std::string::npos) << stderr_text();
+  EXPECT_EQ(run("xray simulate " + write_lattice().string() + " --window-mm 0,1,0,0.5 --pixel-um " +
+                "2.5 --tube-kv 80 --out " + (dir_ / "bad").string()),
+            1);
+  EXPECT_NE(stderr_text().find("reaches 60 keV"), std::string::npos) << stderr_text();
+  const fs::path soft = write("soft.csv", "energy_kev,relative_photons\n5,1\n30,1\n");
+  EXPECT_EQ(run("xray simulate " + write_lattice().string() + " --window-mm 0,1,0,0.5 --pixel-um " +
+                "2.5 --spectrum " + soft.string() + " --out " + (dir_ / "bad").string()),
+            1);
+  EXPECT_NE(stderr_text().find(soft.string() + ": photons at 5 keV"), std::string::npos)
+      << stderr_text();
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 TEST_F(XrayCli, WritesThePlotsFromXrayJson) {

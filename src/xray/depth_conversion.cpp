@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
@@ -28,6 +29,40 @@ DepthConversion DepthConversion::beer_lambert(double attenuation_per_m) {
     throw Error("attenuation coefficient must be positive, not " +
                 format_number(attenuation_per_m, "1/m"));
   return DepthConversion({0.0, 1.0}, {0.0, 1.0 / attenuation_per_m}, false);
+}
+
+DepthConversion DepthConversion::polychromatic(const std::vector<SpectralShare>& shares) {
+  double least = std::numeric_limits<double>::infinity(), total = 0.0;
+  for (const auto& s : shares) {
+    if (!(s.attenuation_per_m > 0.0 && std::isfinite(s.attenuation_per_m)))
+      throw Error("attenuation coefficient must be positive, not " +
+                  format_number(s.attenuation_per_m, "1/m"));
+    if (!(s.weight >= 0.0 && std::isfinite(s.weight)))
+      throw Error("a spectrum's weights must be finite and >= 0");
+    if (s.weight > 0.0) least = std::min(least, s.attenuation_per_m);
+    total += s.weight;
+  }
+  if (!(total > 0.0)) throw Error("the spectrum has no photons");
+  // -ln(sum w e^(-mu h) / sum w) as a log-sum-exp: deep nodes would underflow the plain sum.
+  const auto optical_depth_at = [&](double h) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& s : shares)
+      if (s.weight > 0.0) top = std::max(top, std::log(s.weight) - s.attenuation_per_m * h);
+    double sum = 0.0;
+    for (const auto& s : shares)
+      if (s.weight > 0.0) sum += std::exp(std::log(s.weight) - s.attenuation_per_m * h - top);
+    return std::log(total) - top - std::log(sum);
+  };
+  // Quadratic spacing: fine where the curve bends most (shallow depths, where layers lie).
+  constexpr int intervals = 4096;
+  const double deepest = 50.0 / least;
+  std::vector<double> optical_depth{0.0}, depth{0.0};
+  for (int k = 1; k <= intervals; ++k) {
+    const double f = static_cast<double>(k) / intervals;
+    depth.push_back(deepest * f * f);
+    optical_depth.push_back(optical_depth_at(depth.back()));
+  }
+  return DepthConversion(std::move(optical_depth), std::move(depth), false);
 }
 
 DepthConversion DepthConversion::calibration(std::vector<CalibrationPoint> points,
