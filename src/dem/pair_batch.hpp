@@ -35,8 +35,10 @@ class PairBatch {
   void clear() { count_ = 0; }
   void add(const Pair& pair, const Input& in);
 
-  // Runs the law on every slot; afterwards each slot holds its result and its new history.
-  template <typename Law>
+  // Runs the law on every slot; afterwards each slot holds its result and its new history. With
+  // `onto_a_surface`, each partner j is a body's surface point (radius zero): the contact point's
+  // velocity on it is given, so its spin acts over no lever.
+  template <typename Law, bool onto_a_surface = false>
   void evaluate(const ContactParameters& params, double dt);
 
   const Pair& pair(std::uint32_t c) const { return pairs_[c]; }
@@ -97,7 +99,7 @@ inline std::uint32_t PairBatch::pad_to_lane_group() {
   return padded;
 }
 
-template <typename Law>
+template <typename Law, bool onto_a_surface>
 void PairBatch::evaluate(const ContactParameters& params, double dt) {
   const std::uint32_t padded = pad_to_lane_group();
   const ContactParameters p = params;  // a local copy, so that its loads leave the loop
@@ -106,8 +108,9 @@ void PairBatch::evaluate(const ContactParameters& params, double dt) {
 #pragma GCC ivdep
 #endif
   for (std::uint32_t c = 0; c < padded; ++c) {
-    const ContactGeometry geometry = sphere_pair_geometry(
-        offset_.at(c), radius_i_[c], radius_j_[c], effective_radius_[c], root_effective_mass_[c]);
+    ContactGeometry geometry = sphere_pair_geometry(offset_.at(c), radius_i_[c], radius_j_[c],
+                                                    effective_radius_[c], root_effective_mass_[c]);
+    if constexpr (onto_a_surface) geometry.lever_j = 0.0;
     const ContactMotion motion{velocity_i_.at(c), velocity_j_.at(c), angular_velocity_i_.at(c),
                                angular_velocity_j_.at(c)};
     ContactHistory history{tangential_.at(c), rolling_.at(c)};

@@ -273,8 +273,8 @@ void Simulation::apply_batch(PairBatch& batch, const PairLoopArrays a, int range
   batch.clear();
 }
 
-// History bookkeeping of one body contact: live while overlapping, fresh at a new contact. (Plane
-// walls run theirs on lanes, apply_wall_batch, with the same rule in the pairs' form.)
+// One body contact off the lanes (a centre behind the surface), with its history: live while
+// overlapping, fresh at a new contact (the lanes, apply_wall_batch, keep the same rule).
 template <typename Law>
 void Simulation::wall_contact(std::size_t i, const ContactGeometry& geometry,
                               const ContactMotion& motion, std::size_t boundary,
@@ -327,16 +327,22 @@ void Simulation::wall_forces(int range, long begin, long end) {
 }
 
 template <typename Law>
-void Simulation::apply_wall_batch(PairBatch& batch, std::size_t w) {
+void Simulation::apply_wall_batch(PairBatch& batch, std::size_t boundary, BodyBatchLoad* body) {
   auto& p = particles_;
-  batch.evaluate<Law>(wall_parameters_[w], time_step_);
+  if (body)
+    batch.evaluate<Law, true>(wall_parameters_[boundary], time_step_);
+  else
+    batch.evaluate<Law>(wall_parameters_[boundary], time_step_);
   for (std::uint32_t c = 0; c < batch.size(); ++c) {
     const std::uint32_t i = batch.pair(c).i;
     const ContactResult r = batch.result(c);
-    wall_touching_[w][i] = batch.overlapping(c);
-    wall_history_[w][i] = batch.history(c);
+    wall_touching_[boundary][i] = batch.overlapping(c);
+    wall_history_[boundary][i] = batch.history(c);
     p.force[i] += r.force_i;
     p.torque[i] += r.torque_i;
+    if (!body) continue;
+    body->load->force -= r.force_i;
+    body->load->torque -= cross(body->lever[c], r.force_i);
   }
   batch.clear();
 }
@@ -409,6 +415,10 @@ const BodyCandidates& Simulation::candidates_near(int range, std::size_t boundar
   return c;
 }
 
+// A body's contacts run on the lanes as the plane walls' do: the partner is the closest surface
+// point, of radius zero, moving with the body's surface there. A centre on or behind the surface
+// (pushed through it) goes alone: the lanes would take the normal from it to the surface point,
+// which points the wrong way there.
 template <typename Law, typename Shape>
 void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
                              const std::vector<std::uint32_t>& particles, BodyLoad& load) {
@@ -417,8 +427,12 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
   const std::size_t boundary = walls_.size() + m;
   const ContactParameters& params = wall_parameters_[boundary];
   const Vec3& axis = body.motion.axis;
+  const Vec3 spin = state.angular_velocity * axis;
   const motion::Rotor to_world(axis, state.angle);
   const motion::Rotor to_body = to_world.inverse();
+  PairBatch batch;
+  BodyBatchLoad on_the_body;
+  on_the_body.load = &load;
   for (const std::uint32_t i : particles) {
     // Into the body frame: the surface stays put, the particle moves.
     const Vec3 local = to_body(p.position[i] - state.position);
@@ -427,19 +441,29 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
       wall_touching_[boundary][i] = 0;
       continue;
     }
-    const double gap = hit->centre_distance - p.radius[i];
     const Vec3 lever = to_world(hit->point);  // contact point - reference
-    const Vec3 surface_velocity = state.velocity + state.angular_velocity * cross(axis, lever);
-    ContactResult r;
-    wall_contact<Law>(
-        i,
-        {to_world(hit->normal), gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap,
-         0.0},
-        {p.velocity[i], surface_velocity, p.angular_velocity[i], state.angular_velocity * axis},
-        boundary, params, r);
-    load.force -= r.force_i;
-    load.torque -= cross(lever, r.force_i);
+    const Vec3 normal = to_world(hit->normal);
+    const ContactMotion motion{p.velocity[i],
+                               state.velocity + state.angular_velocity * cross(axis, lever),
+                               p.angular_velocity[i], spin};
+    if (hit->centre_distance <= 0.0) {
+      const double gap = hit->centre_distance - p.radius[i];
+      ContactResult r;
+      wall_contact<Law>(
+          i, {normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0}, motion,
+          boundary, params, r);
+      load.force -= r.force_i;
+      load.torque -= cross(lever, r.force_i);
+      continue;
+    }
+    on_the_body.lever[batch.size()] = lever;
+    batch.add(
+        {i, i, i},
+        {hit->centre_distance * normal, p.radius[i], 0.0, p.radius[i], std::sqrt(p.mass[i]), motion,
+         wall_touching_[boundary][i] ? wall_history_[boundary][i] : ContactHistory{}});
+    if (batch.full()) apply_wall_batch<Law>(batch, boundary, &on_the_body);
   }
+  if (batch.size() > 0) apply_wall_batch<Law>(batch, boundary, &on_the_body);
 }
 
 // In range order, so that the sums do not depend on which thread finished first.

@@ -162,8 +162,14 @@ class Simulation {
                    std::uint32_t row_end);
   template <typename Law>
   void wall_forces(int range, long begin, long end);
+  // A body's contacts on the lanes: where each touches the body (contact point - reference, for
+  // the body's torque) and the body's load.
+  struct BodyBatchLoad {
+    Vec3 lever[PairBatch::capacity];
+    BodyLoad* load;
+  };
   template <typename Law>
-  void apply_wall_batch(PairBatch& batch, std::size_t w);
+  void apply_wall_batch(PairBatch& batch, std::size_t boundary, BodyBatchLoad* body = nullptr);
   template <typename Law>
   void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
