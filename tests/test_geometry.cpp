@@ -94,15 +94,21 @@ TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
   for (int n = 0; n < 2000; ++n) {
     const Vec3 p{u(rng) - 1e-3, u(rng) - 0.5e-3, u(rng)};
     double brute = 1e300;
-    for (std::size_t t = 0; t < mesh.size(); ++t)
-      brute = std::min(brute, norm(closest_point_on_triangle(p, mesh.corner(t, 0),
-                                                             mesh.corner(t, 1), mesh.corner(t, 2))
-                                       .point -
-                                   p));
+    TrianglePoint nearest;
+    for (std::size_t t = 0; t < mesh.size(); ++t) {
+      const TrianglePoint q =
+          closest_point_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
+      if (norm(q.point - p) < brute) {
+        brute = norm(q.point - p);
+        nearest = q;
+      }
+    }
     const auto hit = index.closest(p, 0.1e-3);
     if (brute <= 0.1e-3) {
       ASSERT_TRUE(hit);
       EXPECT_NEAR(hit->distance, brute, 1e-15);
+      EXPECT_NEAR(norm(hit->point - nearest.point), 0.0, 1e-15);
+      EXPECT_EQ(hit->feature, nearest.feature);
       ++found;
     } else {
       EXPECT_FALSE(hit);

@@ -45,6 +45,16 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   normals_.reserve(mesh_.size());
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
   feature_normals_ = feature_normals(mesh_);
+  interior_.reserve(mesh_.size());
+  for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
+    InteriorTest test;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& from = mesh_.corner(t, k);
+      test.inward[k] = cross(normals_[t], mesh_.corner(t, (k + 1) % 3) - from);
+      test.at_edge[k] = dot(test.inward[k], from);
+    }
+    interior_.push_back(test);
+  }
 
   // Each triangle is listed in every cell its box, grown by the query radius, overlaps; a point's
   // own cell then lists every triangle within the query radius of it.
@@ -86,6 +96,12 @@ long MeshIndex::cell_index(const Vec3& p) const {
   return index;
 }
 
+bool MeshIndex::projects_inside(std::uint32_t t, const Vec3& p) const {
+  const InteriorTest& test = interior_[t];
+  return dot(test.inward[0], p) > test.at_edge[0] && dot(test.inward[1], p) > test.at_edge[1] &&
+         dot(test.inward[2], p) > test.at_edge[2];
+}
+
 std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) const {
   const long cell = cell_index(p);
   if (cell < 0) return std::nullopt;
@@ -97,6 +113,14 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     // Farther from the triangle's plane than the best so far: cannot be closer.
     const double from_plane = dot(p - mesh_.corner(t, 0), normals_[t]);
     if (from_plane * from_plane > best_squared) continue;
+    // Over the face (most queries, on a flat bed or a roller's segments): the projection, at the
+    // plane's distance, without the corner and edge regions' tests.
+    if (projects_inside(t, p)) {
+      best_squared = from_plane * from_plane;
+      best = MeshPoint{p - from_plane * normals_[t], 0.0, t, Feature::face, {}};
+      best_index = 0;
+      continue;
+    }
     const TrianglePoint q =
         closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
     const double d2 = norm_squared(q.point - p);

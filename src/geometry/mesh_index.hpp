@@ -1,6 +1,7 @@
 #pragma once
 // Closest-point queries against a triangle mesh, accelerated by a uniform grid of triangle lists
 // in the mesh's body frame (built once: the mesh is rigid, particles are moved into its frame).
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -45,8 +46,17 @@ class MeshIndex {
 
  private:
   long cell_index(const Vec3& p) const;  // -1 outside the grid
+  // Whether p projects strictly inside triangle t, so that its closest point is the projection.
+  bool projects_inside(std::uint32_t t, const Vec3& p) const;
   TriangleMesh mesh_;
   std::vector<Vec3> normals_;  // unit, per triangle
+  // Per triangle, for each edge k (corners k, k+1): n x edge, pointing into the triangle in its
+  // plane, and its value at the edge, so that inside means every dot(inward, p) > at_edge.
+  struct InteriorTest {
+    std::array<Vec3, 3> inward;
+    std::array<double, 3> at_edge;
+  };
+  std::vector<InteriorTest> interior_;
   std::vector<std::array<Vec3, 6>>
       feature_normals_;  // per triangle: its 3 edges, then its 3 corners
   Box3 box_;
