@@ -1,5 +1,6 @@
-// spreadsim xray: measured layers from X-ray transmission images (analyze), the images of a
-// simulated layer (simulate), and the defect-wavelength fit across runs (fit-wavelength).
+// spreadsim xray: measured layers from X-ray transmission images (analyze, analyze-set for image
+// sets), the images of a simulated layer (simulate), and the defect-wavelength fit across runs
+// (fit-wavelength).
 #include <iostream>
 
 #include "commands.hpp"
@@ -38,6 +39,7 @@ void add_xray_command(CLI::App& app) {
       "xray", "X-ray transmission images: measured layers, simulated images, wavelength fit");
   xray->require_subcommand(1);
   add_xray_analyze_command(*xray);
+  add_xray_analyze_set_command(*xray);
   add_xray_simulate_command(*xray);
   add_fit_wavelength_command(*xray);
 }

@@ -45,5 +45,6 @@ std::string absolute_path(const std::filesystem::path& file);
 
 void add_xray_analyze_command(CLI::App& xray);
 void add_xray_simulate_command(CLI::App& xray);
+void add_xray_analyze_set_command(CLI::App& xray);
 
 }  // namespace spreadsim::cli

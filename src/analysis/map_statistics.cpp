@@ -199,13 +199,17 @@ MapSummary summarise_map(const Map2D& map, const MapStatisticsSettings& s) {
   m.statistics = coverage_statistics(map, s.coverage_threshold_m);
   m.distribution = value_distribution(map);
   m.spectrum = radial_spectrum(power_spectrum(map, s.hann_window), s.sector_half_angle_deg);
+  find_peak_wavelengths(m, s);
+  return m;
+}
+
+void find_peak_wavelengths(MapSummary& m, const MapStatisticsSettings& s) {
   const auto peak = [&](const std::vector<double>& density) {
     return peak_wavelength(m.spectrum, density, s.band_min_per_m, s.band_max_per_m);
   };
   m.peak_wavelength_total_m = peak(m.spectrum.total);
   m.peak_wavelength_spreading_m = peak(m.spectrum.spreading);
   m.peak_wavelength_transverse_m = peak(m.spectrum.transverse);
-  return m;
 }
 
 }  // namespace spreadsim::analysis

@@ -74,5 +74,7 @@ struct MapSummary {
          peak_wavelength_transverse_m = 0.0;  // NaN when the band holds no power
 };
 MapSummary summarise_map(const Map2D& map, const MapStatisticsSettings& settings);
+// The summary's peak wavelengths, from its spectrum as it stands (e.g. a mean over repeats).
+void find_peak_wavelengths(MapSummary& summary, const MapStatisticsSettings& settings);
 
 }  // namespace spreadsim::analysis

@@ -39,4 +39,29 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void write_rows_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
+                    const nlohmann::json& rows) {
+  std::ofstream out(file);
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << csv_field(columns[c]);
+  out << "\n";
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const nlohmann::json value = row.value(columns[c], nlohmann::json());
+      out << (c ? "," : "")
+          << (value.is_number()   ? value.dump()
+              : value.is_string() ? csv_field(value.get<std::string>())
+                                  : std::string());
+    }
+    out << "\n";
+  }
+  if (!out) throw Error(file.string() + ": write failed");
+}
+
 }  // namespace spreadsim::io

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -29,5 +31,13 @@ void write_json_file(const std::filesystem::path& file, const nlohmann::json& do
 
 // JSON has no NaN: quantities that do not exist (no peak in the band) are null.
 nlohmann::json finite_or_null(double value);
+
+// A CSV cell: the text as it is, or quoted (quotes doubled) when it holds a comma, quote or
+// newline.
+std::string csv_field(const std::string& text);
+// One row per JSON object, the given columns in order: numbers as JSON writes them, text as
+// csv_field, anything else (null, absent) empty. Throws naming the file when writing fails.
+void write_rows_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
+                    const nlohmann::json& rows);
 
 }  // namespace spreadsim::io

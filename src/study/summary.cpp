@@ -57,13 +57,6 @@ std::string plain(const std::string& toml_value) {
   return quoted ? toml_value.substr(1, toml_value.size() - 2) : toml_value;
 }
 
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 }  // namespace
 
 nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases,
@@ -96,7 +89,7 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   std::set<std::string> keys;
   for (const auto& row : rows)
     for (const auto& [key, value] : row["parameters"].items()) keys.insert(key);
-  for (const auto& key : keys) out << "," << csv_field(key);
+  for (const auto& key : keys) out << "," << io::csv_field(key);
   for (const char* key : summary_motion) out << "," << key;
   out << ",equivalent_rpm";
   for (const char* key : summary_metrics) out << "," << key;
@@ -109,11 +102,11 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
     const auto& parameters = row["parameters"];
     for (const auto& key : keys)
       out << ","
-          << (parameters.contains(key) ? csv_field(parameters[key].get<std::string>())
+          << (parameters.contains(key) ? io::csv_field(parameters[key].get<std::string>())
                                        : std::string());
     for (const char* key : summary_motion) {
       const nlohmann::json value = row.value(key, nlohmann::json());
-      out << "," << (value.is_string() ? csv_field(value.get<std::string>()) : number(value));
+      out << "," << (value.is_string() ? io::csv_field(value.get<std::string>()) : number(value));
     }
     out << "," << number(row.value("equivalent_rpm", nlohmann::json()));
     for (const char* key : summary_metrics) out << "," << number(row.value(key, nlohmann::json()));
