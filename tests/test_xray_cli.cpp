@@ -221,6 +221,23 @@ TEST_F(XrayCli, FitWavelengthPrintsTheConstant) {
        {"runs: 2\n", "c_f_mm_um_per_s: 1.4\n", "c_f_std_error_mm_um_per_s: 0.2\n",
         "c_f_m2_per_s: 1.4e-09\n", "r_squared: 0.9\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
+  EXPECT_EQ(text.find("by traverse velocity"), std::string::npos) << text;
+}
+
+TEST_F(XrayCli, FitWavelengthFitsEachTraverseVelocityToo) {
+  // C_f = 2 at 25 mm/s and 4 at 50 mm/s (lambda = C_f / (f A) exactly); one run at 100 mm/s
+  // alone is no fit of its own.
+  const fs::path runs = write("runs.csv",
+                              "frequency_hz,amplitude_um,traverse_velocity_mm_s,wavelength_mm\n"
+                              "1,1,25,2\n2,1,25,1\n1,1,50,4\n1,2,50,2\n1,1,100,9\n");
+  ASSERT_EQ(run("xray fit-wavelength " + runs.string()), 0) << stderr_text();
+  const std::string text = stdout_text();
+  for (const char* line :
+       {"runs: 5\n",
+        "traverse_velocity_mm_s: 25, runs: 2, c_f_mm_um_per_s: 2, c_f_std_error_mm_um_per_s: 0,",
+        "traverse_velocity_mm_s: 50, runs: 2, c_f_mm_um_per_s: 4, c_f_std_error_mm_um_per_s: 0,"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
+  EXPECT_EQ(text.find("traverse_velocity_mm_s: 100"), std::string::npos) << text;
 }
 
 }  // namespace

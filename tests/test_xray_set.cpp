@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "spreadsim/build_info.hpp"
 
 namespace spreadsim::xray {
 namespace {
@@ -113,6 +115,14 @@ TEST_F(XraySet, EachSetsMeanSpectrumPeaksAtItsStripesAndTheFitRecoversCf) {
   ASSERT_NE(at, std::string::npos) << fit;
   EXPECT_NEAR(std::stod(fit.substr(at + 17)), c_f, 1e-6 * c_f) << fit;
   EXPECT_NE(fit.find("runs: 3"), std::string::npos) << fit;
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-matplotlib is not installed: tools/plot_xray_set.py not run";
+  const fs::path script = fs::path(build_info::source_dir) / "tools" / "plot_xray_set.py";
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir_ / "set").string() +
+                         " >/dev/null")
+                            .c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(dir_ / "set" / "xray_set.png"));
 }
 
 TEST_F(XraySet, ManifestMistakesNameFileAndLineAndWriteNothing) {

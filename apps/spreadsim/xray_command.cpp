@@ -11,7 +11,8 @@ namespace spreadsim::cli {
 namespace {
 
 void fit_wavelength(const std::string& runs_csv) {
-  const auto fit = xray::fit_wavelength(xray::read_wavelength_runs(runs_csv));
+  const auto runs = xray::read_wavelength_runs(runs_csv);
+  const auto fit = xray::fit_wavelength(runs);
   // 1 mm um / s = 1e-3 m 1e-6 m / s.
   std::cout << "model: wavelength_mm = c_f / (frequency_hz * amplitude_um)\n"
             << "runs: " << fit.runs << "\n"
@@ -19,6 +20,14 @@ void fit_wavelength(const std::string& runs_csv) {
             << "c_f_std_error_mm_um_per_s: " << fit.c_f_std_error_mm_um_per_s << "\n"
             << "c_f_m2_per_s: " << fit.c_f_mm_um_per_s * 1e-9 << "\n"
             << "r_squared: " << fit.r_squared << "\n";
+  const auto by_velocity = xray::fit_wavelength_by_velocity(runs);
+  if (by_velocity.size() < 2) return;
+  std::cout << "by traverse velocity (the runs of two or more at each):\n";
+  for (const auto& v : by_velocity)
+    std::cout << "traverse_velocity_mm_s: " << v.traverse_velocity_mm_s << ", runs: " << v.fit.runs
+              << ", c_f_mm_um_per_s: " << v.fit.c_f_mm_um_per_s
+              << ", c_f_std_error_mm_um_per_s: " << v.fit.c_f_std_error_mm_um_per_s
+              << ", r_squared: " << v.fit.r_squared << "\n";
 }
 
 void add_fit_wavelength_command(CLI::App& xray) {
@@ -26,7 +35,9 @@ void add_fit_wavelength_command(CLI::App& xray) {
   CLI::App* cmd = xray.add_subcommand(
       "fit-wavelength",
       "Least-squares fit of the defect wavelength across runs: lambda = C_f / (f A)");
-  cmd->add_option("runs", *runs, "CSV with columns frequency_hz, amplitude_um, wavelength_mm")
+  cmd->add_option("runs", *runs,
+                  "CSV with columns frequency_hz, amplitude_um, wavelength_mm and optionally "
+                  "traverse_velocity_mm_s (then one fit per velocity too)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->callback([runs] { fit_wavelength(*runs); });

@@ -1,6 +1,7 @@
 #include "xray/wavelength_fit.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
@@ -11,6 +12,8 @@ std::vector<WavelengthRun> read_wavelength_runs(const std::filesystem::path& fil
   const CsvTable csv(file);
   const std::size_t f = csv.column("frequency_hz"), a = csv.column("amplitude_um"),
                     l = csv.column("wavelength_mm");
+  const bool velocities = csv.has_column("traverse_velocity_mm_s");
+  const std::size_t v = velocities ? csv.column("traverse_velocity_mm_s") : 0;
   std::vector<WavelengthRun> runs;
   for (const auto& row : csv.rows()) {
     // A study's summary.csv holds cases of other kinematics, and unfinished ones: no such row
@@ -20,6 +23,8 @@ std::vector<WavelengthRun> read_wavelength_runs(const std::filesystem::path& fil
     const auto& r = runs.back();
     if (!(r.frequency_hz > 0.0 && r.amplitude_um > 0.0 && r.wavelength_mm > 0.0))
       throw Error(csv.where(row) + ": frequency, amplitude and wavelength must be positive");
+    if (velocities && !row.cells[v].empty())
+      runs.back().traverse_velocity_mm_s = csv.number(row, v);
   }
   return runs;
 }
@@ -46,6 +51,16 @@ WavelengthFit fit_wavelength(const std::vector<WavelengthRun>& runs) {
   fit.c_f_std_error_mm_um_per_s = std::sqrt(residual / (n - 1.0) / xx);
   fit.r_squared = total > 0.0 ? 1.0 - residual / total : 1.0;
   return fit;
+}
+
+std::vector<VelocityFit> fit_wavelength_by_velocity(const std::vector<WavelengthRun>& runs) {
+  std::map<double, std::vector<WavelengthRun>> by_velocity;
+  for (const auto& r : runs)
+    if (r.traverse_velocity_mm_s) by_velocity[*r.traverse_velocity_mm_s].push_back(r);
+  std::vector<VelocityFit> fits;
+  for (const auto& [velocity, group] : by_velocity)
+    if (group.size() >= 2) fits.push_back({velocity, fit_wavelength(group)});
+  return fits;
 }
 
 }  // namespace spreadsim::xray
