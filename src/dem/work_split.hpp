@@ -19,9 +19,9 @@ struct WorkCosts {
   double wall_contact =
       8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
   // A body contact (a particle that touched a tool, piston or bed at the last step): the closest
-  // point on the mesh and the law one contact at a time, some 170 ns against 2 to 3 for a
-  // rejected pair.
-  double body_contact = 80.0;
+  // point on the mesh, then a lane of the body's batch. Of the values tried (bench/README.md,
+  // "Body contacts on the lanes"), this split the spreading jobs best.
+  double body_contact = 40.0;
 };
 
 // Boundaries b[0] = 0 <= b[1] <= ... <= b[parts] = cost.size() splitting the rows into `parts`
