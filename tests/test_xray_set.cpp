@@ -123,6 +123,18 @@ TEST_F(XraySet, EachSetsMeanSpectrumPeaksAtItsStripesAndTheFitRecoversCf) {
                             .c_str()),
             0);
   EXPECT_TRUE(fs::exists(dir_ / "set" / "xray_set.png"));
+  // With a study's simulated layers beside them (a summary as `spreadsim study` writes it).
+  fs::create_directories(dir_ / "study");
+  write("study/summary.csv",
+        "case,state,frequency_hz,amplitude_um,coverage,wavelength_mm,packing_fraction_mean,"
+        "effective_depth_mean_um\ncase_0000,done,,,0.7,,0.27,20\ncase_0001,done,200,87,0.88,0.5,"
+        "0.37,25\ncase_0002,failed,400,87,,,,\n");
+  fs::remove(dir_ / "set" / "xray_set.png");
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir_ / "set").string() +
+                         " --study " + (dir_ / "study").string() + " >/dev/null")
+                            .c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(dir_ / "set" / "xray_set.png"));
 }
 
 TEST_F(XraySet, ManifestMistakesNameFileAndLineAndWriteNothing) {

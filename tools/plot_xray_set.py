@@ -3,8 +3,11 @@
 the oscillation frequency, the CDF and the directional PSD of each parameter set, and the peak
 wavelength against 1/(f A) with the least-squares fit lambda = C_f / (f A), one fit per traverse
 velocity. With --study STUDY_FOLDER the study's simulated layers (its summary.csv) go on the same
-axes. Writes SET_FOLDER/xray_set.png.
-Usage: python3 tools/plot_xray_set.py SET_FOLDER [--study STUDY_FOLDER]
+axes, and a panel puts the packing fractions of both on one metric: the mean effective depth over
+the nominal thickness (the experiment's only one; for the simulation the thickness is
+--study-nominal-um, by default the sets'), beside the simulation's own packing fraction over its
+actual layer height, which an X-ray image cannot give. Writes SET_FOLDER/xray_set.png.
+Usage: python3 tools/plot_xray_set.py SET_FOLDER [--study STUDY_FOLDER [--study-nominal-um UM]]
 (needs Debian's python3-matplotlib)"""
 import argparse
 import csv
@@ -89,35 +92,58 @@ def wavelengths(ax, sets, simulated):
             line = [0.0, max(x) * 1.1]
             ax.plot(line, [c_f * v for v in line], "--", label=f"C_f = {c_f:.4g} mm um/s ({name})")
     if simulated:
-        ax.plot([s[2] for s in simulated if s[2]], [s[3] for s in simulated if s[2]], "s", mfc="none", label="simulation")
+        shown = [s for s in simulated if s[2] and s[3]]
+        ax.plot([s[2] for s in shown], [s[3] for s in shown], "s", mfc="none", label="simulation")
     ax.set_xlabel("1 / (f A) [1 / (Hz um)]")
     ax.set_ylabel("peak wavelength [mm]")
     ax.legend(fontsize=7)
 
 
 def simulated_points(study):
-    """(frequency, coverage, 1/(f A), wavelength) of the study's finished oscillation cases."""
+    """(frequency, coverage, 1/(f A), wavelength, packing on the actual height, mean effective
+    depth) of the study's finished oscillation cases."""
     points = []
     for r in read_csv(Path(study) / "summary.csv"):
         f, a = number(r, "frequency_hz"), number(r, "amplitude_um")
         if r.get("state") == "done" and f and number(r, "coverage") is not None:
-            points.append((f, number(r, "coverage"), 1.0 / (f * a) if a else None, number(r, "wavelength_mm")))
-    return points
+            points.append((f, number(r, "coverage"), 1.0 / (f * a) if a else None, number(r, "wavelength_mm"),
+                           number(r, "packing_fraction_mean"), number(r, "effective_depth_mean_um")))
+    return sorted(points)
+
+
+def packing(ax, sets, simulated, nominal_um):
+    with_f = sorted((r for r in sets if number(r, "frequency_hz")), key=lambda r: number(r, "frequency_hz"))
+    ax.errorbar([number(r, "frequency_hz") for r in with_f], [number(r, "packing_fraction_mean") for r in with_f],
+                yerr=[number(r, "packing_fraction_mean_repeats_std") or 0 for r in with_f], marker="o",
+                label="experiment: depth / nominal thickness")
+    f = [s[0] for s in simulated]
+    ax.plot(f, [s[5] / nominal_um for s in simulated], "s--", mfc="none",
+            label=f"simulation: depth / {nominal_um:g} um")
+    ax.plot(f, [s[4] for s in simulated], "^:", mfc="none", label="simulation: on its actual height")
+    ax.set_xlabel("oscillation frequency [Hz]")
+    ax.set_ylabel("packing fraction [-]")
+    ax.set_ylim(bottom=0.0)
+    ax.legend(fontsize=7)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("folder", type=Path)
     parser.add_argument("--study", type=Path, help="a study folder whose simulated layers go on the same axes")
+    parser.add_argument("--study-nominal-um", type=float,
+                        help="the simulation's nominal thickness (default: the sets' nominal_thickness_um)")
     a = parser.parse_args()
     sets = read_csv(a.folder / "summary.csv")
     if not sets:
         raise SystemExit(f"{a.folder}: no sets in summary.csv")
     simulated = simulated_points(a.study) if a.study else []
-    fig, axes = plt.subplots(2, 2, figsize=(12, 8), constrained_layout=True)
+    fig, axes = plt.subplots(3 if simulated else 2, 2, figsize=(12, 12 if simulated else 8), constrained_layout=True)
     against_frequency(axes[0][0], sets, simulated)
     distributions(axes[0][1], axes[1][0], a.folder, sets)
     wavelengths(axes[1][1], sets, simulated)
+    if simulated:
+        packing(axes[2][0], sets, simulated, a.study_nominal_um or number(sets[0], "nominal_thickness_um"))
+        axes[2][1].set_visible(False)
     fig.suptitle(f"{a.folder.name}: {len(sets)} parameter sets")
     out = a.folder / "xray_set.png"
     fig.savefig(out, dpi=120)
