@@ -2,7 +2,8 @@
 // two repeats each, made with `xray simulate` (photon noise, a seed per image) and analysed back:
 // each set's mean spectrum peaks at its stripes' wavelength, the pooled statistics are those of
 // its repeats, and `xray fit-wavelength` on the set summary recovers the C_f the stripes were made
-// with. Then the manifest's mistakes.
+// with; a set made from a study's layers by tools/synthetic_xray_set.py analyzes back to them.
+// Then the manifest's mistakes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -135,6 +136,36 @@ TEST_F(XraySet, EachSetsMeanSpectrumPeaksAtItsStripesAndTheFitRecoversCf) {
                             .c_str()),
             0);
   EXPECT_TRUE(fs::exists(dir_ / "set" / "xray_set.png"));
+}
+
+TEST_F(XraySet, ASyntheticSetFromAStudysLayersAnalyzesBackToThem) {
+  if (std::system("/usr/bin/python3 -c 'import csv' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3 is not installed: tools/synthetic_xray_set.py not run";
+  // A study folder as `spreadsim study` leaves it: summary.csv and each case's final.csv.
+  fs::create_directories(dir_ / "study" / "cases" / "case_0000");
+  fs::create_directories(dir_ / "study" / "cases" / "case_0001");
+  fs::copy(write_stripes("a", 0.5e-3, 0.0), dir_ / "study" / "cases" / "case_0000" / "final.csv");
+  fs::copy(write_stripes("b", 0.25e-3, 0.0), dir_ / "study" / "cases" / "case_0001" / "final.csv");
+  write("study/summary.csv",
+        "case,state,frequency_hz,amplitude_um,traverse_velocity_mm_s\ncase_0000,done,200,87,25\n"
+        "case_0001,done,400,87,25\ncase_0002,failed,600,87,25\n");
+  const fs::path script = fs::path(build_info::source_dir) / "tools" / "synthetic_xray_set.py";
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + (dir_ / "study").string() +
+                         " --out " + (dir_ / "synthetic").string() +
+                         " --window-mm 0,2,0,2 --repeats 2 --nominal-thickness-um 50 --spreadsim " +
+                         SPREADSIM_BINARY + " >/dev/null")
+                            .c_str()),
+            0);
+  ASSERT_EQ(run("xray analyze-set " + (dir_ / "synthetic" / "manifest.csv").string() +
+                " --pixel-um 10 --energy-kev 30 --no-plots --out " + (dir_ / "set").string()),
+            0)
+      << stderr_text();
+  const auto sets = json(dir_ / "set" / "summary.json")["sets"];
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0]["repeats"], 2);
+  EXPECT_NEAR(sets[0]["wavelength_mm"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(sets[1]["wavelength_mm"].get<double>(), 0.25, 1e-9);
+  EXPECT_EQ(sets[1]["traverse_velocity_mm_s"], 25.0);
 }
 
 TEST_F(XraySet, ManifestMistakesNameFileAndLineAndWriteNothing) {
