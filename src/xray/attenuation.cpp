@@ -11,13 +11,14 @@
 #include "xray/interpolation.hpp"
 
 namespace spreadsim::xray {
-namespace {
 
 std::string lower_case(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
+
+namespace {
 
 void check_energies(const CsvTable& csv, const std::vector<double>& energy) {
   if (energy.size() < 2) throw Error(csv.file().string() + ": needs at least two energies");

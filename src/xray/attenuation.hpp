@@ -14,6 +14,9 @@ namespace spreadsim::xray {
 std::filesystem::path default_attenuation_csv();
 std::filesystem::path default_composition_csv();
 
+// Materials are named in lower case ("Ti", "ti" and "TI" are one): the name as the tables key it.
+std::string lower_case(std::string name);
+
 // Column energy_kev and one column of mu/rho [cm^2/g] per material (element symbols, lower case).
 struct MassAttenuationTable {
   std::filesystem::path file;

@@ -92,9 +92,7 @@ Filter parse_filter(const std::string& text) {
   parts.push_back(text.substr(start));
   if (parts.size() < 2 || parts.size() > 3 || parts[0].empty())
     throw Error("--filter " + text + ": give MATERIAL:MM or MATERIAL:MM:KG_M3 (e.g. al:2)");
-  std::string material = parts[0];
-  std::transform(material.begin(), material.end(), material.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string material = lower_case(parts[0]);
   const double mm = positive_number(parts[1], "thickness", text);
   const double density = parts.size() == 3 ? positive_number(parts[2], "density", text)
                                            : known_density_kg_m3(material);

@@ -44,13 +44,17 @@ DepthConversion DepthConversion::polychromatic(const std::vector<SpectralShare>&
   }
   if (!(total > 0.0)) throw Error("the spectrum has no photons");
   // -ln(sum w e^(-mu h) / sum w) as a log-sum-exp: deep nodes would underflow the plain sum.
+  struct Term {
+    double mu, log_weight;
+  };
+  std::vector<Term> terms;  // the shares with photons
+  for (const auto& s : shares)
+    if (s.weight > 0.0) terms.push_back({s.attenuation_per_m, std::log(s.weight)});
   const auto optical_depth_at = [&](double h) {
     double top = -std::numeric_limits<double>::infinity();
-    for (const auto& s : shares)
-      if (s.weight > 0.0) top = std::max(top, std::log(s.weight) - s.attenuation_per_m * h);
+    for (const Term& t : terms) top = std::max(top, t.log_weight - t.mu * h);
     double sum = 0.0;
-    for (const auto& s : shares)
-      if (s.weight > 0.0) sum += std::exp(std::log(s.weight) - s.attenuation_per_m * h - top);
+    for (const Term& t : terms) sum += std::exp(t.log_weight - t.mu * h - top);
     return std::log(total) - top - std::log(sum);
   };
   // Quadratic spacing: fine where the curve bends most (shallow depths, where layers lie).

@@ -1,5 +1,6 @@
 #include "xray/image_set.hpp"
 
+#include <cstdio>
 #include <set>
 #include <tuple>
 
@@ -79,8 +80,9 @@ std::vector<ParameterSet> parameter_sets(const std::vector<ManifestRow>& rows) {
     while (s < keys.size() && keys[s] != key) ++s;
     if (s == keys.size()) {
       keys.push_back(key);
-      const std::string number = std::to_string(s + 1);
-      sets.push_back({"set_" + std::string(number.size() < 2 ? 1 : 0, '0') + number, {}});
+      char name[32];
+      std::snprintf(name, sizeof name, "set_%02zu", s + 1);
+      sets.push_back({name, {}});
     }
     sets[s].rows.push_back(k);
   }
