@@ -76,6 +76,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/process)
 add_subdirectory(src/study)
 add_subdirectory(src/keys)
+add_subdirectory(src/report)
 add_subdirectory(apps/spreadsim)
 
 if(SPREADSIM_BENCHMARKS AND NOT SPREADSIM_SANITIZE)

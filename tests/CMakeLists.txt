@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(spreadsim_tests ${test_sources})
-target_link_libraries(spreadsim_tests PRIVATE spreadsim_keys spreadsim_study spreadsim_process spreadsim_actuator GTest::gtest_main)
+target_link_libraries(spreadsim_tests PRIVATE spreadsim_keys spreadsim_study spreadsim_process spreadsim_actuator spreadsim_report GTest::gtest_main)
 target_compile_definitions(spreadsim_tests PRIVATE
   SPREADSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SPREADSIM_BINARY="$<TARGET_FILE:spreadsim>")

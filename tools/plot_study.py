@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The study's figure from a study folder's summary.csv: mean packing fraction against the
 equivalent rpm, one line per kinematic, one panel per cohesion case (surface energy and
-substrate factor, where the study varies them). Writes FOLDER/study.png.
-Usage: python3 tools/plot_study.py FOLDER    (needs Debian's python3-matplotlib)"""
+substrate factor, where the study varies them). Writes FOLDER/study.png, or --output PNG.
+Usage: python3 tools/plot_study.py FOLDER [--output PNG]    (needs Debian's python3-matplotlib)"""
+import argparse
 import csv
 import json
 import sys
@@ -18,9 +19,11 @@ PANEL_KEYS = ("material.surface_energy_j_m2", "substrate.surface_energy_factor")
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    folder = Path(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("folder", type=Path)
+    parser.add_argument("--output", type=Path, help="the figure's file (default: FOLDER/study.png)")
+    a = parser.parse_args()
+    folder = a.folder
     with open(folder / "summary.csv", newline="") as f:
         rows = [r for r in csv.DictReader(f) if r["state"] == "done" and r["packing_fraction_mean"]]
     if not rows:
@@ -51,8 +54,9 @@ def main():
         ax.legend(fontsize=8)
     for ax in axes[count:]:
         ax.set_visible(False)
-    fig.savefig(folder / "study.png", dpi=130)
-    print(folder / "study.png")
+    out = a.output or folder / "study.png"
+    fig.savefig(out, dpi=130)
+    print(out)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@ the nominal thickness (the experiment's only one; for the simulation the thickne
 --study-nominal-um, by default the sets'), beside the simulation's own packing fraction over its
 actual layer height, which an X-ray image cannot give. Writes SET_FOLDER/xray_set.png.
 Usage: python3 tools/plot_xray_set.py SET_FOLDER [--study STUDY_FOLDER [--study-nominal-um UM]]
+[--output PNG]
 (needs Debian's python3-matplotlib)"""
 import argparse
 import csv
@@ -132,6 +133,7 @@ def main():
     parser.add_argument("--study", type=Path, help="a study folder whose simulated layers go on the same axes")
     parser.add_argument("--study-nominal-um", type=float,
                         help="the simulation's nominal thickness (default: the sets' nominal_thickness_um)")
+    parser.add_argument("--output", type=Path, help="the figure's file (default: SET_FOLDER/xray_set.png)")
     a = parser.parse_args()
     sets = read_csv(a.folder / "summary.csv")
     if not sets:
@@ -145,7 +147,7 @@ def main():
         packing(axes[2][0], sets, simulated, a.study_nominal_um or number(sets[0], "nominal_thickness_um"))
         axes[2][1].set_visible(False)
     fig.suptitle(f"{a.folder.name}: {len(sets)} parameter sets")
-    out = a.folder / "xray_set.png"
+    out = a.output or a.folder / "xray_set.png"
     fig.savefig(out, dpi=120)
     print(out)
 

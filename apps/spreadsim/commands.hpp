@@ -13,6 +13,7 @@ void add_actuator_command(CLI::App& app);
 void add_powder_command(CLI::App& app);
 void add_kinematics_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 // Applies --threads; 0: OMP_NUM_THREADS where set, else the cores idle now (core/idle_cores.hpp).
 void use_threads(int threads);
 

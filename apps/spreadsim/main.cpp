@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   spreadsim::cli::add_powder_command(app);
   spreadsim::cli::add_kinematics_command(app);
   spreadsim::cli::add_study_command(app);
+  spreadsim::cli::add_report_command(app);
   spreadsim::cli::add_bench_command(app);
   spreadsim::cli::add_keys_command(app);
   require_finite_flags(app);

@@ -87,7 +87,8 @@ void run_cases_and_summarise(const StudyArguments& args, const study::StudyPlan&
             << (report.stopped ? ", stopped: " + std::to_string(report.stopped) : std::string())
             << "\n"
             << "shared preparations: " << preparations.size() << "\n"
-            << "summary: " << (store.folder() / "summary.csv").string() << "\n";
+            << "summary: " << (store.folder() / "summary.csv").string() << "\n"
+            << "its page: spreadsim report " << store.folder().string() << "\n";
   if (report.stopped > 0 && report.failed == 0)
     throw RunFailed(std::to_string(report.stopped) +
                     " cases were stopped before their end; run the study again to continue them");
