@@ -6,6 +6,7 @@
 
 #include "analysis/grid_limit.hpp"
 #include "analysis/layer_quality.hpp"
+#include "analysis/layer_window.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -31,35 +32,12 @@ struct AnalyzeArguments {
 
 analysis::LayerAnalysisSettings settings_from(const AnalyzeArguments& a) {
   analysis::LayerAnalysisSettings s;
-  s.window = layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
+  s.window = analysis::layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
   static_cast<analysis::MapStatisticsSettings&>(s) = statistics_settings(a.statistics);
   s.packing = {a.bin_um * 1e-6, a.voxel_um * 1e-6};
   s.pixel_m = a.pixel_um * 1e-6;
   if (a.thickness_um > 0.0) s.layer_thickness_m = a.thickness_um * 1e-6;
   return s;
-}
-
-// A window no particle centre lies in is a mistake (often metres given for millimetres), not a
-// layer of packing fraction 0.
-void require_particles_in(const std::vector<analysis::Sphere>& spheres,
-                          const analysis::LayerWindow& w, const std::string& state) {
-  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-  for (const auto& s : analysis::with_periodic_images(spheres, w)) {
-    const Vec3& c = s.centre;
-    if (c.x >= w.x0 && c.x < w.x1 && c.y >= w.y0 && c.y < w.y1) return;
-    x_min = std::min(x_min, c.x);
-    x_max = std::max(x_max, c.x);
-    y_min = std::min(y_min, c.y);
-    y_max = std::max(y_max, c.y);
-  }
-  throw Error("--window-mm " + format_number(w.x0 * 1e3) + "," + format_number(w.x1 * 1e3) + "," +
-              format_number(w.y0 * 1e3) + "," + format_number(w.y1 * 1e3) +
-              ": no particle centre of " + state + " lies in it" +
-              (spheres.empty()
-                   ? std::string(" (the state holds no particles)")
-                   : " (the particles span x " + format_number(x_min * 1e3) + " to " +
-                         format_number(x_max * 1e3) + " mm, y " + format_number(y_min * 1e3) +
-                         " to " + format_number(y_max * 1e3) + " mm)"));
 }
 
 // The bins a window holds are whole: a size that does not divide it is adjusted, and said so.
@@ -80,7 +58,7 @@ void analyze(const AnalyzeArguments& args) {
   analysis::require_grid_within_limit(w.length(), w.width(), settings.packing.voxel_m,
                                       "--voxel-um");
   const auto spheres = io::read_spheres(args.state);
-  require_particles_in(spheres, settings.window, args.state);
+  analysis::require_particles_in(spheres, settings.window, args.state);
   const auto quality = analysis::analyse_layer(spheres, settings);
   const nlohmann::json bins_um = bins_used(quality.field, settings.packing.bin_m);
   const std::filesystem::path out =

@@ -5,15 +5,6 @@
 
 namespace spreadsim::cli {
 
-analysis::LayerWindow layer_window(const std::vector<double>& mm, double substrate_z_mm,
-                                   double periodic_width_mm) {
-  const analysis::LayerWindow w{mm.at(0) * 1e-3, mm.at(1) * 1e-3,       mm.at(2) * 1e-3,
-                                mm.at(3) * 1e-3, substrate_z_mm * 1e-3, periodic_width_mm * 1e-3};
-  if (!(w.x1 > w.x0) || !(w.y1 > w.y0))
-    throw Error("--window-mm: expected x0,x1,y0,y1 with x1 > x0 and y1 > y0");
-  return w;
-}
-
 void add_statistics_options(CLI::App* cmd, StatisticsArguments& a) {
   cmd->add_option("--coverage-threshold-um", a.coverage_threshold_um,
                   "Depth above which a pixel counts as covered [um] (default 10)")

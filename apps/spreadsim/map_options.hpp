@@ -1,6 +1,6 @@
 #pragma once
 // What the commands that make and judge depth maps (analyze, xray analyze, xray simulate)
-// share: the evaluation window of a particle state, the options of the statistics (coverage
+// share: the options of the statistics (coverage
 // threshold, PSD sectors and band, Hann window) and the line plots.
 #include <filesystem>
 #include <string>
@@ -8,15 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "analysis/layer_window.hpp"
 #include "analysis/map_statistics.hpp"
 #include "analysis/sphere.hpp"
 
 namespace spreadsim::cli {
-
-// From --window-mm x0,x1,y0,y1, --substrate-z-mm and --periodic-width-mm; throws for an empty or
-// inverted window.
-analysis::LayerWindow layer_window(const std::vector<double>& window_mm, double substrate_z_mm,
-                                   double periodic_width_mm);
 
 struct StatisticsArguments {
   double coverage_threshold_um = 10.0;

@@ -11,10 +11,9 @@
 #include "core/idle_cores.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_folder.hpp"
-#include "process/explicit_scenario.hpp"
-#include "process/run_scenario.hpp"
-#include "process/run_spreading.hpp"
+#include "process/run_document.hpp"
 #include "process/scenario_check.hpp"
+#include "process/spreading_scenario.hpp"
 
 namespace spreadsim::cli {
 
@@ -69,33 +68,12 @@ void report(const process::SpreadingOutcome& outcome) {
     std::cout << key << ": " << m[key] << "\n";
 }
 
-// A fresh run never takes the place of what is there unless told to: a finished run (or anything
-// else) at `out` needs --overwrite, and an unfinished run's checkpoint is never thrown away.
-void refuse_to_replace(const std::filesystem::path& out, const RunArguments& args) {
-  const std::filesystem::path partial = out.string() + ".partial";
-  if (io::has_checkpoint(partial))
-    throw Error(partial.string() +
-                " holds an unfinished run: continue it with `spreadsim run --restart " +
-                partial.string() + "`, or remove that folder to start afresh");
-  if (std::filesystem::exists(out) && !args.overwrite)
-    throw Error(out.string() + " exists: name another --out, or give --overwrite to replace it");
-}
-
-void run_spreading(const process::SpreadingScenario& scenario, const std::filesystem::path& out,
-                   const RunArguments& args, bool restart) {
-  if (!restart) refuse_to_replace(out, args);
-  process::SpreadingRunOptions options;
-  options.out_dir = out;
-  options.progress = progress_stream(args);
-  options.restart = restart;
-  if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
-  options.preparation_only = args.preparation_only;
-  if (!args.from_preparation.empty()) options.from_preparation = args.from_preparation;
-  if (!args.quiet)
-    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles
-              << " particles, " << to_string(scenario.kinematics.type) << ", "
-              << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
-  report(process::run_spreading(scenario, options));
+void report_explicit(const process::SpreadingOutcome& outcome) {
+  const auto& m = outcome.metrics;
+  std::cout << "run folder: " << outcome.folder.string() << "\n"
+            << "steps: " << m["steps"] << ", wall time: " << m["wall_time_s"]
+            << " s, particle-steps/s: " << m["particle_steps_per_s"] << "\n"
+            << "kinetic_energy_j: " << m["kinetic_energy_j"] << "\n";
 }
 
 void print_check(const process::ScenarioCheck& check) {
@@ -115,7 +93,17 @@ void restart(const RunArguments& args) {
     throw Error("--restart " + args.restart + " finishes into " + out.string() +
                 ", its folder when it was started; --out " + args.out +
                 " names another (move the finished folder afterwards)");
-  run_spreading(process::scenario_of_work_folder(out.string() + ".partial"), out, args, true);
+  process::SpreadingRunOptions options;
+  options.out_dir = out;
+  options.progress = progress_stream(args);
+  options.restart = true;
+  if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
+  const auto scenario = process::scenario_of_work_folder(out.string() + ".partial");
+  if (!args.quiet)
+    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles
+              << " particles, " << to_string(scenario.kinematics.type) << ", "
+              << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
+  report(process::run_spreading(scenario, options));
 }
 
 void run(const RunArguments& args) {
@@ -133,26 +121,16 @@ void run(const RunArguments& args) {
   for (const auto& key : args.unset) document.remove_key(key);
   for (const auto& assignment : args.overrides) document.apply_override(assignment);
   if (args.check) return print_check(process::check_scenario(document));
-  if (process::is_spreading_scenario(document)) {
-    const process::SpreadingScenario scenario = process::read_spreading_scenario(document);
-    const std::string suffix = args.preparation_only ? "-preparation" : "";
-    return run_spreading(scenario, args.out.empty() ? "runs/" + scenario.name + suffix : args.out,
-                         args, false);
-  }
-  if (args.pause_at_s > 0.0 || args.preparation_only || !args.from_preparation.empty())
-    throw Error("--pause-at-s, --from-preparation and prepare need a spreading scenario");
-  const process::ExplicitScenario scenario = process::read_explicit_scenario(document);
-  const std::filesystem::path out = args.out.empty() ? "runs/" + scenario.name : args.out;
-  refuse_to_replace(out, args);
-  if (!args.quiet)
-    std::cerr << "spreadsim run: " << file << " (" << scenario.particles.size() << " particles, "
-              << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
-  const auto metrics =
-      process::run_explicit_scenario(scenario, {out, args.quiet ? nullptr : &std::cerr});
-  std::cout << "run folder: " << out.string() << "\n"
-            << "steps: " << metrics["steps"] << ", wall time: " << metrics["wall_time_s"]
-            << " s, particle-steps/s: " << metrics["particle_steps_per_s"] << "\n"
-            << "kinetic_energy_j: " << metrics["kinetic_energy_j"] << "\n";
+  process::DocumentRunOptions options;
+  options.out = args.out;
+  options.progress = progress_stream(args);
+  options.overwrite = args.overwrite;
+  if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
+  options.preparation_only = args.preparation_only;
+  if (!args.from_preparation.empty()) options.from_preparation = args.from_preparation;
+  const bool spreading = process::is_spreading_scenario(document);
+  const auto outcome = process::run_document(document, options);
+  spreading ? report(outcome) : report_explicit(outcome);
 }
 
 // The options `run` and `prepare` share.

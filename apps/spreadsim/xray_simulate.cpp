@@ -58,7 +58,7 @@ void write_images(const fs::path& folder, const xray::SimulatedExposures& images
 }
 
 void simulate(const XraySimulateArguments& a) {
-  const auto window = layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
+  const auto window = analysis::layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
   analysis::require_grid_within_limit(window.length(), window.width(), a.pixel_um * 1e-6,
                                       "--pixel-um");
   const auto conversion = resolve_conversion(a.conversion, "simulate");
