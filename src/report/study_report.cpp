@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "spreadsim/build_info.hpp"
+#include "study/summary.hpp"
 #include "xray/wavelength_fit.hpp"
 
 namespace spreadsim::report {
@@ -22,18 +23,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 using Rows = std::vector<std::vector<std::string>>;
 
-// The per-case metrics the cases table shows, as summary.csv names them.
-constexpr const char* case_columns[] = {"equivalent_rpm",
-                                        "packing_fraction_mean",
-                                        "packing_fraction_std",
-                                        "mean_layer_height_um",
-                                        "coverage",
-                                        "effective_depth_mean_um",
-                                        "psd_peak_wavelength_mm_total",
-                                        "psd_peak_wavelength_mm_spreading",
-                                        "psd_peak_wavelength_mm_transverse",
-                                        "particles",
-                                        "wall_time_s"};
 // The per-set columns of an image set's summary the experiment table shows, where present.
 constexpr const char* set_columns[] = {"set",
                                        "frequency_hz",
@@ -161,13 +150,15 @@ void cases_table(HtmlPage& page, const json& cases) {
   const auto keys = parameter_keys(cases);
   std::vector<std::string> header{"case", "state"};
   header.insert(header.end(), keys.begin(), keys.end());
-  header.insert(header.end(), std::begin(case_columns), std::end(case_columns));
+  header.push_back("equivalent_rpm");
+  header.insert(header.end(), std::begin(study::summary_metrics), std::end(study::summary_metrics));
   Rows rows;
   for (const auto& c : cases) {
     std::vector<std::string> row{c.value("case", ""), c.value("state", "")};
     const json parameters = c.value("parameters", json::object());
     for (const auto& key : keys) row.push_back(cell(parameters.value(key, json())));
-    for (const char* column : case_columns) row.push_back(cell(c.value(column, json())));
+    row.push_back(cell(c.value("equivalent_rpm", json())));
+    for (const char* column : study::summary_metrics) row.push_back(cell(c.value(column, json())));
     rows.push_back(row);
   }
   page.table(header, rows);
