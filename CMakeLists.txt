@@ -14,6 +14,7 @@ option(SPREADSIM_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(SPREADSIM_TESTS "Build the test suite" ON)
 option(SPREADSIM_BENCHMARKS "Build the micro-benchmarks (Google Benchmark)" ON)
 option(SPREADSIM_MPI "Use MPI, when found, to run studies across machines" ON)
+option(SPREADSIM_PYTHON "Build the Python module (pybind11), when found" ON)
 option(SPREADSIM_FUZZ "Build the libFuzzer targets of the file readers (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -51,6 +52,26 @@ if(SPREADSIM_FUZZ)
   # libFuzzer's main (fuzz/CMakeLists.txt).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# `import spreadsim` (python/): pybind11 and Debian's interpreter, where python3-numpy installs. The
+# module links the libraries into a shared object, so they are compiled position-independent;
+# without semantic interposition calls inside them stay direct, as in the executable. Not under
+# the sanitizers: an instrumented module does not load into an uninstrumented interpreter.
+if(SPREADSIM_PYTHON AND NOT SPREADSIM_SANITIZE AND NOT SPREADSIM_FUZZ)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fno-semantic-interposition)
+    endif()
+  else()
+    message(STATUS "pybind11 not found (Debian's pybind11-dev): no Python module")
+  endif()
 endif()
 
 # Where the shared reference data and benchmark workloads live (beside the checkout).
@@ -91,4 +112,8 @@ endif()
 if(SPREADSIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(pybind11_FOUND)
+  add_subdirectory(python)
 endif()

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages spreadsim builds with, only those that are missing (idempotent).
-# chromium renders `spreadsim report`'s page in its test (tests/test_report.cpp).
+# pybind11-dev and python3-dev build `import spreadsim` (python/), python3-pytest tests it; chromium
+# renders `spreadsim report`'s page in its test (tests/test_report.cpp).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpng-dev zlib1g-dev libtiff-dev libfftw3-dev python3 python3-matplotlib python3-numpy python3-vtk9
+          pybind11-dev python3-dev python3-pytest
           clang clang-format libclang-rt-dev libomp-dev chromium)
 missing=()
 for p in "${packages[@]}"; do

@@ -17,4 +17,10 @@ test -f images/powder.tif
 test -f "$prefix/share/spreadsim/data/reference/xray_mass_attenuation.csv"
 test -f "$prefix/share/spreadsim/tools/plot_thermo.py"
 test -f "$prefix/share/spreadsim/bench/workloads/cohesive-pack/make_particles.py"
+# The Python module, where it was built, reads the same data beside it.
+for module in "$prefix"/lib/python3*/site-packages/spreadsim*.so; do
+  [ -e "$module" ] || continue
+  PYTHONPATH=$(dirname "$module") /usr/bin/python3 -c \
+    "import spreadsim; assert str(spreadsim.default_scenario()).startswith('$prefix/share/spreadsim'), spreadsim.default_scenario()"
+done
 echo "installed under $prefix: runs from $elsewhere"

@@ -195,6 +195,12 @@ void ConfigDocument::apply_override(const std::string& assignment) {
   table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
 
+std::string ConfigDocument::to_toml() const {
+  std::ostringstream text;
+  text << *table_ << "\n";
+  return text.str();
+}
+
 void ConfigDocument::remove_key(const std::string& dotted_key) {
   const std::string origin = "--unset " + dotted_key;
   const auto parts = split_dotted(dotted_key);

@@ -34,6 +34,10 @@ class ConfigDocument {
   // key the document does not hold is an error, as a misspelt one would be.
   void remove_key(const std::string& dotted_key);
 
+  // The document as TOML text, overrides and removals applied; not resolved (the defaults are
+  // what a run's scenario.toml adds).
+  std::string to_toml() const;
+
   ConfigSection root();
   // Throws ConfigError for the first key that no reader asked for.
   void reject_unknown_keys() const;

@@ -1,0 +1,125 @@
+// spreadsim.analyze(): the layer quality of a particle state, as `spreadsim analyze` measures it,
+// with its maps as numpy arrays.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/grid_limit.hpp"
+#include "analysis/layer_quality.hpp"
+#include "analysis/layer_window.hpp"
+#include "bindings.hpp"
+#include "core/error.hpp"
+#include "io/layer_report.hpp"
+#include "io/particle_state.hpp"
+
+namespace spreadsim::python {
+namespace {
+
+namespace py = pybind11;
+
+// A map as an (ny, nx) array in `scale` units per metre-valued pixel (1e6: um), y the rows.
+py::array_t<double> map_array(const analysis::Map2D& map, double scale = 1.0) {
+  py::array_t<double> array({map.ny, map.nx});
+  auto view = array.mutable_unchecked<2>();
+  for (std::size_t iy = 0; iy < map.ny; ++iy)
+    for (std::size_t ix = 0; ix < map.nx; ++ix) view(iy, ix) = scale * map.at(ix, iy);
+  return array;
+}
+
+py::array_t<double> array_of(const std::vector<double>& values, double scale = 1.0) {
+  py::array_t<double> array(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) array.mutable_at(i) = scale * values[i];
+  return array;
+}
+
+// Spheres from a state file, or from arrays 'position' (n, 3) and 'radius' (n,) in metres.
+std::vector<analysis::Sphere> spheres_of(const py::object& state, std::string& name) {
+  if (!py::isinstance<py::dict>(state)) {
+    const std::filesystem::path file = state.cast<std::filesystem::path>();
+    name = file.string();
+    return io::read_spheres(file);
+  }
+  name = "the arrays";
+  const auto position = py::array_t<double, py::array::c_style | py::array::forcecast>(
+      state.cast<py::dict>()["position"]);
+  const auto radius = py::array_t<double, py::array::c_style | py::array::forcecast>(
+      state.cast<py::dict>()["radius"]);
+  if (position.ndim() != 2 || position.shape(1) != 3 || radius.ndim() != 1 ||
+      radius.shape(0) != position.shape(0))
+    throw Error("analyze: the arrays need 'position' of shape (n, 3) and 'radius' of shape (n,)");
+  std::vector<analysis::Sphere> spheres(radius.shape(0));
+  for (std::size_t i = 0; i < spheres.size(); ++i)
+    spheres[i] = {{position.at(i, 0), position.at(i, 1), position.at(i, 2)}, radius.at(i)};
+  return spheres;
+}
+
+py::dict analyze(const py::object& state, const std::vector<double>& window_mm,
+                 double substrate_z_mm, std::optional<double> thickness_um,
+                 double periodic_width_mm, double bin_um, double voxel_um, double pixel_um,
+                 double coverage_threshold_um, double sector_deg,
+                 const std::vector<double>& band_per_mm, bool hann) {
+  analysis::LayerAnalysisSettings s;
+  s.window = analysis::layer_window(window_mm, substrate_z_mm, periodic_width_mm);
+  s.coverage_threshold_m = coverage_threshold_um * 1e-6;
+  s.sector_half_angle_deg = sector_deg;
+  if (band_per_mm.size() != 2 || !(band_per_mm[1] > band_per_mm[0]))
+    throw Error("--band-per-mm: expected min,max with max > min");
+  s.band_min_per_m = band_per_mm[0] * 1e3;
+  s.band_max_per_m = band_per_mm[1] * 1e3;
+  s.hann_window = hann;
+  s.packing = {bin_um * 1e-6, voxel_um * 1e-6};
+  s.pixel_m = pixel_um * 1e-6;
+  if (thickness_um) s.layer_thickness_m = *thickness_um * 1e-6;
+  analysis::require_grid_within_limit(s.window.length(), s.window.width(), s.pixel_m, "--pixel-um");
+  analysis::require_grid_within_limit(s.window.length(), s.window.width(), s.packing.voxel_m,
+                                      "--voxel-um");
+  std::string name;
+  const auto spheres = spheres_of(state, name);
+  analysis::require_particles_in(spheres, s.window, name);
+  analysis::LayerQuality quality;
+  {
+    py::gil_scoped_release unlocked;
+    quality = analysis::analyse_layer(spheres, s);
+  }
+  const auto& d = quality.depth;
+  nlohmann::json metrics = io::layer_metrics(quality, s);
+  metrics["particles"] = spheres.size();
+  return py::dict(py::arg("metrics") = py::module_::import("json").attr("loads")(metrics.dump()),
+                  py::arg("packing_field") = map_array(quality.field.packing_fraction),
+                  py::arg("bin_height_um") = map_array(quality.field.bin_height, 1e6),
+                  py::arg("effective_depth_um") = map_array(quality.effective_depth, 1e6),
+                  py::arg("top_surface_um") = map_array(quality.top_surface, 1e6),
+                  py::arg("packing_map") = map_array(quality.packing_map),
+                  py::arg("cdf") = py::dict(
+                      py::arg("effective_depth_um") = array_of(d.distribution.upper_edge, 1e6),
+                      py::arg("cdf") = array_of(d.distribution.cumulative)),
+                  py::arg("psd") = py::dict(
+                      py::arg("frequency_per_mm") = array_of(d.spectrum.frequency, 1e-3),
+                      py::arg("total_um2_mm") = array_of(d.spectrum.total, 1e15),
+                      py::arg("spreading_um2_mm") = array_of(d.spectrum.spreading, 1e15),
+                      py::arg("transverse_um2_mm") = array_of(d.spectrum.transverse, 1e15)));
+}
+
+}  // namespace
+
+void bind_analysis(py::module_& m) {
+  m.def("analyze", &analyze, py::arg("state"), py::arg("window_mm"),
+        py::arg("substrate_z_mm") = 0.0, py::arg("thickness_um") = py::none(),
+        py::arg("periodic_width_mm") = 0.0, py::arg("bin_um") = 100.0, py::arg("voxel_um") = 2.5,
+        py::arg("pixel_um") = 10.0, py::arg("coverage_threshold_um") = 10.0,
+        py::arg("sector_deg") = 15.0, py::arg("band_per_mm") = std::vector<double>{1.0, 10.0},
+        py::arg("hann") = false,
+        "The layer quality of a particle state, as `spreadsim analyze` measures it: `state` a "
+        "file (CSV or .vtp) or a dict with 'position' (n, 3) and 'radius' (n,) in metres (e.g. "
+        "Run.final_state), `window_mm` (x0, x1, y0, y1). Returns {'metrics': layer.json's "
+        "numbers, 'packing_field', 'bin_height_um', 'effective_depth_um', 'top_surface_um', "
+        "'packing_map': (ny, nx) arrays, rows along y; 'cdf': {effective_depth_um, cdf}; 'psd': "
+        "{frequency_per_mm, total_um2_mm, spreading_um2_mm, transverse_um2_mm}}.");
+}
+
+}  // namespace spreadsim::python

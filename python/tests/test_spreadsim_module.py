@@ -1,0 +1,247 @@
+"""`import spreadsim` against the spreadsim command on the same inputs: the same checks, runs,
+metrics, states, studies, fits and error messages."""
+import csv
+import json
+import os
+import subprocess
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import spreadsim
+
+BINARY = os.environ.get("SPREADSIM_BINARY", "spreadsim")
+SOURCE = Path(os.environ.get("SPREADSIM_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+DROP_DEMO = SOURCE / "scenarios" / "drop_demo" / "drop_demo.toml"
+# What differs between two identical runs.
+TIMINGS = {"wall_time_s", "particle_steps_per_s", "stage_wall_time_s"}
+
+
+def cli(*arguments):
+    done = subprocess.run([BINARY, *map(str, arguments)], capture_output=True, text=True)
+    return done.returncode, done.stdout, done.stderr
+
+
+def write_tiny(folder, duration_s="2e-4", restitution="0.5"):
+    """Two particles falling onto a floor in a 1 mm box: milliseconds per run."""
+    (folder / "particles.csv").write_text(
+        "id,x,y,z,diameter\n1,0.5e-3,0.5e-3,0.1e-3,30e-6\n2,0.3e-3,0.5e-3,0.2e-3,30e-6\n")
+    scenario = folder / "tiny.toml"
+    scenario.write_text(
+        "[domain]\nmin_m = [0.0, 0.0, 0.0]\nmax_m = [1e-3, 1e-3, 1e-3]\n"
+        f"[simulation]\nduration_s = {duration_s}\n[particles]\nfile = \"particles.csv\"\n"
+        f"[material]\nrestitution = {restitution}\n"
+        "[[walls]]\ntype = \"plane\"\npoint_m = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n")
+    return scenario
+
+
+def without_timings(metrics):
+    return {k: v for k, v in metrics.items() if k not in TIMINGS}
+
+
+def test_check_says_what_the_cli_says(tmp_path):
+    scenario = write_tiny(tmp_path)
+    check = spreadsim.Scenario.load(scenario, set={"simulation.duration_s": 3e-4}).check()
+    status, out, _ = cli("run", "--check", scenario, "--set", "simulation.duration_s=3e-4")
+    assert status == 0
+    assert out.startswith(f"{check['name']}: {check['kind']} run of {check['particles']} particles, "
+                          f"0.0003 s simulated in {check['steps']} steps")
+    assert (check["kind"], check["particles"], check["simulated_s"]) == ("explicit", 2, 3e-4)
+
+
+def test_a_run_from_python_is_the_cli_run(tmp_path):
+    scenario = write_tiny(tmp_path)
+    lines = []
+    run = spreadsim.run(spreadsim.Scenario.load(scenario), out=tmp_path / "py", threads=1,
+                        progress=lines.append)
+    status, _, err = cli("run", scenario, "--out", tmp_path / "cli", "--threads", "1")
+    assert status == 0, err
+    assert run.finished and isinstance(run, spreadsim.Run)
+    assert lines and lines[0].startswith("spreadsim run: ")
+    cli_run = spreadsim.Run(tmp_path / "cli")
+    assert without_timings(run.metrics) == without_timings(cli_run.metrics)
+    state = run.final_state
+    assert state["id"].dtype == np.int64 and state["id"].shape == (2,)
+    assert state["position"].shape == (2, 3) and state["position"].dtype == np.float64
+    assert state["velocity"].shape == (2, 3) and state["angular_velocity"].shape == (2, 3)
+    # The arrays are the CLI's final.csv, in SI units (radius = diameter / 2).
+    with open(tmp_path / "cli" / "final.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["id"]) for r in rows] == state["id"].tolist()
+    np.testing.assert_array_equal(state["position"], [[float(r[k]) for k in "xyz"] for r in rows])
+    np.testing.assert_array_equal(state["radius"], [0.5 * float(r["diameter"]) for r in rows])
+    thermo = run.thermo
+    np.testing.assert_array_equal(thermo["kinetic_energy_j"], cli_run.thermo["kinetic_energy_j"])
+    assert thermo["time_s"][-1] == pytest.approx(run.metrics["simulated_time_s"], rel=1e-8)
+    assert 2e-4 <= thermo["time_s"][-1] < 2e-4 + run.metrics["time_step_s"] * (1 + 1e-9)
+    assert run.scenario["material"]["restitution"] == 0.5
+    assert "restitution = 0.5" in run.scenario_toml
+
+
+def test_set_takes_python_values_as_toml(tmp_path):
+    scenario = spreadsim.Scenario.load(
+        write_tiny(tmp_path),
+        set={"simulation.duration_s": 1e-4, "output.frames_every_s": 5e-5, "domain.max_m": [1e-3, 1e-3, 2e-3],
+             "walls.0.type": "plane", "simulation.time_step_s": np.float64(1e-7)},
+        unset=["material.restitution"])
+    text = scenario.to_toml()
+    assert "duration_s = 0.0001" in text and "max_m = [ 0.001, 0.001, 0.002 ]" in text
+    assert "restitution" not in text
+    assert scenario.check()["steps"] == 1000
+
+
+def test_the_run_releases_the_interpreter(tmp_path):
+    """A Python thread goes on counting while the run computes: the lock is not held."""
+    counted, running, done = [0], threading.Event(), threading.Event()
+
+    def count():
+        running.wait()
+        while not done.is_set():
+            counted[0] += 1
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    try:
+        spreadsim.run(spreadsim.Scenario.load(DROP_DEMO, set={"simulation.duration_s": 2e-3}),
+                      out=tmp_path / "drop", threads=1, progress=lambda line: running.set())
+    finally:
+        done.set()
+        running.set()
+        counter.join()
+    assert counted[0] > 1000
+
+
+def test_bad_input_raises_the_clis_message(tmp_path):
+    missing = tmp_path / "missing.toml"
+    with pytest.raises(spreadsim.Error) as raised:
+        spreadsim.Scenario.load(missing)
+    _, _, err = cli("run", missing)
+    assert err.strip() == f"spreadsim: error: {raised.value}"
+    bad = write_tiny(tmp_path, restitution='"soft"')
+    with pytest.raises(spreadsim.Error) as raised:
+        spreadsim.Scenario.load(bad).check()
+    status, _, err = cli("run", "--check", bad)
+    assert status == 1 and err.strip() == f"spreadsim: error: {raised.value}"
+    assert "tiny.toml" in str(raised.value) and "material.restitution" in str(raised.value)
+    with pytest.raises(spreadsim.Error, match="no scenario value"):
+        spreadsim.Scenario.load(bad, set={"material.restitution": {"a": 1}})
+    # An existing run folder is not replaced unless told to.
+    good = spreadsim.Scenario.load(write_tiny(tmp_path))
+    spreadsim.run(good, out=tmp_path / "once")
+    with pytest.raises(spreadsim.Error, match="exists"):
+        spreadsim.run(good, out=tmp_path / "once")
+    assert spreadsim.run(good, out=tmp_path / "once", overwrite=True).finished
+    with pytest.raises(spreadsim.Error, match="threads"):
+        spreadsim.run(good, out=tmp_path / "zero", threads=0)
+    with pytest.raises(spreadsim.Error, match="metrics.json: not there"):
+        spreadsim.Run(tmp_path).metrics
+
+
+def test_analyze_measures_the_layer_the_cli_measures(tmp_path):
+    scenario = write_tiny(tmp_path)
+    # Two spheres resting on the substrate make a layer; the window holds both.
+    run = spreadsim.run(spreadsim.Scenario.load(scenario, set={"simulation.duration_s": 1e-3}), out=tmp_path / "run")
+    state = tmp_path / "run" / "final.csv"
+    window = [0.2, 0.7, 0.3, 0.7]
+    layer = spreadsim.analyze(state, window_mm=window, pixel_um=10, bin_um=100)
+    status, _, err = cli("analyze", state, "--window-mm", ",".join(map(str, window)), "--pixel-um", "10",
+                         "--no-plots", "--out", tmp_path / "analysis")
+    assert status == 0, err
+    printed = json.loads((tmp_path / "analysis" / "layer.json").read_text())
+    for key, value in layer["metrics"].items():
+        assert printed[key] == value, key
+    assert layer["effective_depth_um"].shape == (40, 50)  # rows along y, 10 um pixels
+    assert layer["packing_field"].shape == (4, 5)
+    assert layer["effective_depth_um"].mean() == pytest.approx(layer["metrics"]["effective_depth_mean_um"])
+    assert layer["cdf"]["cdf"][-1] == pytest.approx(1.0)
+    # The same from the arrays of the state.
+    again = spreadsim.analyze(run.final_state, window_mm=window, pixel_um=10, bin_um=100)
+    assert again["metrics"] == layer["metrics"]
+    with pytest.raises(spreadsim.Error) as raised:
+        spreadsim.analyze(state, window_mm=[5, 6, 5, 6])
+    status, _, err = cli("analyze", state, "--window-mm", "5,6,5,6", "--no-plots", "--out", tmp_path / "none")
+    assert status == 1 and err.strip() == f"spreadsim: error: {raised.value}"
+    with pytest.raises(spreadsim.Error, match="4 values"):
+        spreadsim.analyze(state, window_mm=[0, 1])
+
+
+def test_a_study_reads_as_its_summary(tmp_path):
+    write_tiny(tmp_path)
+    study_file = tmp_path / "study.toml"
+    study_file.write_text("name = \"tiny\"\nbase = \"tiny.toml\"\n[[axis]]\n"
+                          "key = \"material.restitution\"\nvalues = [0.5, 0.8]\n")
+    status, _, err = cli("study", study_file, "--out", tmp_path / "study", "--workers", "1", "--quiet")
+    assert status == 0, err
+    study = spreadsim.Study(tmp_path / "study")
+    assert study.name == "tiny"
+    assert study.status() == {"case_0000": "done", "case_0001": "done"}
+    with open(tmp_path / "study" / "summary.csv", newline="") as f:
+        table = list(csv.DictReader(f))
+    for row, line in zip(study.rows, table):
+        assert row["case"] == line["case"] and row["material.restitution"] == line["material.restitution"]
+        assert row["kinetic_energy_j"] == float(line["kinetic_energy_j"])
+    summary = json.loads((tmp_path / "study" / "summary.json").read_text())
+    assert study.summary == summary["cases"]
+
+
+def test_the_wavelength_fit_is_the_clis(tmp_path):
+    runs = tmp_path / "runs.csv"
+    runs.write_text("frequency_hz,amplitude_um,wavelength_mm,traverse_velocity_mm_s\n"
+                    "200,87,0.52,25\n400,87,0.24,25\n600,87,0.17,25\n300,50,0.5,50\n600,50,0.3,50\n")
+    fit = spreadsim.xray.fit_wavelength_file(runs)
+    status, out, _ = cli("xray", "fit-wavelength", runs)
+    assert status == 0
+    printed = dict(line.split(": ", 1) for line in out.splitlines() if line.startswith("c_f_") or line.startswith("r_"))
+    assert fit["c_f_mm_um_per_s"] == pytest.approx(float(printed["c_f_mm_um_per_s"]), rel=1e-5)
+    assert fit["r_squared"] == pytest.approx(float(printed["r_squared"]), rel=1e-5)
+    assert [v["traverse_velocity_mm_s"] for v in fit["by_traverse_velocity"]] == [25.0, 50.0]
+    # Exact data give back their C_f.
+    exact = spreadsim.xray.fit_wavelength([200, 400], [87, 87], [0.5, 0.25])
+    assert exact["c_f_mm_um_per_s"] == pytest.approx(8700.0) and exact["r_squared"] == pytest.approx(1.0)
+    with pytest.raises(spreadsim.Error, match="one length"):
+        spreadsim.xray.fit_wavelength([200], [87, 87], [0.5])
+
+
+def test_a_spreading_run_and_the_example_that_plots_it(tmp_path):
+    """The study demo's small spreading case from Python, then docs/python/analyze_demo.py on it."""
+    lines = []
+    run = spreadsim.run(spreadsim.Scenario.load(SOURCE / "scenarios" / "study_demo" / "base.toml"),
+                        out=tmp_path / "spread", progress=lines.append)
+    assert run.finished and any("spread" in line for line in lines)
+    assert run.metrics["particles"] == run.final_state["id"].shape[0]
+    assert set(run.thermo["stage"]) >= {"spread"}
+    example = SOURCE / "docs" / "python" / "analyze_demo.py"
+    done = subprocess.run(["/usr/bin/python3", str(example), str(tmp_path / "spread")], capture_output=True,
+                          text=True, env={**os.environ})
+    assert done.returncode == 0, done.stderr
+    printed = dict(line.split(": ", 1) for line in done.stdout.splitlines() if ": " in line)
+    assert float(printed["packing_fraction_mean"]) == pytest.approx(run.metrics["packing_fraction_mean"], rel=1e-12)
+    assert (tmp_path / "spread" / "python_analysis.png").exists()
+
+
+def test_the_powder_fit_and_sample_are_the_clis(tmp_path):
+    fit = spreadsim.powder.fit(23.4, 31.5, 43.4)
+    status, out, _ = cli("powder", "fit", "--d10-um", 23.4, "--d50-um", 31.5, "--d90-um", 43.4,
+                         "--cutoff-um", 88, "--sample", 500, "--seed", 3, "--out", tmp_path / "d.csv")
+    assert status == 0
+    assert f"sigma_ln: {fit['sigma_ln']:.4f}" in out
+    assert f"median, number basis: {fit['median_number_um']:.3f} um" in out
+    assert f"median, volume basis: {fit['median_volume_um']:.3f} um" in out
+    assert fit["percentiles"]["D50"]["given_um"] == pytest.approx(31.5)
+    drawn = spreadsim.powder.sample(500, fit["median_number_um"], fit["sigma_ln"], cutoff_um=88, seed=3)
+    written = np.loadtxt(tmp_path / "d.csv", skiprows=1) * 1e6
+    np.testing.assert_allclose(drawn, written, rtol=1e-12)
+    assert drawn.max() < 88 and drawn.shape == (500,)
+    with pytest.raises(spreadsim.Error, match="basis"):
+        spreadsim.powder.fit(23.4, 31.5, 43.4, basis="mass")
+
+
+def test_everything_says_what_it_does():
+    for item in (spreadsim, spreadsim.run, spreadsim.Scenario.load, spreadsim.Scenario.check,
+                 spreadsim.Run, spreadsim.Run.state, spreadsim.Study, spreadsim.Study.status,
+                 spreadsim.xray.fit_wavelength, spreadsim.powder.fit, spreadsim.powder.sample,
+                 spreadsim.analyze, spreadsim.Error):
+        assert item.__doc__ and len(item.__doc__) > 20, item
+    assert spreadsim.__version__ and spreadsim.default_scenario().exists()
