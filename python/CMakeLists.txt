@@ -1,7 +1,8 @@
 # `import spreadsim`: the C++ libraries bound with pybind11, built into python/ of the build tree
 # and installed into <prefix>/lib/python3.X/site-packages (the user site under ~/.local).
 pybind11_add_module(spreadsim_python module.cpp scenario_bindings.cpp result_bindings.cpp
-                    analysis_bindings.cpp powder_bindings.cpp xray_bindings.cpp)
+                    analysis_bindings.cpp powder_bindings.cpp kinematics_bindings.cpp
+                    xray_bindings.cpp)
 set_target_properties(spreadsim_python PROPERTIES OUTPUT_NAME spreadsim
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(spreadsim_python PRIVATE spreadsim_study spreadsim_process)

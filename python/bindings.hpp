@@ -12,6 +12,8 @@ void bind_results(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 // spreadsim.powder: the size distribution's fit and sample.
 void bind_powder(pybind11::module_& powder);
+// spreadsim.kinematics: kinematic equivalence.
+void bind_kinematics(pybind11::module_& kinematics);
 // spreadsim.xray: the defect-wavelength fit.
 void bind_xray(pybind11::module_& xray);
 

@@ -16,8 +16,8 @@ PYBIND11_MODULE(spreadsim, m) {
       "Run() and Study() read what a run or a study left there (metrics, thermo time series,\n"
       "particle states as numpy arrays, summaries); analyze() measures a layer (packing field,\n"
       "effective depth, CDF, PSD); powder.fit() and .sample() make size distributions;\n"
-      "xray.fit_wavelength() fits C_f. Errors raise spreadsim.Error\n"
-      "(RunFailed, Stopped) with the CLI's messages.";
+      "kinematics.equivalent() gives equivalent oscillations; xray.fit_wavelength() fits C_f.\n"
+      "Errors raise spreadsim.Error (RunFailed, Stopped) with the CLI's messages.";
   m.attr("__version__") = spreadsim::build_info::version;
   m.attr("commit") = spreadsim::build_info::commit();
   // The most derived last: pybind11 tries the translators newest first.
@@ -35,6 +35,9 @@ PYBIND11_MODULE(spreadsim, m) {
   auto powder =
       m.def_submodule("powder", "Powder size distributions: the log-normal fit, samples.");
   spreadsim::python::bind_powder(powder);
+  auto kinematics = m.def_submodule(
+      "kinematics", "Tool kinematics: oscillations equivalent to a counter-rotation.");
+  spreadsim::python::bind_kinematics(kinematics);
   auto xray = m.def_submodule("xray", "X-ray analysis of layers: the defect-wavelength fit.");
   spreadsim::python::bind_xray(xray);
 }

@@ -238,10 +238,27 @@ def test_the_powder_fit_and_sample_are_the_clis(tmp_path):
         spreadsim.powder.fit(23.4, 31.5, 43.4, basis="mass")
 
 
+def test_the_kinematic_equivalence_is_the_clis():
+    eq = spreadsim.kinematics.equivalent(500, amplitude_deg=1.0, amplitude_mm=0.087)
+    status, out, _ = cli("kinematics", "equivalent", "--rpm", 500, "--amplitude-deg", 1, "--amplitude-mm", 0.087)
+    assert status == 0
+    assert f"surface speed: {eq['surface_speed_m_s']:.6g} m/s" in out
+    angular, transverse = eq["angular_oscillation"], eq["transverse_oscillation"]
+    assert f"(arc {angular['arc_mm']:.6g} mm), frequency {angular['frequency_hz']:.6g} Hz" in out
+    assert f"amplitude 0.087 mm, frequency {transverse['frequency_hz']:.6g} Hz" in out
+    # The same peak surface speed: 2 pi f u0 = omega R.
+    assert 2 * np.pi * transverse["frequency_hz"] * 0.087e-3 == pytest.approx(eq["surface_speed_m_s"])
+    with pytest.raises(spreadsim.Error, match="amplitude"):
+        spreadsim.kinematics.equivalent(500)
+    with pytest.raises(spreadsim.Error, match="rpm: must be positive"):
+        spreadsim.kinematics.equivalent(-1, amplitude_mm=0.087)
+
+
 def test_everything_says_what_it_does():
     for item in (spreadsim, spreadsim.run, spreadsim.Scenario.load, spreadsim.Scenario.check,
                  spreadsim.Run, spreadsim.Run.state, spreadsim.Study, spreadsim.Study.status,
                  spreadsim.xray.fit_wavelength, spreadsim.powder.fit, spreadsim.powder.sample,
+                 spreadsim.kinematics.equivalent,
                  spreadsim.analyze, spreadsim.Error):
         assert item.__doc__ and len(item.__doc__) > 20, item
     assert spreadsim.__version__ and spreadsim.default_scenario().exists()
