@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -99,11 +100,15 @@ class RunView {
   }
   py::dict thermo() const { return thermo_columns(folder_ / "thermo.csv"); }
   py::dict state(const std::string& name) const { return particle_arrays(folder_ / name); }
+  // The particles' frames; their numbers are zero-padded, so the name order is the time order
+  // (the bodies' frames beside them are left out).
   std::vector<fs::path> frames() const {
     std::vector<fs::path> files;
     if (fs::is_directory(folder_ / "frames"))
       for (const auto& entry : fs::directory_iterator(folder_ / "frames"))
-        if (entry.path().extension() == ".vtp") files.push_back(entry.path());
+        if (entry.path().extension() == ".vtp" &&
+            entry.path().filename().string().starts_with("particles_"))
+          files.push_back(entry.path());
     std::sort(files.begin(), files.end());
     return files;
   }
@@ -119,17 +124,24 @@ class StudyView {
   py::object summary_json() const {
     return json_of(folder_ / "summary.json", "a study writes it when it ends");
   }
-  // Each case's state as its folder says it now (summary.json is as the study last ended).
+  // Each case's state as its folder says it now: the cases summary.json lists (pending ones
+  // included) and any other the cases/ folder holds (a study that has not ended yet). Reads only.
   py::dict status() const {
-    const study::CaseStore store(folder_);
+    if (!fs::is_directory(folder_ / "cases"))
+      throw Error((folder_ / "cases").string() + ": not there; is this a study folder?");
+    std::set<std::string> names;
+    if (fs::exists(folder_ / "summary.json"))
+      for (const auto& c : py::list(summary_json()["cases"]))
+        names.insert(c["case"].cast<std::string>());
+    for (const auto& entry : fs::directory_iterator(folder_ / "cases"))
+      if (const std::string name = entry.path().stem().string(); name.starts_with("case_"))
+        names.insert(name);
+    const study::CaseStore store(folder_);  // cases/ exists: nothing is written
     py::dict states;
-    std::size_t index = 0;
-    const py::list cases = summary_json()["cases"];
-    for (const auto& c : cases) {
+    for (const auto& name : names) {
       study::StudyCase study_case;
-      study_case.index = index++;
-      study_case.name = c["case"].cast<std::string>();
-      states[py::str(study_case.name)] = study::to_string(store.state(study_case));
+      study_case.name = name;
+      states[py::str(name)] = study::to_string(store.state(study_case));
     }
     return states;
   }
@@ -177,7 +189,8 @@ void bind_results(py::module_& m) {
           "final_state", [](const RunView& r) { return r.state("final.csv"); },
           "state('final.csv'): the particles at the end of the run.")
       .def_property_readonly("frames", &RunView::frames,
-                             "The ParaView frames (frames/*.vtp), in time order.")
+                             "The particles' ParaView frames (frames/particles_*.vtp), in time "
+                             "order.")
       .def("__repr__", [](const RunView& r) {
         return "spreadsim.Run('" + r.path().string() + "'" + (r.finished() ? "" : ", unfinished") +
                ")";
@@ -196,8 +209,8 @@ void bind_results(py::module_& m) {
           "rows", [](const StudyView& s) { return flat_rows(s.summary_json()); },
           "The cases as flat dicts, each parameter beside the metrics (summary.csv's columns).")
       .def("status", &StudyView::status,
-           "Each case's state as its folder says it now: done, running, partial, failed or "
-           "pending.")
+           "Each case's state as its folder says it now (done, running, partial, failed or "
+           "pending), also while the study runs; reads only.")
       .def(
           "to_dataframe",
           [](const StudyView& s) {

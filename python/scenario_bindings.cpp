@@ -5,8 +5,10 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <streambuf>
 #include <string>
@@ -16,6 +18,7 @@
 #include "core/config.hpp"
 #include "core/data_dir.hpp"
 #include "core/error.hpp"
+#include "core/idle_cores.hpp"
 #include "process/run_document.hpp"
 #include "process/scenario_check.hpp"
 
@@ -155,10 +158,14 @@ py::object run(const Scenario& scenario, const std::optional<fs::path>& out,
     stream.emplace(&*lines);
     options.progress = &*stream;
   }
-  const ThreadsForRun threads_for_run(threads);
   process::SpreadingOutcome outcome;
   {
     py::gil_scoped_release unlocked;
+    // One run at a time: a run's Ctrl-C handling (StopSignals) and its thread count are the
+    // process's, so runs started from several Python threads queue here.
+    static std::mutex one_run_at_a_time;
+    const std::lock_guard<std::mutex> lock(one_run_at_a_time);
+    const ThreadsForRun threads_for_run(threads);
     outcome = process::run_document(document, options);
   }
   if (lines && lines->error()) std::rethrow_exception(lines->error());
@@ -193,17 +200,20 @@ void bind_scenario(py::module_& m) {
                std::to_string(s.overrides().size()) + " set, " + std::to_string(s.unset().size()) +
                " unset)";
       });
-  m.def("run", &run, py::arg("scenario"), py::arg("out") = py::none(),
-        py::arg("threads") = py::none(), py::arg("progress") = py::none(),
-        py::arg("overwrite") = false, py::arg("pause_at_s") = py::none(),
-        py::arg("preparation_only") = false, py::arg("from_preparation") = py::none(),
-        "Runs the scenario into `out` (default runs/<name>) as `spreadsim run` does and returns "
-        "its spreadsim.Run. The interpreter's lock is released while it runs; `progress`, a "
-        "callable, gets each progress line. `threads`: OpenMP threads for this run. A spreading "
-        "run may pause at `pause_at_s` (a checkpoint; continue with `spreadsim run --restart`), "
-        "prepare its powder only, or start `from_preparation`. Raises spreadsim.Error when it "
-        "cannot start (an existing `out` needs overwrite=True), spreadsim.RunFailed when it "
-        "goes unstable.");
+  m.def(
+      "run", &run, py::arg("scenario"), py::arg("out") = py::none(),
+      py::arg("threads") = py::none(), py::arg("progress") = py::none(),
+      py::arg("overwrite") = false, py::arg("pause_at_s") = py::none(),
+      py::arg("preparation_only") = false, py::arg("from_preparation") = py::none(),
+      "Runs the scenario into `out` (default runs/<name>) as `spreadsim run` does and returns "
+      "its spreadsim.Run. The interpreter's lock is released while it runs; `progress`, a "
+      "callable, gets each progress line; runs started from several threads run one after another. "
+      "`threads`: OpenMP threads for this run (default: OMP_NUM_THREADS, else the idle cores). "
+      "A spreading "
+      "run may pause at `pause_at_s` (a checkpoint; continue with `spreadsim run --restart`), "
+      "prepare its powder only, or start `from_preparation`. Raises spreadsim.Error when it "
+      "cannot start (an existing `out` needs overwrite=True), spreadsim.RunFailed when it "
+      "goes unstable.");
   m.def(
       "default_scenario",
       [] { return data_dir() / "scenarios/spreading_demo/spreading_demo.toml"; },

@@ -147,6 +147,42 @@ TEST_F(ReportCli, AnImageSetGoesBesideTheCaseSpreadAsItWas) {
   EXPECT_NE(html.find("experiment: 1 transverse-oscillation runs"), std::string::npos);
 }
 
+TEST_F(ReportCli, ASetGoesOnlyBesideCasesOfItsTraverseVelocity) {
+  const fs::path study = write_study();
+  write("study/summary.json", R"({"study": "speeds", "cases": [
+    {"case": "case_0000", "state": "done", "frequency_hz": 200.0, "amplitude_um": 87.0,
+     "traverse_velocity_mm_s": 25.0, "coverage": 0.875},
+    {"case": "case_0001", "state": "done", "frequency_hz": 200.0, "amplitude_um": 87.0,
+     "traverse_velocity_mm_s": 50.0, "coverage": 0.7}]})");
+  const fs::path set = write_set();
+  write("set/summary.json", R"({"sets": [{"set": "set_01", "frequency_hz": 200.0,
+    "amplitude_um": 87.0, "traverse_velocity_mm_s": 50.0, "coverage": 0.8}]})");
+  ASSERT_EQ(run("report " + study.string() + " --experiment " + set.string() +
+                " --no-plots --out " + (dir_ / "report").string()),
+            0)
+      << stderr_text();
+  EXPECT_NE(page().find("<td>set_01</td><td>case_0001</td>"), std::string::npos) << page();
+  EXPECT_EQ(page().find("<td>set_01</td><td>case_0000</td>"), std::string::npos);
+}
+
+TEST_F(ReportCli, NothingButAnOlderReportIsReplaced) {
+  const fs::path study = write_study();
+  const auto report_into = [&](const fs::path& out) {
+    return run("report " + study.string() + " --no-plots --out " + out.string());
+  };
+  write("theirs/notes.txt", "keep me");
+  EXPECT_EQ(report_into(dir_ / "theirs"), 1);
+  EXPECT_NE(stderr_text().find("holds no report (index.html)"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "theirs" / "notes.txt"));
+  EXPECT_EQ(report_into(study), 1);
+  EXPECT_EQ(report_into(dir_), 1);
+  EXPECT_NE(stderr_text().find("is or holds the study"), std::string::npos);
+  EXPECT_TRUE(fs::exists(study / "summary.json"));
+  // An older report is replaced.
+  ASSERT_EQ(report_into(dir_ / "report"), 0) << stderr_text();
+  EXPECT_EQ(report_into(dir_ / "report"), 0) << stderr_text();
+}
+
 TEST_F(ReportCli, FoldersWithoutASummaryOrWithABadOneWriteNothing) {
   const fs::path out = dir_ / "report";
   fs::create_directories(dir_ / "empty");

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -32,6 +33,22 @@ std::string utc_now() {
   return text;
 }
 
+// The report replaces an older report at `out`, never anything else: not a folder without
+// index.html, not the study or the experiment, nor a folder holding them.
+void require_replaceable(const fs::path& out, const report::StudyReportInputs& inputs) {
+  const auto inside = [&](const fs::path& folder) {
+    const fs::path a = fs::weakly_canonical(folder), o = fs::weakly_canonical(out);
+    const auto [end, _] = std::mismatch(o.begin(), o.end(), a.begin(), a.end());
+    return end == o.end();
+  };
+  if (inside(inputs.study) || (inputs.experiment && inside(*inputs.experiment)))
+    throw Error("--out " + out.string() +
+                " is or holds the study or the image set; name a folder of its own");
+  if (fs::exists(out) && !fs::exists(out / "index.html"))
+    throw Error("--out " + out.string() +
+                " exists and holds no report (index.html); name another folder");
+}
+
 void require_summary(const fs::path& folder, const std::string& what) {
   if (!fs::exists(folder / "summary.json"))
     throw Error((folder / "summary.json").string() + ": not there; " + what);
@@ -46,7 +63,8 @@ void draw(report::StudyReportInputs& inputs, const std::string& script,
     inputs.figures.push_back({png, caption});
   else
     inputs.missing_figures.push_back("No figure by tools/" + script +
-                                     ": it needs Debian's python3-matplotlib.");
+                                     ": it failed (it needs Debian's python3-matplotlib; run it "
+                                     "by hand to see its error).");
 }
 
 void draw_figures(report::StudyReportInputs& inputs, const fs::path& folder) {
@@ -71,6 +89,7 @@ void report_command(const ReportArguments& a) {
                     "an image set's folder holds it (`spreadsim xray analyze-set`)");
   }
   const fs::path out = a.out.empty() ? inputs.study / "report" : fs::path(a.out);
+  require_replaceable(out, inputs);
   io::RunFolder folder(out);
   if (!a.no_plots) draw_figures(inputs, folder.path());
   inputs.made_at = utc_now();
@@ -95,7 +114,9 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--experiment", a->experiment,
                   "An image set's folder (`spreadsim xray analyze-set`) to put beside the study")
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out", a->out, "Folder to write index.html into (default: STUDY/report)");
+  cmd->add_option("--out", a->out,
+                  "Folder to write index.html into, replacing an older report there (default: "
+                  "STUDY/report)");
   cmd->add_flag("--no-plots", a->no_plots, "No figures by the tools/ scripts (matplotlib)");
   cmd->callback([a] { report_command(*a); });
 }

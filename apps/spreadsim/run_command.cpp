@@ -9,7 +9,6 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/idle_cores.hpp"
-#include "io/checkpoint.hpp"
 #include "io/run_folder.hpp"
 #include "process/run_document.hpp"
 #include "process/scenario_check.hpp"

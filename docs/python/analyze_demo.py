@@ -3,8 +3,9 @@
 
 Usage: python3 docs/python/analyze_demo.py [RUN_FOLDER] [--out PNG]
 RUN_FOLDER: a finished spreading run (default runs/spreading_demo, which `spreadsim run` makes).
-Writes RUN_FOLDER/python_analysis.png: the effective-depth map, its CDF and directional PSD, and
-the kinetic energy over the run, and prints the layer's numbers."""
+Measures the layer again from the final state's arrays with the run's own settings (so the
+numbers are the run's), prints them and writes RUN_FOLDER/python_analysis.png: the effective-depth
+map, its CDF and directional PSD, and the kinetic energy over the run."""
 import argparse
 from pathlib import Path
 
@@ -23,9 +24,17 @@ def main():
     a = parser.parse_args()
     run = spreadsim.Run(a.run)
     metrics = run.metrics
-    # The layer again, from the final state's arrays, in the window the run judged it in.
-    layer = spreadsim.analyze(run.final_state, window_mm=metrics["window_mm"],
-                              periodic_width_mm=metrics["periodic_width_mm"])
+    # The layer again, as the run's own analysis judged it: the particles up to the layer top,
+    # in the run's window, with its pixel, bin and statistics settings (all in metrics.json).
+    state = run.final_state
+    below_top = state["position"][:, 2] <= run.scenario["analysis"]["layer_top_um"] * 1e-6
+    layer = spreadsim.analyze({"position": state["position"][below_top], "radius": state["radius"][below_top]},
+                              window_mm=metrics["window_mm"], substrate_z_mm=metrics["substrate_z_mm"],
+                              periodic_width_mm=metrics["periodic_width_mm"], pixel_um=metrics["pixel_um"][0],
+                              bin_um=metrics["bin_size_um"][0], voxel_um=metrics["voxel_um"],
+                              coverage_threshold_um=metrics["coverage_threshold_um"],
+                              sector_deg=metrics["psd_sector_half_angle_deg"],
+                              band_per_mm=metrics["psd_band_per_mm"], hann=metrics["psd_hann_window"])
     m = layer["metrics"]
     for key in ("particles", "packing_fraction_mean", "mean_layer_height_um", "coverage",
                 "effective_depth_mean_um", "psd_peak_wavelength_mm_total"):

@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -93,24 +94,36 @@ def test_set_takes_python_values_as_toml(tmp_path):
 
 
 def test_the_run_releases_the_interpreter(tmp_path):
-    """A Python thread goes on counting while the run computes: the lock is not held."""
-    counted, running, done = [0], threading.Event(), threading.Event()
+    """A Python thread goes on while the run computes: it stamps the time through the middle of
+    the run, which it could not do if the run held the interpreter's lock."""
+    stamps, done = [], threading.Event()
 
-    def count():
-        running.wait()
+    def stamp():
         while not done.is_set():
-            counted[0] += 1
+            stamps.append(time.monotonic())
+            time.sleep(1e-3)
 
-    counter = threading.Thread(target=count)
-    counter.start()
+    stamper = threading.Thread(target=stamp)
+    stamper.start()
+    start = time.monotonic()
     try:
         spreadsim.run(spreadsim.Scenario.load(DROP_DEMO, set={"simulation.duration_s": 2e-3}),
-                      out=tmp_path / "drop", threads=1, progress=lambda line: running.set())
+                      out=tmp_path / "drop", threads=1)
     finally:
+        end = time.monotonic()
         done.set()
-        running.set()
-        counter.join()
-    assert counted[0] > 1000
+        stamper.join()
+    middle = [t for t in stamps if start + 0.2 * (end - start) < t < end - 0.2 * (end - start)]
+    assert end - start > 0.02 and len(middle) >= 5, (end - start, len(middle))
+
+
+def test_a_progress_callback_that_raises_is_raised_after_the_run(tmp_path):
+    def refuse(line):
+        raise RuntimeError("no more lines")
+
+    with pytest.raises(RuntimeError, match="no more lines"):
+        spreadsim.run(spreadsim.Scenario.load(write_tiny(tmp_path)), out=tmp_path / "run", progress=refuse)
+    assert spreadsim.Run(tmp_path / "run").finished  # the run went on to its end
 
 
 def test_bad_input_raises_the_clis_message(tmp_path):
@@ -135,6 +148,8 @@ def test_bad_input_raises_the_clis_message(tmp_path):
     assert spreadsim.run(good, out=tmp_path / "once", overwrite=True).finished
     with pytest.raises(spreadsim.Error, match="threads"):
         spreadsim.run(good, out=tmp_path / "zero", threads=0)
+    with pytest.raises(spreadsim.Error, match="pause-at-s must be positive"):
+        spreadsim.run(good, out=tmp_path / "paused", pause_at_s=0.0)
     with pytest.raises(spreadsim.Error, match="metrics.json: not there"):
         spreadsim.Run(tmp_path).metrics
 
@@ -179,11 +194,19 @@ def test_a_study_reads_as_its_summary(tmp_path):
     assert study.status() == {"case_0000": "done", "case_0001": "done"}
     with open(tmp_path / "study" / "summary.csv", newline="") as f:
         table = list(csv.DictReader(f))
+    assert len(study.rows) == len(table) == 2
     for row, line in zip(study.rows, table):
         assert row["case"] == line["case"] and row["material.restitution"] == line["material.restitution"]
         assert row["kinetic_energy_j"] == float(line["kinetic_energy_j"])
     summary = json.loads((tmp_path / "study" / "summary.json").read_text())
     assert study.summary == summary["cases"]
+    # While a study runs there is no summary yet: the folder alone says the states, and nothing
+    # is written to it.
+    (tmp_path / "study" / "summary.json").unlink()
+    (tmp_path / "study" / "cases" / "case_0001" / "metrics.json").unlink()
+    before = sorted(p.name for p in (tmp_path / "study" / "cases").iterdir())
+    assert study.status() == {"case_0000": "done", "case_0001": "pending"}
+    assert sorted(p.name for p in (tmp_path / "study" / "cases").iterdir()) == before
 
 
 def test_the_wavelength_fit_is_the_clis(tmp_path):
@@ -207,11 +230,15 @@ def test_the_wavelength_fit_is_the_clis(tmp_path):
 def test_a_spreading_run_and_the_example_that_plots_it(tmp_path):
     """The study demo's small spreading case from Python, then docs/python/analyze_demo.py on it."""
     lines = []
-    run = spreadsim.run(spreadsim.Scenario.load(SOURCE / "scenarios" / "study_demo" / "base.toml"),
+    run = spreadsim.run(spreadsim.Scenario.load(SOURCE / "scenarios" / "study_demo" / "base.toml",
+                                                set={"output.frames_every_s": 0.02}),
                         out=tmp_path / "spread", progress=lines.append)
     assert run.finished and any("spread" in line for line in lines)
     assert run.metrics["particles"] == run.final_state["id"].shape[0]
     assert set(run.thermo["stage"]) >= {"spread"}
+    frames = run.frames  # the particles' frames only, in time order
+    assert frames and all(f.name.startswith("particles_") for f in frames) and frames == sorted(frames)
+    assert len(frames) == (tmp_path / "spread" / "particles.pvd").read_text().count("<DataSet")
     example = SOURCE / "docs" / "python" / "analyze_demo.py"
     done = subprocess.run(["/usr/bin/python3", str(example), str(tmp_path / "spread")], capture_output=True,
                           text=True, env={**os.environ})

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "io/checkpoint.hpp"
 #include "process/explicit_scenario.hpp"
 #include "process/run_scenario.hpp"
@@ -10,6 +11,18 @@
 
 namespace spreadsim::process {
 namespace {
+
+// A fresh run never takes the place of what is there unless told to: a finished run (or anything
+// else) at `out` needs `overwrite`, and an unfinished run's checkpoint is never thrown away.
+void refuse_to_replace(const std::filesystem::path& out, bool overwrite) {
+  const std::filesystem::path partial = out.string() + ".partial";
+  if (io::has_checkpoint(partial))
+    throw Error(partial.string() +
+                " holds an unfinished run: continue it with `spreadsim run --restart " +
+                partial.string() + "`, or remove that folder to start afresh");
+  if (std::filesystem::exists(out) && !overwrite)
+    throw Error(out.string() + " exists: name another --out, or give --overwrite to replace it");
+}
 
 SpreadingOutcome run_spreading_document(ConfigDocument& document,
                                         const DocumentRunOptions& options) {
@@ -54,17 +67,9 @@ SpreadingOutcome run_explicit_document(ConfigDocument& document,
 
 }  // namespace
 
-void refuse_to_replace(const std::filesystem::path& out, bool overwrite) {
-  const std::filesystem::path partial = out.string() + ".partial";
-  if (io::has_checkpoint(partial))
-    throw Error(partial.string() +
-                " holds an unfinished run: continue it with `spreadsim run --restart " +
-                partial.string() + "`, or remove that folder to start afresh");
-  if (std::filesystem::exists(out) && !overwrite)
-    throw Error(out.string() + " exists: name another --out, or give --overwrite to replace it");
-}
-
 SpreadingOutcome run_document(ConfigDocument& document, const DocumentRunOptions& options) {
+  if (options.pause_at_s && !(*options.pause_at_s > 0.0))
+    throw Error("--pause-at-s must be positive, got " + format_number(*options.pause_at_s));
   return is_spreading_scenario(document) ? run_spreading_document(document, options)
                                          : run_explicit_document(document, options);
 }

@@ -21,10 +21,9 @@ struct DocumentRunOptions {
 
 // A fresh run never takes the place of what is there unless told to: a finished run (or anything
 // else) at `out` needs `overwrite`, and an unfinished run's checkpoint is never thrown away.
-void refuse_to_replace(const std::filesystem::path& out, bool overwrite);
-
-// Throws spreadsim::Error for what cannot be run (and the spreading options given to an explicit
-// scenario), RunFailed when the run goes unstable. An explicit run's outcome is always finished.
+// Throws spreadsim::Error for that, for what cannot be run (and the spreading options given to an
+// explicit scenario), RunFailed when the run goes unstable. An explicit run's outcome is always
+// finished.
 SpreadingOutcome run_document(ConfigDocument& document, const DocumentRunOptions& options);
 
 }  // namespace spreadsim::process

@@ -1,6 +1,7 @@
 #include "report/html_page.hpp"
 
 #include <array>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -41,7 +42,7 @@ std::string read_png(const std::filesystem::path& file) {
 }
 
 bool reads_as_number(const std::string& cell) {
-  if (cell.empty()) return false;
+  if (cell.empty() || std::isspace(static_cast<unsigned char>(cell.front()))) return false;
   char* end = nullptr;
   std::strtod(cell.c_str(), &end);
   return *end == '\0' || *end == ' ';  // "0.37" and "0.37 ± 0.02"

@@ -107,11 +107,12 @@ void finished_since(HtmlPage& page, const fs::path& study, const json& cases) {
               "the report.");
 }
 
-void overview(HtmlPage& page, const StudyReportInputs& inputs, const json& summary) {
+void overview(HtmlPage& page, const StudyReportInputs& inputs, const json& summary,
+              const json& cases) {
   std::map<std::string, int> states;
   double wall_time_s = 0.0;
   std::set<std::string> run_by;
-  for (const auto& c : summary["cases"]) {
+  for (const auto& c : cases) {
     ++states[c.value("state", "unknown")];
     if (!is_done(c)) continue;
     wall_time_s += c.value("wall_time_s", 0.0);
@@ -129,10 +130,10 @@ void overview(HtmlPage& page, const StudyReportInputs& inputs, const json& summa
   for (const auto& version : run_by) runs += (runs.empty() ? "" : "; ") + version;
   page.facts({{"study folder", fs::absolute(inputs.study).lexically_normal().string()},
               {"base scenario", summary.value("base", "")},
-              {"cases", std::to_string(summary["cases"].size()) + ": " + counts},
+              {"cases", std::to_string(cases.size()) + ": " + counts},
               {"wall time of the finished cases", duration_text(wall_time_s)},
               {"cases run by", runs.empty() ? "no finished case" : runs}});
-  finished_since(page, inputs.study, summary["cases"]);
+  finished_since(page, inputs.study, cases);
 }
 
 void figures(HtmlPage& page, const StudyReportInputs& inputs) {
@@ -226,19 +227,27 @@ bool same_value(const json& a, const json& b) {
   return std::abs(a.get<double>() - b.get<double>()) <= 1e-6 * std::abs(b.get<double>());
 }
 
-// The finished case spread as the set was: the same frequency and amplitude (neither, for a set
-// spread without oscillation and a case of no kinematics).
-const json* matching_case(const json& set, const json& cases) {
+// A value both sides give must agree; one side without it does not decide.
+bool agrees(const json& set, const json& c, const char* key) {
+  const json a = set.value(key, json()), b = c.value(key, json());
+  return a.is_null() || b.is_null() || same_value(a, b);
+}
+
+// The finished cases spread as the set was: the same frequency, amplitude and traverse velocity
+// (where both give one); a set spread without oscillation goes with the cases of no kinematics.
+std::vector<const json*> matching_cases(const json& set, const json& cases) {
+  std::vector<const json*> matches;
   for (const auto& c : cases) {
-    if (!is_done(c)) continue;
+    if (!is_done(c) || !agrees(set, c, "traverse_velocity_mm_s")) continue;
     const bool still = c.value("kinematics_type", "") == "none";
-    if (set.value("frequency_hz", json()).is_null()
+    const bool same_motion =
+        set.value("frequency_hz", json()).is_null()
             ? still
             : same_value(c.value("frequency_hz", json()), set["frequency_hz"]) &&
-                  same_value(c.value("amplitude_um", json()), set.value("amplitude_um", json())))
-      return &c;
+                  same_value(c.value("amplitude_um", json()), set.value("amplitude_um", json()));
+    if (same_motion) matches.push_back(&c);
   }
-  return nullptr;
+  return matches;
 }
 
 void experiment_against_simulation(HtmlPage& page, const json& sets, const json& cases) {
@@ -249,22 +258,23 @@ void experiment_against_simulation(HtmlPage& page, const json& sets, const json&
       "set's nominal thickness (an X-ray image gives no layer height); the simulation's "
       "own, over its actual mean layer height, beside it.");
   Rows rows;
-  for (const auto& set : sets) {
-    const json* c = matching_case(set, cases);
-    if (!c) continue;
-    const double nominal_um = set.value("nominal_thickness_um", 0.0);
-    const json simulated_depth = c->value("effective_depth_mean_um", json());
-    rows.push_back(
-        {set.value("set", ""), c->value("case", ""), cell(set.value("coverage", json())),
-         cell(c->value("coverage", json())), cell(set.value("effective_depth_mean_um", json())),
-         cell(simulated_depth), cell(set.value("packing_fraction_mean", json())),
-         simulated_depth.is_number() && nominal_um > 0.0
-             ? format_number(simulated_depth.get<double>() / nominal_um)
-             : "",
-         cell(c->value("packing_fraction_mean", json())), cell(set.value("wavelength_mm", json())),
-         cell(c->value("wavelength_mm", json()))});
-  }
-  if (rows.empty()) return page.note("no set matches a finished case in frequency and amplitude");
+  for (const auto& set : sets)
+    for (const json* c : matching_cases(set, cases)) {
+      const double nominal_um = set.value("nominal_thickness_um", 0.0);
+      const json simulated_depth = c->value("effective_depth_mean_um", json());
+      rows.push_back(
+          {set.value("set", ""), c->value("case", ""), cell(set.value("coverage", json())),
+           cell(c->value("coverage", json())), cell(set.value("effective_depth_mean_um", json())),
+           cell(simulated_depth), cell(set.value("packing_fraction_mean", json())),
+           simulated_depth.is_number() && nominal_um > 0.0
+               ? format_number(simulated_depth.get<double>() / nominal_um)
+               : "",
+           cell(c->value("packing_fraction_mean", json())),
+           cell(set.value("wavelength_mm", json())), cell(c->value("wavelength_mm", json()))});
+    }
+  if (rows.empty())
+    return page.note(
+        "no set matches a finished case in frequency, amplitude and traverse velocity");
   page.table({"set", "case", "coverage (exp.)", "coverage (sim.)", "mean depth um (exp.)",
               "mean depth um (sim.)", "depth / nominal (exp.)", "depth / nominal (sim.)",
               "packing over actual height (sim.)", "λ mm (exp.)", "λ mm (sim.)"},
@@ -338,7 +348,7 @@ std::string study_report_html(const StudyReportInputs& inputs) {
   const json summary = read_json(inputs.study / "summary.json");
   const json cases = summary.value("cases", json::array());
   HtmlPage page("Study " + summary.value("study", inputs.study.filename().string()));
-  overview(page, inputs, summary);
+  overview(page, inputs, summary, cases);
   figures(page, inputs);
   cases_table(page, cases);
   failed_cases(page, inputs.study, cases);
