@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "core/error.hpp"
 #include "io/layer_report.hpp"
+#include "io/map_report.hpp"
 #include "io/particle_state.hpp"
 
 namespace spreadsim::python {
@@ -64,14 +65,9 @@ py::dict analyze(const py::object& state, const std::vector<double>& window_mm,
                  double coverage_threshold_um, double sector_deg,
                  const std::vector<double>& band_per_mm, bool hann) {
   analysis::LayerAnalysisSettings s;
+  static_cast<analysis::MapStatisticsSettings&>(s) =
+      analysis::statistics_settings(coverage_threshold_um, sector_deg, band_per_mm, hann);
   s.window = analysis::layer_window(window_mm, substrate_z_mm, periodic_width_mm);
-  s.coverage_threshold_m = coverage_threshold_um * 1e-6;
-  s.sector_half_angle_deg = sector_deg;
-  if (band_per_mm.size() != 2 || !(band_per_mm[1] > band_per_mm[0]))
-    throw Error("--band-per-mm: expected min,max with max > min");
-  s.band_min_per_m = band_per_mm[0] * 1e3;
-  s.band_max_per_m = band_per_mm[1] * 1e3;
-  s.hann_window = hann;
   s.packing = {bin_um * 1e-6, voxel_um * 1e-6};
   s.pixel_m = pixel_um * 1e-6;
   if (thickness_um) s.layer_thickness_m = *thickness_um * 1e-6;
@@ -89,20 +85,21 @@ py::dict analyze(const py::object& state, const std::vector<double>& window_mm,
   const auto& d = quality.depth;
   nlohmann::json metrics = io::layer_metrics(quality, s);
   metrics["particles"] = spheres.size();
-  return py::dict(py::arg("metrics") = py::module_::import("json").attr("loads")(metrics.dump()),
-                  py::arg("packing_field") = map_array(quality.field.packing_fraction),
-                  py::arg("bin_height_um") = map_array(quality.field.bin_height, 1e6),
-                  py::arg("effective_depth_um") = map_array(quality.effective_depth, 1e6),
-                  py::arg("top_surface_um") = map_array(quality.top_surface, 1e6),
-                  py::arg("packing_map") = map_array(quality.packing_map),
-                  py::arg("cdf") = py::dict(
-                      py::arg("effective_depth_um") = array_of(d.distribution.upper_edge, 1e6),
-                      py::arg("cdf") = array_of(d.distribution.cumulative)),
-                  py::arg("psd") = py::dict(
-                      py::arg("frequency_per_mm") = array_of(d.spectrum.frequency, 1e-3),
-                      py::arg("total_um2_mm") = array_of(d.spectrum.total, 1e15),
-                      py::arg("spreading_um2_mm") = array_of(d.spectrum.spreading, 1e15),
-                      py::arg("transverse_um2_mm") = array_of(d.spectrum.transverse, 1e15)));
+  return py::dict(
+      py::arg("metrics") = py::module_::import("json").attr("loads")(metrics.dump()),
+      py::arg("packing_field") = map_array(quality.field.packing_fraction),
+      py::arg("bin_height_um") = map_array(quality.field.bin_height, 1e6),
+      py::arg("effective_depth_um") = map_array(quality.effective_depth, 1e6),
+      py::arg("top_surface_um") = map_array(quality.top_surface, 1e6),
+      py::arg("packing_map") = map_array(quality.packing_map),
+      py::arg("cdf") =
+          py::dict(py::arg("effective_depth_um") = array_of(d.distribution.upper_edge, 1e6),
+                   py::arg("cdf") = array_of(d.distribution.cumulative)),
+      py::arg("psd") = py::dict(
+          py::arg("frequency_per_mm") = array_of(d.spectrum.frequency, 1e-3),
+          py::arg("total_um2_mm") = array_of(d.spectrum.total, io::psd_um2_mm_per_m3),
+          py::arg("spreading_um2_mm") = array_of(d.spectrum.spreading, io::psd_um2_mm_per_m3),
+          py::arg("transverse_um2_mm") = array_of(d.spectrum.transverse, io::psd_um2_mm_per_m3)));
 }
 
 }  // namespace

@@ -20,15 +20,8 @@ void add_statistics_options(CLI::App* cmd, StatisticsArguments& a) {
 }
 
 analysis::MapStatisticsSettings statistics_settings(const StatisticsArguments& a) {
-  analysis::MapStatisticsSettings s;
-  s.coverage_threshold_m = a.coverage_threshold_um * 1e-6;
-  s.sector_half_angle_deg = a.sector_deg;
-  s.band_min_per_m = a.band_per_mm[0] * 1e3;
-  s.band_max_per_m = a.band_per_mm[1] * 1e3;
-  if (!(s.band_max_per_m > s.band_min_per_m))
-    throw Error("--band-per-mm: expected min,max with max > min");
-  s.hann_window = a.hann;
-  return s;
+  return analysis::statistics_settings(a.coverage_threshold_um, a.sector_deg, a.band_per_mm,
+                                       a.hann);
 }
 
 void plot_depth_statistics(const std::filesystem::path& folder, const std::string& command_name) {

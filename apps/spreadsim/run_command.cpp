@@ -98,10 +98,7 @@ void restart(const RunArguments& args) {
   options.restart = true;
   if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
   const auto scenario = process::scenario_of_work_folder(out.string() + ".partial");
-  if (!args.quiet)
-    std::cerr << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles
-              << " particles, " << to_string(scenario.kinematics.type) << ", "
-              << omp_get_max_threads() << " threads) -> " << out.string() << "\n";
+  if (!args.quiet) process::say_start(std::cerr, scenario, out);
   report(process::run_spreading(scenario, options));
 }
 

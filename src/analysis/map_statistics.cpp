@@ -1,5 +1,7 @@
 #include "analysis/map_statistics.hpp"
+
 #include "analysis/real_fft.hpp"
+#include "core/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -210,6 +212,19 @@ void find_peak_wavelengths(MapSummary& m, const MapStatisticsSettings& s) {
   m.peak_wavelength_total_m = peak(m.spectrum.total);
   m.peak_wavelength_spreading_m = peak(m.spectrum.spreading);
   m.peak_wavelength_transverse_m = peak(m.spectrum.transverse);
+}
+
+MapStatisticsSettings statistics_settings(double coverage_threshold_um, double sector_deg,
+                                          const std::vector<double>& band_per_mm, bool hann) {
+  if (band_per_mm.size() != 2 || !(band_per_mm[1] > band_per_mm[0]))
+    throw Error("--band-per-mm: expected min,max with max > min");
+  MapStatisticsSettings s;
+  s.coverage_threshold_m = coverage_threshold_um * 1e-6;
+  s.sector_half_angle_deg = sector_deg;
+  s.band_min_per_m = band_per_mm[0] * 1e3;
+  s.band_max_per_m = band_per_mm[1] * 1e3;
+  s.hann_window = hann;
+  return s;
 }
 
 }  // namespace spreadsim::analysis

@@ -65,6 +65,11 @@ struct MapStatisticsSettings {
   bool hann_window = false;
 };
 
+// The settings as the commands and the Python module take them: micrometres, degrees and a band
+// min,max in 1/mm. Throws spreadsim::Error for a band of other than two values or max <= min.
+MapStatisticsSettings statistics_settings(double coverage_threshold_um, double sector_deg,
+                                          const std::vector<double>& band_per_mm, bool hann);
+
 // Everything the study reports about one depth map, simulated or measured.
 struct MapSummary {
   CoverageStatistics statistics;

@@ -14,12 +14,10 @@ void write_distribution_csv(const std::filesystem::path& file, const analysis::D
 }
 
 void write_spectrum_csv(const std::filesystem::path& file, const analysis::RadialSpectrum& s) {
-  // Densities in um^2 mm: P df is invariant, df [1/m] = 1e3 df [1/mm], and m^2 = 1e12 um^2.
-  constexpr double density_scale = 1e12 * 1e3;
   CsvFile csv(file, "frequency_per_mm,total_um2_mm,spreading_um2_mm,transverse_um2_mm");
   for (std::size_t k = 0; k < s.frequency.size(); ++k)
-    csv.row({s.frequency[k] / mm, s.total[k] * density_scale, s.spreading[k] * density_scale,
-             s.transverse[k] * density_scale});
+    csv.row({s.frequency[k] / mm, s.total[k] * psd_um2_mm_per_m3,
+             s.spreading[k] * psd_um2_mm_per_m3, s.transverse[k] * psd_um2_mm_per_m3});
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ namespace spreadsim::io {
 nlohmann::json depth_statistics_metrics(const analysis::MapSummary& depth,
                                         const analysis::MapStatisticsSettings& settings);
 
+// A PSD density in um^2 mm from m^3: P df is invariant, df [1/m] = 1e3 df [1/mm], and
+// m^2 = 1e12 um^2.
+inline constexpr double psd_um2_mm_per_m3 = 1e12 * 1e3;
+
 // depth_cdf.csv (effective_depth_um,count,cdf) and depth_psd.csv (frequency_per_mm,
 // total_um2_mm,spreading_um2_mm,transverse_um2_mm) in `folder`.
 void write_depth_tables(const std::filesystem::path& folder, const analysis::MapSummary& depth);

@@ -38,11 +38,7 @@ SpreadingOutcome run_spreading_document(ConfigDocument& document,
   run.pause_at_s = options.pause_at_s;
   run.preparation_only = options.preparation_only;
   run.from_preparation = options.from_preparation;
-  if (options.progress)
-    *options.progress << "spreadsim run: " << scenario.source.string() << " ("
-                      << scenario.powder.particles << " particles, "
-                      << to_string(scenario.kinematics.type) << ", " << omp_get_max_threads()
-                      << " threads) -> " << out.string() << "\n";
+  if (options.progress) say_start(*options.progress, scenario, out);
   return run_spreading(scenario, run);
 }
 
@@ -66,6 +62,13 @@ SpreadingOutcome run_explicit_document(ConfigDocument& document,
 }
 
 }  // namespace
+
+void say_start(std::ostream& out, const SpreadingScenario& scenario,
+               const std::filesystem::path& folder) {
+  out << "spreadsim run: " << scenario.source.string() << " (" << scenario.powder.particles
+      << " particles, " << to_string(scenario.kinematics.type) << ", " << omp_get_max_threads()
+      << " threads) -> " << folder.string() << "\n";
+}
 
 SpreadingOutcome run_document(ConfigDocument& document, const DocumentRunOptions& options) {
   if (options.pause_at_s && !(*options.pause_at_s > 0.0))

@@ -7,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "process/run_spreading.hpp"
+#include "process/spreading_scenario.hpp"
 
 namespace spreadsim::process {
 
@@ -18,6 +19,10 @@ struct DocumentRunOptions {
   bool preparation_only = false;     // spreading: prepare the powder only
   std::optional<std::filesystem::path> from_preparation;  // spreading: start from this
 };
+
+// The line a spreading run starts with: its scenario, particles, kinematic, threads and folder.
+void say_start(std::ostream& out, const SpreadingScenario& scenario,
+               const std::filesystem::path& folder);
 
 // A fresh run never takes the place of what is there unless told to: a finished run (or anything
 // else) at `out` needs `overwrite`, and an unfinished run's checkpoint is never thrown away.
