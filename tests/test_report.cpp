@@ -238,7 +238,8 @@ TEST_F(ReportCli, RendersInChromiumWithEveryImageLoaded) {
         "+ images.filter(i => i.complete && i.naturalWidth > 0).length + ' title ' + "
         "this.contentDocument.title; };</script></body></html>");
   const std::string command =
-      "timeout 120 chromium --headless --no-sandbox --disable-gpu "
+      // --disable-dev-shm-usage: containers often give /dev/shm too little for Chromium.
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage "
       "--allow-file-access-from-files --virtual-time-budget=10000 "
       "--user-data-dir=" +
       (dir_ / "chromium").string() + " --dump-dom file://" + (dir_ / "check.html").string() + " >" +
