@@ -67,16 +67,6 @@ std::string cell(const json& value) {
   return "";
 }
 
-// Every parameter key any case sets, in summary.csv's order.
-std::vector<std::string> parameter_keys(const json& cases) {
-  std::set<std::string> keys;
-  for (const auto& c : cases) {
-    const json parameters = c.value("parameters", json::object());
-    for (const auto& [key, value] : parameters.items()) keys.insert(key);
-  }
-  return {keys.begin(), keys.end()};
-}
-
 std::string parameters_text(const json& c) {
   std::string text;
   const json parameters = c.value("parameters", json::object());
@@ -148,7 +138,7 @@ void cases_table(HtmlPage& page, const json& cases) {
   page.paragraph(
       "One row per case: its parameters, its state and its layer metrics, as "
       "summary.csv names them (lengths in um and mm, times in s).");
-  const auto keys = parameter_keys(cases);
+  const auto keys = study::parameter_keys(cases);
   std::vector<std::string> header{"case", "state"};
   header.insert(header.end(), keys.begin(), keys.end());
   header.push_back("equivalent_rpm");

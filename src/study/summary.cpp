@@ -59,6 +59,15 @@ std::string plain(const std::string& toml_value) {
 
 }  // namespace
 
+std::vector<std::string> parameter_keys(const nlohmann::json& cases) {
+  std::set<std::string> keys;
+  for (const auto& c : cases) {
+    const nlohmann::json parameters = c.value("parameters", nlohmann::json::object());
+    for (const auto& [key, value] : parameters.items()) keys.insert(key);
+  }
+  return {keys.begin(), keys.end()};
+}
+
 nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases,
                          const CaseStore& store) {
   nlohmann::json rows = nlohmann::json::array();
@@ -84,11 +93,7 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   const auto& rows = summary["cases"];
   std::ofstream out(store.folder() / "summary.csv");
   out << "case,state";
-  // Every key any case sets (listed cases may set different ones); a case without it leaves it
-  // empty.
-  std::set<std::string> keys;
-  for (const auto& row : rows)
-    for (const auto& [key, value] : row["parameters"].items()) keys.insert(key);
+  const std::vector<std::string> keys = parameter_keys(rows);
   for (const auto& key : keys) out << "," << io::csv_field(key);
   for (const char* key : summary_motion) out << "," << key;
   out << ",equivalent_rpm";

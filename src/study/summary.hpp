@@ -1,6 +1,9 @@
 #pragma once
 // The study's results in one table: per case its parameters, state and layer metrics, as
 // summary.csv (one row per case) and summary.json.
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "study/case_store.hpp"
@@ -27,6 +30,10 @@ inline constexpr const char* summary_metrics[] = {"packing_fraction_mean",
 inline constexpr const char* summary_motion[] = {
     "kinematics_type", "frequency_hz", "amplitude_mm",           "amplitude_um",
     "amplitude_deg",   "rpm",          "traverse_velocity_mm_s", "wavelength_mm"};
+
+// Every parameter key any case of `cases` (summary.json's rows) sets, sorted: summary.csv's
+// parameter columns (listed cases may set different keys; a case without one leaves it empty).
+std::vector<std::string> parameter_keys(const nlohmann::json& cases);
 
 nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& cases,
                          const CaseStore& store);
