@@ -124,9 +124,11 @@ void run(const RunArguments& args) {
   if (args.pause_at_s > 0.0) options.pause_at_s = args.pause_at_s;
   options.preparation_only = args.preparation_only;
   if (!args.from_preparation.empty()) options.from_preparation = args.from_preparation;
-  const bool spreading = process::is_spreading_scenario(document);
   const auto outcome = process::run_document(document, options);
-  spreading ? report(outcome) : report_explicit(outcome);
+  if (outcome.explicit_particles)
+    report_explicit(outcome);
+  else
+    report(outcome);
 }
 
 // The options `run` and `prepare` share.

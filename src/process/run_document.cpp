@@ -57,6 +57,7 @@ SpreadingOutcome run_explicit_document(ConfigDocument& document,
   SpreadingOutcome outcome;
   outcome.metrics = run_explicit_scenario(scenario, {out, options.progress});
   outcome.finished = true;
+  outcome.explicit_particles = true;
   outcome.folder = out;
   return outcome;
 }

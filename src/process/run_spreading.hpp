@@ -30,6 +30,7 @@ struct SpreadingOutcome {
   bool preparation = false;      // a finished preparation (SpreadingRunOptions::preparation_only)
   std::filesystem::path folder;  // the run (or preparation) folder, or the work folder when paused
   nlohmann::json metrics;  // metrics.json (finished runs); time, steps, wall time (preparations)
+  bool explicit_particles = false;  // an explicit-particle run (process::run_document)
 };
 
 // A restart continues a preparation as a preparation. Throws spreadsim::Error when the run goes
