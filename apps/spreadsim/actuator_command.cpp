@@ -15,7 +15,6 @@
 #include "actuator/frequency_sweep.hpp"
 #include "actuator/sampling.hpp"
 #include "commands.hpp"
-#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "io/run_folder.hpp"
 #include "plot_script.hpp"
@@ -30,10 +29,10 @@ constexpr double kMicrometre = 1e-6;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string default_spring_sets() {
-  return (data_dir() / "scenarios/actuator/spring_sets.toml").string();
+  return default_spring_sets_file().string();
 }
 std::string default_measurements() {
-  return (reference_dir() / "camera_validation.csv").string();
+  return default_measured_motion_file().string();
 }
 
 struct OutputOptions {

@@ -64,9 +64,9 @@ const std::vector<std::string> per_image_keys{"coverage",
 // Analyses the set's pairs into images/, summarises them into sets/<name>/; returns its row.
 nlohmann::json analyze_set(const xray::ParameterSet& set,
                            const std::vector<xray::ManifestRow>& rows, const AnalyzeSetArguments& a,
-                           const ResolvedConversion& conversion, const fs::path& out,
+                           const process::ResolvedConversion& conversion, const fs::path& out,
                            nlohmann::json& image_rows) {
-  std::vector<AnalyzedImage> images;
+  std::vector<process::AnalyzedImage> images;
   std::vector<nlohmann::json> metrics;
   for (const std::size_t k : set.rows) {
     const xray::ManifestRow& r = rows[k];
@@ -75,11 +75,11 @@ nlohmann::json analyze_set(const xray::ParameterSet& set,
     fs::create_directories(folder);
     const ImagePair pair{r.powder.string(), r.bare.string(), r.dark ? r.dark->string() : "",
                          r.nominal_thickness_um};
-    images.push_back(analyze_image_into(pair, a.options, conversion, folder));
+    images.push_back(analyze_image_into(pair, a.options, conversion, folder, "analyze-set"));
     nlohmann::json row = {{"image", name},
                           {"set", set.name},
                           {"repeat", r.repeat},
-                          {"powder", absolute_path(r.powder)}};
+                          {"powder", io::absolute_path(r.powder)}};
     row.update(parameters_of(r));
     for (const auto& key : per_image_keys) row[key] = images.back().metrics[key];
     image_rows.push_back(row);
@@ -120,7 +120,7 @@ std::vector<std::string> columns_of(const nlohmann::json& rows) {
 void analyze_set_command(const AnalyzeSetArguments& a) {
   const auto rows = xray::read_image_manifest(a.manifest);
   const auto sets = xray::parameter_sets(rows);
-  const auto conversion = resolve_conversion(a.options.conversion, "analyze-set");
+  const auto conversion = process::resolve_conversion(a.options.conversion, "analyze-set");
   const fs::path out =
       a.out.empty() ? fs::path(a.manifest).parent_path() / "xray_set" : fs::path(a.out);
   io::RunFolder folder(out);
@@ -133,7 +133,7 @@ void analyze_set_command(const AnalyzeSetArguments& a) {
   io::write_rows_csv(folder.file("summary.csv"), columns_of(set_rows), set_rows);
   io::write_rows_csv(folder.file("images.csv"), columns_of(image_rows), image_rows);
   nlohmann::json summary = {
-      {"manifest", absolute_path(a.manifest)}, {"sets", set_rows}, {"images", image_rows}};
+      {"manifest", io::absolute_path(a.manifest)}, {"sets", set_rows}, {"images", image_rows}};
   summary.update(conversion.record);
   io::write_json_file(folder.file("summary.json"), summary);
   folder.commit();

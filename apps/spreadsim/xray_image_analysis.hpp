@@ -1,27 +1,21 @@
 #pragma once
-// One image pair analysed as `xray analyze` does it (transmission, effective depth, statistics,
-// and the files of an xray folder), shared with `xray analyze-set`, which runs it per pair.
+// One image pair analysed as `xray analyze` does it (process::analyse_exposures, and the files of
+// an xray folder), shared with `xray analyze-set`, which runs it per pair.
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "map_options.hpp"
-#include "xray/layer_analysis.hpp"
+#include "process/xray_image_analysis.hpp"
 #include "xray_options.hpp"
 
 namespace spreadsim::cli {
 
 // Everything but the images themselves and the layer's nominal thickness.
 struct ImageAnalysisOptions {
-  double pixel_um = 0.0;  // 0: the powder TIFF's own
-  ConversionArguments conversion;
-  std::vector<std::size_t> roi;
-  std::string spreading_axis = "x";
-  std::string stack = "mean";
-  double transmission_floor = 1e-3;
+  process::XrayImageOptions image;  // its statistics come from `statistics`
+  process::XrayConversionRequest conversion;
   StatisticsArguments statistics;
   bool no_plots = false;
 };
@@ -34,16 +28,13 @@ struct ImagePair {
   double nominal_thickness_um = 0.0;
 };
 
-struct AnalyzedImage {
-  nlohmann::json metrics;  // xray.json
-  xray::XrayLayer layer;
-  xray::XraySettings settings;
-};
-// Analyses the pair into `folder` (which must exist): xray.json, the depth and transmission maps,
-// the CDF and PSD tables and, unless --no-plots, their plots. Says clamped and extrapolated
-// pixels on stderr, naming the powder image.
-AnalyzedImage analyze_image_into(const ImagePair& pair, const ImageAnalysisOptions& options,
-                                 const ResolvedConversion& conversion,
-                                 const std::filesystem::path& folder);
+// Analyses the pair into `folder` (which must exist): the files of
+// process::write_image_analysis and, unless --no-plots, the CDF and PSD plots. Says clamped and
+// extrapolated pixels on stderr, naming the powder image.
+process::AnalyzedImage analyze_image_into(const ImagePair& pair,
+                                          const ImageAnalysisOptions& options,
+                                          const process::ResolvedConversion& conversion,
+                                          const std::filesystem::path& folder,
+                                          const std::string& command_name);
 
 }  // namespace spreadsim::cli

@@ -3,15 +3,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "analysis/effective_depth.hpp"
-#include "analysis/grid_limit.hpp"
-#include "analysis/map_statistics.hpp"
-#include "core/error.hpp"
 #include "io/particle_state.hpp"
 #include "io/report_files.hpp"
 #include "io/run_folder.hpp"
-#include "map_options.hpp"
-#include "xray/simulated_exposures.hpp"
+#include "process/xray_simulation.hpp"
 #include "xray/tiff_image.hpp"
 #include "xray/transmission.hpp"
 #include "xray_options.hpp"
@@ -24,27 +19,14 @@ constexpr double um = 1e6;
 
 struct XraySimulateArguments {
   std::string state;
-  std::vector<double> window_mm;
-  double substrate_z_mm = 0.0, periodic_width_mm = 0.0;
-  double pixel_um = 10.0;
-  ConversionArguments conversion;
-  xray::DetectorSettings detector;
+  process::XraySimulationRequest request;
   std::string format = "uint16";
   std::string out;
 };
 
-nlohmann::json detector_record(const xray::DetectorSettings& d, const std::string& format) {
-  return {{"bare_counts", d.bare_counts},
-          {"dark_counts", d.dark_counts},
-          {"photon_noise", d.photon_noise},
-          {"read_noise_counts", d.read_noise_counts},
-          {"seed", d.seed},
-          {"sample_format", format}};
-}
-
 void write_images(const fs::path& folder, const xray::SimulatedExposures& images,
                   const analysis::Map2D& depth, const XraySimulateArguments& a) {
-  const double pixel_m = a.pixel_um * 1e-6;
+  const double pixel_m = a.request.pixel_um * 1e-6;
   const xray::TiffWriteOptions counts{
       a.format == "float32" ? xray::TiffSampleFormat::float32 : xray::TiffSampleFormat::uint16,
       pixel_m, "detector counts (simulated)"};
@@ -58,27 +40,16 @@ void write_images(const fs::path& folder, const xray::SimulatedExposures& images
 }
 
 void simulate(const XraySimulateArguments& a) {
-  const auto window = analysis::layer_window(a.window_mm, a.substrate_z_mm, a.periodic_width_mm);
-  analysis::require_grid_within_limit(window.length(), window.width(), a.pixel_um * 1e-6,
-                                      "--pixel-um");
-  const auto conversion = resolve_conversion(a.conversion, "simulate");
+  process::checked_window(a.request);
   const auto spheres = io::read_spheres(a.state);
-  const auto depth = analysis::effective_depth_map(spheres, window, a.pixel_um * 1e-6);
-  const auto images = xray::simulate_exposures(depth, conversion.conversion, a.detector);
+  const auto simulation = process::simulate_xray_images(spheres, a.request, "simulate");
   const fs::path out =
       a.out.empty() ? fs::path(a.state).parent_path() / "xray_images" : fs::path(a.out);
   io::RunFolder folder(out);
-  write_images(folder.path(), images, depth, a);
-  nlohmann::json record = conversion.record;
-  record.update({{"state", absolute_path(a.state)},
-                 {"particles", spheres.size()},
-                 {"window_mm", a.window_mm},
-                 {"substrate_z_mm", a.substrate_z_mm},
-                 {"periodic_width_mm", a.periodic_width_mm},
-                 {"pixel_um", a.pixel_um},
-                 {"pixels", {depth.nx, depth.ny}},
-                 {"effective_depth_mean_um", analysis::coverage_statistics(depth, 0.0).mean * um},
-                 {"detector", detector_record(a.detector, a.format)}});
+  write_images(folder.path(), simulation.images, simulation.effective_depth, a);
+  nlohmann::json record = simulation.record;
+  record["state"] = io::absolute_path(a.state);
+  record["detector"]["sample_format"] = a.format;
   io::write_json_file(folder.file("simulate.json"), record);
   folder.commit();
   std::cout << "xray images: " << out.string() << "\n"
@@ -108,20 +79,21 @@ void add_xray_simulate_command(CLI::App& xray) {
   cmd->add_option("state", a->state, "Particle state: CSV (id,x,y,z,diameter,...) or a .vtp frame")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--window-mm", a->window_mm, "Imaged window x0,x1,y0,y1 [mm]; x becomes image x")
+  cmd->add_option("--window-mm", a->request.window_mm,
+                  "Imaged window x0,x1,y0,y1 [mm]; x becomes image x")
       ->required()
       ->delimiter(',')
       ->expected(4);
-  cmd->add_option("--substrate-z-mm", a->substrate_z_mm,
+  cmd->add_option("--substrate-z-mm", a->request.substrate_z_mm,
                   "Height of the substrate [mm] (default 0)");
   cmd->add_option(
-         "--periodic-width-mm", a->periodic_width_mm,
+         "--periodic-width-mm", a->request.periodic_width_mm,
          "Period of y [mm]: spheres crossing it count on both sides (default: not periodic)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--pixel-um", a->pixel_um, "Pixel size [um] (default 10)")
+  cmd->add_option("--pixel-um", a->request.pixel_um, "Pixel size [um] (default 10)")
       ->check(CLI::PositiveNumber);
-  add_conversion_options(cmd, a->conversion);
-  add_detector_options(cmd, a->detector);
+  add_conversion_options(cmd, a->request.conversion);
+  add_detector_options(cmd, a->request.detector);
   cmd->add_option("--format", a->format,
                   "Sample format of the images: uint16 or float32 (default uint16)")
       ->check(CLI::IsMember({"uint16", "float32"}));

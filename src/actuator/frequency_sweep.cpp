@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/csv_table.hpp"
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 
@@ -149,6 +150,10 @@ std::vector<ReachAtMeasurement> reach_at_measurements(const ActuatorDesign& desi
     rows.push_back({measured[j], reach.continuous.best_m[j], reach.intermittent.best_m[j],
                     reach.continuous.best_set[j], reach.intermittent.best_set[j]});
   return rows;
+}
+
+std::filesystem::path default_measured_motion_file() {
+  return reference_dir() / "camera_validation.csv";
 }
 
 }  // namespace spreadsim::actuator

@@ -68,6 +68,8 @@ struct MeasuredMotion {
 };
 // Columns f_target_hz, f_real_hz, a_target_um, a_real_um (reference/camera_validation.csv).
 std::vector<MeasuredMotion> read_measured_motion(const std::filesystem::path& file);
+// The study's camera validation: data/reference/camera_validation.csv.
+std::filesystem::path default_measured_motion_file();
 
 // The model's reach at the measured frequency, with the set that reaches furthest.
 struct ReachAtMeasurement {

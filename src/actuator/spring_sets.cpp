@@ -4,6 +4,7 @@
 #include <cctype>
 #include <set>
 
+#include "core/data_dir.hpp"
 #include "core/error.hpp"
 
 namespace spreadsim::actuator {
@@ -116,6 +117,10 @@ ActuatorDesign read_actuator_design(ConfigDocument document) {
 
 ActuatorDesign read_actuator_design(const std::filesystem::path& file) {
   return read_actuator_design(ConfigDocument::from_file(file));
+}
+
+std::filesystem::path default_spring_sets_file() {
+  return data_dir() / "scenarios/actuator/spring_sets.toml";
 }
 
 }  // namespace spreadsim::actuator

@@ -54,4 +54,7 @@ Oscillator oscillator_of(const ActuatorDesign& design, const SpringSet& set);
 ActuatorDesign read_actuator_design(ConfigDocument document);
 ActuatorDesign read_actuator_design(const std::filesystem::path& file);
 
+// The testbed's spring sets as shipped: scenarios/actuator/spring_sets.toml.
+std::filesystem::path default_spring_sets_file();
+
 }  // namespace spreadsim::actuator

@@ -64,4 +64,8 @@ void write_rows_csv(const std::filesystem::path& file, const std::vector<std::st
   if (!out) throw Error(file.string() + ": write failed");
 }
 
+std::string absolute_path(const std::filesystem::path& file) {
+  return std::filesystem::absolute(file).lexically_normal().string();
+}
+
 }  // namespace spreadsim::io

@@ -40,4 +40,7 @@ std::string csv_field(const std::string& text);
 void write_rows_csv(const std::filesystem::path& file, const std::vector<std::string>& columns,
                     const nlohmann::json& rows);
 
+// The absolute, normalised path, as the JSON reports record input files.
+std::string absolute_path(const std::filesystem::path& file);
+
 }  // namespace spreadsim::io

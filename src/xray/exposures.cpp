@@ -32,8 +32,8 @@ void check_same_size(const Frame& a, const Frame& b) {
 
 }  // namespace
 
-Frame load_frame(const std::filesystem::path& file, StackMode mode) {
-  const auto pages = read_tiff(file);
+Frame frame_of(const std::filesystem::path& file, const std::vector<Image>& pages, StackMode mode) {
+  if (pages.empty()) throw Error(file.string() + ": no image");
   Frame frame{file, Image(pages.front().width, pages.front().height), pages.size()};
   frame.image.pixel_m = pages.front().pixel_m;
   for (std::size_t k = 0; k < pages.size(); ++k) {
@@ -49,23 +49,30 @@ Frame load_frame(const std::filesystem::path& file, StackMode mode) {
   return frame;
 }
 
+Frame load_frame(const std::filesystem::path& file, StackMode mode) {
+  return frame_of(file, read_tiff(file), mode);
+}
+
 double Exposures::dark_scale() const {
   return mode == StackMode::sum ? static_cast<double>(powder.pages) : 1.0;
 }
 
-Exposures load_exposures(const std::filesystem::path& powder, const std::filesystem::path& bare,
-                         const std::optional<std::filesystem::path>& dark, StackMode mode) {
-  Exposures e{load_frame(powder, mode), load_frame(bare, mode), std::nullopt, mode};
+Exposures exposures_of(Frame powder, Frame bare, std::optional<Frame> dark, StackMode mode) {
+  Exposures e{std::move(powder), std::move(bare), std::move(dark), mode};
   check_same_size(e.powder, e.bare);
-  if (dark) {
-    e.dark = load_frame(*dark, StackMode::mean);
-    check_same_size(e.powder, *e.dark);
-  }
+  if (e.dark) check_same_size(e.powder, *e.dark);
   if (mode == StackMode::sum && e.powder.pages != e.bare.pages)
-    throw Error(bare.string() + ": " + std::to_string(e.bare.pages) + " pages, but " +
-                powder.string() + " has " + std::to_string(e.powder.pages) +
+    throw Error(e.bare.file.string() + ": " + std::to_string(e.bare.pages) + " pages, but " +
+                e.powder.file.string() + " has " + std::to_string(e.powder.pages) +
                 "; summed stacks must have as many frames (or average them)");
   return e;
+}
+
+Exposures load_exposures(const std::filesystem::path& powder, const std::filesystem::path& bare,
+                         const std::optional<std::filesystem::path>& dark, StackMode mode) {
+  return exposures_of(
+      load_frame(powder, mode), load_frame(bare, mode),
+      dark ? std::optional<Frame>(load_frame(*dark, StackMode::mean)) : std::nullopt, mode);
 }
 
 }  // namespace spreadsim::xray

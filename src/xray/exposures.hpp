@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "xray/image.hpp"
 
@@ -12,13 +13,16 @@ namespace spreadsim::xray {
 enum class StackMode { mean, sum };
 
 struct Frame {
-  std::filesystem::path file;
+  std::filesystem::path file;  // or, for pages held in memory, what errors call them
   Image image;
   std::size_t pages = 0;
+  bool in_memory = false;
 };
 
-// Reads every page, which must share one size and hold finite, non-negative intensities, and
-// combines them. Errors name the file, the page and the pixel.
+// Combines pages, which must share one size and hold finite, non-negative intensities. Errors
+// name `file`, the page and the pixel.
+Frame frame_of(const std::filesystem::path& file, const std::vector<Image>& pages, StackMode mode);
+// Reads every page of a TIFF and combines them.
 Frame load_frame(const std::filesystem::path& file, StackMode mode);
 
 struct Exposures {
@@ -30,8 +34,10 @@ struct Exposures {
   double dark_scale() const;
 };
 
-// Loads the three and checks that their sizes agree, and, for sums, that powder and bare sum the
-// same number of frames (otherwise their ratio is not the transmission).
+// Checks that the three sizes agree, and, for sums, that powder and bare sum the same number of
+// frames (otherwise their ratio is not the transmission).
+Exposures exposures_of(Frame powder, Frame bare, std::optional<Frame> dark, StackMode mode);
+// Loads the three TIFFs (the dark frame averaged) and checks them as exposures_of does.
 Exposures load_exposures(const std::filesystem::path& powder, const std::filesystem::path& bare,
                          const std::optional<std::filesystem::path>& dark, StackMode mode);
 
