@@ -2,10 +2,10 @@
 # and installed into <prefix>/lib/python3.X/site-packages (the user site under ~/.local).
 pybind11_add_module(spreadsim_python module.cpp scenario_bindings.cpp result_bindings.cpp
                     analysis_bindings.cpp powder_bindings.cpp kinematics_bindings.cpp
-                    xray_bindings.cpp)
+                    xray_bindings.cpp actuator_bindings.cpp conversions.cpp)
 set_target_properties(spreadsim_python PROPERTIES OUTPUT_NAME spreadsim
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(spreadsim_python PRIVATE spreadsim_study spreadsim_process)
+target_link_libraries(spreadsim_python PRIVATE spreadsim_study spreadsim_process spreadsim_actuator)
 set(SPREADSIM_PYTHON_SITE lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages)
 install(TARGETS spreadsim_python LIBRARY DESTINATION ${SPREADSIM_PYTHON_SITE})
 

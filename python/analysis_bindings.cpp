@@ -13,51 +13,15 @@
 #include "analysis/layer_quality.hpp"
 #include "analysis/layer_window.hpp"
 #include "bindings.hpp"
+#include "conversions.hpp"
 #include "core/error.hpp"
 #include "io/layer_report.hpp"
-#include "io/map_report.hpp"
 #include "io/particle_state.hpp"
 
 namespace spreadsim::python {
 namespace {
 
 namespace py = pybind11;
-
-// A map as an (ny, nx) array in `scale` units per metre-valued pixel (1e6: um), y the rows.
-py::array_t<double> map_array(const analysis::Map2D& map, double scale = 1.0) {
-  py::array_t<double> array({map.ny, map.nx});
-  auto view = array.mutable_unchecked<2>();
-  for (std::size_t iy = 0; iy < map.ny; ++iy)
-    for (std::size_t ix = 0; ix < map.nx; ++ix) view(iy, ix) = scale * map.at(ix, iy);
-  return array;
-}
-
-py::array_t<double> array_of(const std::vector<double>& values, double scale = 1.0) {
-  py::array_t<double> array(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) array.mutable_at(i) = scale * values[i];
-  return array;
-}
-
-// Spheres from a state file, or from arrays 'position' (n, 3) and 'radius' (n,) in metres.
-std::vector<analysis::Sphere> spheres_of(const py::object& state, std::string& name) {
-  if (!py::isinstance<py::dict>(state)) {
-    const std::filesystem::path file = state.cast<std::filesystem::path>();
-    name = file.string();
-    return io::read_spheres(file);
-  }
-  name = "the arrays";
-  const auto position = py::array_t<double, py::array::c_style | py::array::forcecast>(
-      state.cast<py::dict>()["position"]);
-  const auto radius = py::array_t<double, py::array::c_style | py::array::forcecast>(
-      state.cast<py::dict>()["radius"]);
-  if (position.ndim() != 2 || position.shape(1) != 3 || radius.ndim() != 1 ||
-      radius.shape(0) != position.shape(0))
-    throw Error("analyze: the arrays need 'position' of shape (n, 3) and 'radius' of shape (n,)");
-  std::vector<analysis::Sphere> spheres(radius.shape(0));
-  for (std::size_t i = 0; i < spheres.size(); ++i)
-    spheres[i] = {{position.at(i, 0), position.at(i, 1), position.at(i, 2)}, radius.at(i)};
-  return spheres;
-}
 
 py::dict analyze(const py::object& state, const std::vector<double>& window_mm,
                  double substrate_z_mm, std::optional<double> thickness_um,
@@ -75,31 +39,23 @@ py::dict analyze(const py::object& state, const std::vector<double>& window_mm,
   analysis::require_grid_within_limit(s.window.length(), s.window.width(), s.packing.voxel_m,
                                       "--voxel-um");
   std::string name;
-  const auto spheres = spheres_of(state, name);
+  const auto spheres = spheres_of(state, "analyze", name);
   analysis::require_particles_in(spheres, s.window, name);
   analysis::LayerQuality quality;
   {
     py::gil_scoped_release unlocked;
     quality = analysis::analyse_layer(spheres, s);
   }
-  const auto& d = quality.depth;
   nlohmann::json metrics = io::layer_metrics(quality, s);
   metrics["particles"] = spheres.size();
-  return py::dict(
-      py::arg("metrics") = py::module_::import("json").attr("loads")(metrics.dump()),
-      py::arg("packing_field") = map_array(quality.field.packing_fraction),
-      py::arg("bin_height_um") = map_array(quality.field.bin_height, 1e6),
-      py::arg("effective_depth_um") = map_array(quality.effective_depth, 1e6),
-      py::arg("top_surface_um") = map_array(quality.top_surface, 1e6),
-      py::arg("packing_map") = map_array(quality.packing_map),
-      py::arg("cdf") =
-          py::dict(py::arg("effective_depth_um") = array_of(d.distribution.upper_edge, 1e6),
-                   py::arg("cdf") = array_of(d.distribution.cumulative)),
-      py::arg("psd") = py::dict(
-          py::arg("frequency_per_mm") = array_of(d.spectrum.frequency, 1e-3),
-          py::arg("total_um2_mm") = array_of(d.spectrum.total, io::psd_um2_mm_per_m3),
-          py::arg("spreading_um2_mm") = array_of(d.spectrum.spreading, io::psd_um2_mm_per_m3),
-          py::arg("transverse_um2_mm") = array_of(d.spectrum.transverse, io::psd_um2_mm_per_m3)));
+  py::dict result = statistics_of(quality.depth);
+  result["metrics"] = to_python(metrics);
+  result["packing_field"] = map_array(quality.field.packing_fraction);
+  result["bin_height_um"] = map_array(quality.field.bin_height, 1e6);
+  result["effective_depth_um"] = map_array(quality.effective_depth, 1e6);
+  result["top_surface_um"] = map_array(quality.top_surface, 1e6);
+  result["packing_map"] = map_array(quality.packing_map);
+  return result;
 }
 
 }  // namespace

@@ -16,5 +16,7 @@ void bind_powder(pybind11::module_& powder);
 void bind_kinematics(pybind11::module_& kinematics);
 // spreadsim.xray: the defect-wavelength fit.
 void bind_xray(pybind11::module_& xray);
+// spreadsim.actuator: force, reach, sampling and sine fits of the roller's actuator.
+void bind_actuator(pybind11::module_& actuator);
 
 }  // namespace spreadsim::python

@@ -16,7 +16,9 @@ PYBIND11_MODULE(spreadsim, m) {
       "Run() and Study() read what a run or a study left there (metrics, thermo time series,\n"
       "particle states as numpy arrays, summaries); analyze() measures a layer (packing field,\n"
       "effective depth, CDF, PSD); powder.fit() and .sample() make size distributions;\n"
-      "kinematics.equivalent() gives equivalent oscillations; xray.fit_wavelength() fits C_f.\n"
+      "kinematics.equivalent() gives equivalent oscillations; xray.analyze() and .simulate() take\n"
+      "layers through X-ray images and .fit_wavelength() fits C_f; actuator.force(), .reach(),\n"
+      ".sample() and .fit() model the roller's actuator.\n"
       "Errors raise spreadsim.Error (RunFailed, Stopped) with the CLI's messages.";
   m.attr("__version__") = spreadsim::build_info::version;
   m.attr("commit") = spreadsim::build_info::commit();
@@ -38,6 +40,10 @@ PYBIND11_MODULE(spreadsim, m) {
   auto kinematics = m.def_submodule(
       "kinematics", "Tool kinematics: oscillations equivalent to a counter-rotation.");
   spreadsim::python::bind_kinematics(kinematics);
-  auto xray = m.def_submodule("xray", "X-ray analysis of layers: the defect-wavelength fit.");
+  auto xray = m.def_submodule(
+      "xray", "X-ray images of layers: analysis, simulation, the defect-wavelength fit.");
   spreadsim::python::bind_xray(xray);
+  auto actuator = m.def_submodule(
+      "actuator", "The roller's actuator: force per spring set, reach, sampling, sine fits.");
+  spreadsim::python::bind_actuator(actuator);
 }

@@ -281,11 +281,171 @@ def test_the_kinematic_equivalence_is_the_clis():
         spreadsim.kinematics.equivalent(-1, amplitude_mm=0.087)
 
 
+def write_layer(folder):
+    """Three spheres on the substrate, one across the window's edge: a layer with gaps."""
+    state = folder / "layer.csv"
+    state.write_text("id,x,y,z,diameter\n1,0.25e-3,0.25e-3,20e-6,40e-6\n"
+                     "2,0.30e-3,0.27e-3,25e-6,50e-6\n3,0.49e-3,0.1e-3,15e-6,30e-6\n")
+    return state
+
+
+def test_simulated_images_are_the_clis(tmp_path):
+    state = write_layer(tmp_path)
+    window = [0.0, 0.5, 0.0, 0.4]
+    images = spreadsim.xray.simulate(state, window, pixel_um=5, energy_kev=60, photon_noise=True,
+                                     read_noise_counts=3, dark_counts=100, seed=7)
+    status, _, err = cli("xray", "simulate", state, "--window-mm", ",".join(map(str, window)),
+                         "--pixel-um", "5", "--energy-kev", "60", "--photon-noise",
+                         "--read-noise-counts", "3", "--dark-counts", "100", "--seed", "7",
+                         "--format", "float32", "--out", tmp_path / "cli")
+    assert status == 0, err
+    record = json.loads((tmp_path / "cli" / "simulate.json").read_text())
+    assert record.pop("state") == str(state) and record["detector"].pop("sample_format") == "float32"
+    assert images["metrics"] == record
+    assert images["powder"].shape == (80, 100)  # (height, width): y along the rows, 5 um pixels
+    for name in ("powder", "bare", "dark"):
+        tiff = spreadsim.xray.read_tiff(tmp_path / "cli" / f"{name}.tif")
+        assert tiff["pixel_um"] == pytest.approx(5.0) and tiff["pages"].shape == (1, 80, 100)
+        np.testing.assert_allclose(images[name], tiff["pages"][0], rtol=1e-7)  # float32 files
+    true_depth = spreadsim.xray.read_tiff(tmp_path / "cli" / "effective_depth_true.tif")["pages"][0]
+    np.testing.assert_allclose(images["effective_depth_true_um"], true_depth, rtol=1e-6, atol=1e-9)
+    # The chord map holds the spheres' volume over the window, the third's cap beyond x = 0.5 mm
+    # (5 um high) cut off: a mean depth, to the 5 um pixels' sampling.
+    volume = np.pi / 6 * (40e-6**3 + 50e-6**3 + 30e-6**3) - np.pi * 5e-6**2 * (45e-6 - 5e-6) / 3
+    assert images["metrics"]["effective_depth_mean_um"] == pytest.approx(
+        1e6 * volume / (0.5e-3 * 0.4e-3), rel=3e-2)
+
+
+def test_measured_layers_are_analysed_as_the_cli_does(tmp_path):
+    state = write_layer(tmp_path)
+    images = tmp_path / "images"
+    status, _, err = cli("xray", "simulate", state, "--window-mm", "0,0.5,0,0.4", "--pixel-um", "5",
+                         "--energy-kev", "60", "--photon-noise", "--out", images)
+    assert status == 0, err
+    files = [images / f"{name}.tif" for name in ("powder", "bare", "dark")]
+    options = dict(nominal_thickness_um=50, energy_kev=60, sector_deg=20, hann=True)
+    layer = spreadsim.xray.analyze(*files, **options)
+    status, _, err = cli("xray", "analyze", "--powder", files[0], "--bare", files[1], "--dark", files[2],
+                         "--nominal-thickness-um", "50", "--energy-kev", "60", "--sector-deg", "20",
+                         "--hann", "--no-plots", "--out", tmp_path / "xray")
+    assert status == 0, err
+    assert layer["metrics"] == json.loads((tmp_path / "xray" / "xray.json").read_text())
+    assert layer["effective_depth_um"].shape == (80, 100) and layer["transmission"].max() <= 1.0
+    assert layer["effective_depth_um"].mean() == pytest.approx(layer["metrics"]["effective_depth_mean_um"])
+    with open(tmp_path / "xray" / "depth_cdf.csv", newline="") as f:
+        cdf = [float(r["cdf"]) for r in csv.DictReader(f)]
+    np.testing.assert_allclose(layer["cdf"]["cdf"], cdf, rtol=1e-8)
+    # The same images as arrays, and as a stack of two equal pages, measure the same layer.
+    pages = [spreadsim.xray.read_tiff(f)["pages"] for f in files]
+    from_arrays = spreadsim.xray.analyze(pages[0][0], pages[1][0], pages[2][0], pixel_um=5, **options)
+    stacked = spreadsim.xray.analyze(np.concatenate([pages[0]] * 2), np.concatenate([pages[1]] * 2),
+                                     pages[2], pixel_um=5, **options)
+    numbers = {k: v for k, v in layer["metrics"].items() if k not in {"powder", "bare", "dark", "pixel_from"}}
+    for other in (from_arrays, stacked):
+        assert {k: other["metrics"][k] for k in numbers} == pytest.approx(numbers)
+    assert from_arrays["metrics"]["powder"] == {"file": None, "pages": 1}
+    assert stacked["metrics"]["powder"]["pages"] == 2
+
+
+def test_xray_input_errors_are_the_clis(tmp_path):
+    state = write_layer(tmp_path)
+    images = spreadsim.xray.simulate(state, [0, 0.5, 0, 0.4], pixel_um=5, energy_kev=60)
+    powder, bare = images["powder"], images["bare"]
+    with pytest.raises(spreadsim.Error, match="give pixel_um"):
+        spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, energy_kev=60)
+    with pytest.raises(spreadsim.Error, match="unknown argument 'energy'"):
+        spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5, energy=60)
+    with pytest.raises(spreadsim.Error, match="exclude each other"):
+        spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5, energy_kev=60, tube_kv=80)
+    with pytest.raises(spreadsim.Error, match="the bare array: image is 100 x 10 pixels"):
+        spreadsim.xray.analyze(powder, bare[:10], nominal_thickness_um=50, pixel_um=5, energy_kev=60)
+    negative = powder.copy()
+    negative[3, 4] = -1.0
+    with pytest.raises(spreadsim.Error, match=r"pixel \(4, 3\): intensity -1"):
+        spreadsim.xray.analyze(negative, bare, nominal_thickness_um=50, pixel_um=5, energy_kev=60)
+    with pytest.raises(spreadsim.Error) as raised:
+        spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5)
+    status, _, err = cli("xray", "simulate", state, "--window-mm", "0,0.5,0,0.4", "--out", tmp_path / "no")
+    assert status == 1 and err.strip() == f"spreadsim: error: {raised.value}"
+    assert not (tmp_path / "no").exists()
+
+
+def test_the_actuator_model_is_the_clis(tmp_path):
+    force = spreadsim.actuator.force(amplitude_um=40, frequency_hz=[100, 1200], step_hz=5)
+    status, _, err = cli("actuator", "force", "--amplitude-um", "40", "--frequency-hz", "100,1200",
+                         "--step-hz", "5", "--no-plots", "--out", tmp_path / "force")
+    assert status == 0, err
+    printed = json.loads((tmp_path / "force" / "spring_sets.json").read_text())
+    assert {k: force[k] for k in printed} == printed
+    with open(tmp_path / "force" / "force_vs_frequency.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    np.testing.assert_allclose(force["frequency_hz"], [float(r["frequency_hz"]) for r in rows])
+    for k, name in enumerate(force["sets"]):
+        np.testing.assert_allclose(force["force_n"][k], [float(r[f"force_n_{name}"]) for r in rows], rtol=1e-8)
+    assert [force["sets"][b] for b in force["best_set"]] == [r["best_set"] for r in rows]
+    # Without springs the force moves the mass against the damping: A w sqrt((m w)^2 + c^2).
+    mass, none = force["moving_mass_g"] * 1e-3, force["sets"].index("none")
+    damping, omega = force["spring_sets"][none]["damping_n_s_m"], 2 * np.pi * force["frequency_hz"]
+    np.testing.assert_allclose(force["force_n"][none],
+                               40e-6 * omega * np.hypot(mass * omega, damping), rtol=1e-9)
+
+    reach = spreadsim.actuator.reach(frequency_hz=[100, 1200], step_hz=5)
+    status, _, err = cli("actuator", "reach", "--frequency-hz", "100,1200", "--step-hz", "5",
+                         "--no-plots", "--out", tmp_path / "reach")
+    assert status == 0, err
+    with open(tmp_path / "reach" / "reach_vs_measured.csv", newline="") as f:
+        measured = list(csv.DictReader(f))
+    assert len(reach["measured"]) == len(measured) > 0
+    for ours, theirs in zip(reach["measured"], measured):
+        assert ours["f_real_hz"] == pytest.approx(float(theirs["f_real_hz"]))
+    assert reach["continuous"]["reach_um"].shape == (len(reach["sets"]), len(reach["frequency_hz"]))
+    assert np.all(reach["intermittent"]["best_um"] >= reach["continuous"]["best_um"])
+    assert spreadsim.actuator.reach(measured=None)["measured"] == []
+
+
+def test_actuator_sampling_and_fits_are_the_clis(tmp_path):
+    sampled = spreadsim.actuator.sample(frequency_hz=800, amplitude_um=30, noise_um=0.5, seed=3,
+                                        duration_s=0.01)
+    status, _, err = cli("actuator", "sample", "--frequency-hz", "800", "--amplitude-um", "30",
+                         "--noise-um", "0.5", "--seed", "3", "--duration-s", "0.01", "--no-plots",
+                         "--out", tmp_path / "sample")
+    assert status == 0, err
+    printed = json.loads((tmp_path / "sample" / "sampling.json").read_text())
+    assert {k: sampled[k] for k in printed} == printed
+    trace = tmp_path / "sample" / "trace.csv"
+    with open(trace, newline="") as f:
+        rows = list(csv.DictReader(f))
+    np.testing.assert_allclose(sampled["position_um"], [float(r["position_um"]) for r in rows], atol=1e-6)
+    fitted = spreadsim.actuator.fit(trace)
+    status, _, err = cli("actuator", "fit", trace, "--no-plots", "--out", tmp_path / "fit")
+    assert status == 0, err
+    assert fitted == json.loads((tmp_path / "fit" / "fit.json").read_text())
+    assert fitted["frequency_hz"] == pytest.approx(800, rel=1e-3)
+    assert fitted["amplitude_um"] == pytest.approx(30, rel=2e-2)
+    again = spreadsim.actuator.fit(sampled["time_s"], sampled["position_um"])
+    assert again["frequency_hz"] == pytest.approx(fitted["frequency_hz"], rel=1e-9)
+    time_s = np.array(sampled["time_s"])
+    time_s[40:] += 1e-3  # a gap in the samples
+    with pytest.raises(spreadsim.Error, match="sample 40: time_s is not sampled at a steady rate"):
+        spreadsim.actuator.fit(time_s, sampled["position_um"])
+    with pytest.raises(spreadsim.Error, match="times but"):
+        spreadsim.actuator.fit(sampled["time_s"], sampled["position_um"][:-1])
+    batch = tmp_path / "batch"
+    batch.mkdir()
+    (batch / "a.csv").write_text(trace.read_text())
+    (batch / "targets.csv").write_text("trace,f_target_hz,a_target_um\na.csv,800,30\n")
+    [row] = spreadsim.actuator.fit_batch(batch)
+    assert (row["trace"], row["f_target_hz"], row["a_target_um"]) == ("a.csv", 800, 30)
+    assert row["frequency_hz"] == pytest.approx(fitted["frequency_hz"], rel=1e-12)
+
+
 def test_everything_says_what_it_does():
     for item in (spreadsim, spreadsim.run, spreadsim.Scenario.load, spreadsim.Scenario.check,
                  spreadsim.Run, spreadsim.Run.state, spreadsim.Study, spreadsim.Study.status,
                  spreadsim.xray.fit_wavelength, spreadsim.powder.fit, spreadsim.powder.sample,
-                 spreadsim.kinematics.equivalent,
+                 spreadsim.kinematics.equivalent, spreadsim.xray.analyze, spreadsim.xray.simulate,
+                 spreadsim.xray.read_tiff, spreadsim.actuator.force, spreadsim.actuator.reach,
+                 spreadsim.actuator.sample, spreadsim.actuator.fit, spreadsim.actuator.fit_batch,
                  spreadsim.analyze, spreadsim.Error):
         assert item.__doc__ and len(item.__doc__) > 20, item
     assert spreadsim.__version__ and spreadsim.default_scenario().exists()
