@@ -65,6 +65,7 @@ TEST_F(FolderLocks, ACaseLockedByAnotherProcessIsRunningAndCannotBeTaken) {
   const study::CaseStore store(dir_ / "study");
   study::StudyCase c;
   c.name = "case_0000";
+  fs::create_directories(store.lock_file(c).parent_path());  // a study folder another runner made
   std::ofstream(store.lock_file(c))
       << 999999999 << "\n";  // names no live process: only the lock counts
   EXPECT_EQ(store.state(c), study::CaseState::pending);

@@ -73,9 +73,7 @@ std::string to_string(CaseState state) {
 }
 
 CaseStore::CaseStore(fs::path study_folder)
-    : folder_(std::move(study_folder)), cases_(folder_ / "cases") {
-  fs::create_directories(cases_);
-}
+    : folder_(std::move(study_folder)), cases_(folder_ / "cases") {}
 
 bool CaseStore::has_checkpoint(const StudyCase& c) const {
   return io::has_checkpoint(partial_folder(c));
@@ -105,6 +103,7 @@ CaseClaim::~CaseClaim() {
 
 std::optional<CaseClaim> CaseStore::claim(const StudyCase& c) const {
   const fs::path file = lock_file(c);
+  fs::create_directories(cases_);  // the first claim makes the study's folder
   for (int attempt = 0; attempt < 3 && state(c) != CaseState::done; ++attempt) {
     std::ofstream(file, std::ios::app).flush();  // exists, contents kept
     std::optional<io::FolderLock> lock = io::FolderLock::try_take(file);

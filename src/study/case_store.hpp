@@ -46,6 +46,7 @@ class CaseClaim {
 
 class CaseStore {
  public:
+  // Reads only: the folder is made by the first claim (a --check or --status writes nothing).
   explicit CaseStore(std::filesystem::path study_folder);
   CaseState state(const StudyCase& c) const;
   std::filesystem::path run_folder(const StudyCase& c) const { return cases_ / c.name; }

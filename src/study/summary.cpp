@@ -89,6 +89,7 @@ nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& ca
 }
 
 void write_summary(const nlohmann::json& summary, const CaseStore& store) {
+  std::filesystem::create_directories(store.folder());
   io::write_json_file(store.folder() / "summary.json", summary);
   const auto& rows = summary["cases"];
   std::ofstream out(store.folder() / "summary.csv");
