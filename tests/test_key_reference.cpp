@@ -87,6 +87,7 @@ TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
   for (const KeyEntry& e : reference().entries) {
     if (e.document != "scenario" || e.read.fallback.empty() || e.shown_default != e.read.fallback)
       continue;
+    if (e.read.key.find("[]") != std::string::npos) continue;  // a table of an array: none here
     const toml::node* held = roller.at_path(e.read.key).node();
     if (!held) held = blade.at_path(e.read.key).node();
     if (!held) {

@@ -34,6 +34,27 @@ TEST(Motion, VelocitiesAreTheTimeDerivativesOfPositionsAndAngles) {
   }
 }
 
+TEST(Motion, APhasedOscillationIsTheShiftedSineInsideItsWindowAndNothingBeforeIt) {
+  // A vertical vibration a quarter period ahead of a transverse one: z = A cos(w tau).
+  const ActiveWindow window{0.1, 0.3};
+  const LinearOscillation vertical{{0, 0, 1}, 5e-6, 250.0, window, pi / 2};
+  const AngularOscillation turning{pi / 180, 250.0, window, -pi / 6};
+  const double w = 2 * pi * 250.0;
+  EXPECT_EQ(norm(vertical.displacement(0.0999)), 0.0);
+  EXPECT_EQ(norm(vertical.velocity_at(0.0999)), 0.0);
+  EXPECT_EQ(turning.angle(0.0999), 0.0);
+  for (const double tau : {0.0, 1e-4, 1.3e-3, 0.0917}) {
+    const double t = 0.1 + tau;
+    EXPECT_NEAR(vertical.displacement(t).z, 5e-6 * std::cos(w * tau), 1e-18) << tau;
+    EXPECT_NEAR(vertical.velocity_at(t).z, -5e-6 * w * std::sin(w * tau), 1e-12) << tau;
+    EXPECT_NEAR(turning.angle(t), pi / 180 * std::sin(w * tau - pi / 6), 1e-15) << tau;
+    EXPECT_NEAR(turning.rate(t), pi / 180 * w * std::cos(w * tau - pi / 6), 1e-10) << tau;
+  }
+  // After the window the body holds where it was, at rest.
+  EXPECT_NEAR(vertical.displacement(0.35).z, 5e-6 * std::cos(w * 0.2), 1e-18);
+  EXPECT_EQ(norm(vertical.velocity_at(0.35)), 0.0);
+}
+
 TEST(Motion, ComposedLawsAddUp) {
   const BodyMotion m = combined();
   const double t = 0.01;

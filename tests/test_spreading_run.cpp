@@ -3,7 +3,9 @@
 // continues the run bit-identically.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,8 @@
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "process/run_spreading.hpp"
+#include "process/spreading_setup.hpp"
+#include "small_spread.hpp"
 #include "spreadsim/build_info.hpp"
 
 namespace spreadsim::process {
@@ -193,6 +197,41 @@ TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
             std::string::npos);
   EXPECT_NE(run("run --restart " + (dir_ / "nothing").string()), 0);
   EXPECT_NE(stderr_text().find("no unfinished run"), std::string::npos) << stderr_text();
+}
+
+// A run with the tool vibrating vertically a quarter period ahead and the plate vibrating too:
+// thermo.csv's tool and bed positions follow their sines through the spread stage, and the
+// plate is back at rest when the layer is analysed.
+TEST_F(SpreadingRun, AVibratingToolAndPlateMoveInTheRunAsTheirSines) {
+  const SpreadingScenario scenario = test::small_spread(
+      {"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, frequency_hz=477, "
+       "phase_deg=90}, {type='vertical_oscillation', body='plate', amplitude_um=2, "
+       "frequency_hz=800}]"});
+  const SpreadingSetup setup = build_spreading_setup(scenario);
+  ASSERT_TRUE(run_spreading(scenario, options(dir_ / "run")).finished);
+  const CsvTable table = CsvTable::read(dir_ / "run" / "thermo.csv");
+  const auto time = table.numbers("time_s"), tool_y = table.numbers("tool_y_m"),
+             tool_z = table.numbers("tool_z_m"), bed_z = table.numbers("bed_z_m");
+  const auto stage = table.texts("stage");
+  const double start = setup.stages.kinematics_start_s, z0 = setup.bodies[2].motion.origin.z;
+  const double w_tool = 2 * std::numbers::pi * 477.0, w_plate = 2 * std::numbers::pi * 800.0;
+  std::size_t spreading = 0;
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    const double tau = time[r] - start;
+    if (stage[r] == "spread" && tau > 0.0 && time[r] < setup.stages.spread_end_s - 1.0 / 800.0) {
+      ++spreading;
+      EXPECT_NEAR(tool_z[r] - z0, 5e-6 * std::cos(w_tool * tau), 1e-10) << table.where(r);
+      EXPECT_NEAR(tool_y[r], 87e-6 * std::sin(w_tool * tau), 1e-10) << table.where(r);
+      EXPECT_NEAR(bed_z[r], 2e-6 * std::sin(w_plate * tau), 1e-11) << table.where(r);
+    }
+    if (stage[r] == "settle" || stage[r] == "lift") {
+      EXPECT_EQ(bed_z[r], 0.0) << table.where(r);
+    }
+    if (stage[r] == "analyse") {
+      EXPECT_NEAR(bed_z[r], 0.0, 1e-15) << table.where(r);
+    }
+  }
+  EXPECT_GT(spreading, 50u);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -229,6 +230,107 @@ TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
   EXPECT_NEAR(piston_top(st.settle_end_s), -setup.reservoir_depth_m, 1e-12);
   EXPECT_NEAR(piston_top(st.lift_end_s), bed.gap_m, 1e-12);
   EXPECT_EQ(setup.bodies[1].motion.at(st.lift_end_s).velocity.z, 0.0);
+}
+
+// The study's transverse oscillation with a vertical vibration a quarter period ahead of it and
+// a slow counter-rotation, all three from where the tool reaches x = 0.1 mm.
+const std::vector<std::string> kCombinedMotion{
+    "kinematics.start_x_mm=0.1",
+    "kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, frequency_hz=477, "
+    "phase_deg=90}, {type='counter_rotation', rpm=60}]"};
+
+TEST(SpreadingSetup, MotionTermsAddUpFromWhereTheToolReachesTheirStart) {
+  const SpreadingSetup setup = build_spreading_setup(read_mini(kCombinedMotion));
+  const auto& st = setup.stages;
+  const auto& stages = setup.resolved.stages;
+  const auto& tool = setup.bodies[2].motion;
+  const double v = stages.traverse_velocity_m_s, x0 = *stages.tool_start_x_m;
+  const double start = st.lift_end_s + (0.1e-3 - x0) / v;
+  ASSERT_NEAR(st.kinematics_start_s, start, 1e-15);
+  const double w = 2 * std::numbers::pi * 477.0, z0 = tool.origin.z;
+  // Before it the tool only traverses.
+  const auto before = tool.at(start - 1e-5);
+  EXPECT_NEAR(before.position.x, x0 + v * (start - 1e-5 - st.lift_end_s), 1e-15);
+  EXPECT_EQ(before.position.y, 0.0);
+  EXPECT_EQ(before.position.z, z0);
+  EXPECT_EQ(before.angle, 0.0);
+  EXPECT_EQ(norm(before.velocity - Vec3{v, 0, 0}), 0.0);
+  for (const double tau : {0.0, 1e-4, 7.3e-4, 2.1e-3}) {
+    const auto s = tool.at(start + tau);
+    EXPECT_NEAR(s.position.x, x0 + v * (start + tau - st.lift_end_s), 1e-15) << tau;
+    EXPECT_NEAR(s.position.y, 87e-6 * std::sin(w * tau), 1e-17) << tau;
+    EXPECT_NEAR(s.position.z, z0 + 5e-6 * std::cos(w * tau), 1e-17) << tau;
+    EXPECT_NEAR(s.velocity.x, v, 1e-15);
+    EXPECT_NEAR(s.velocity.y, 87e-6 * w * std::cos(w * tau), 1e-13) << tau;
+    EXPECT_NEAR(s.velocity.z, -5e-6 * w * std::sin(w * tau), 1e-13) << tau;
+    // 60 rpm counter-rotation: one turn a second, the lower surface with the traverse.
+    EXPECT_NEAR(s.angle, -2 * std::numbers::pi * tau, 1e-15) << tau;
+    EXPECT_NEAR(s.angular_velocity, -2 * std::numbers::pi, 1e-15);
+  }
+  // The resolved scenario keeps the terms and their start.
+  const std::string text = resolved_text_reading_back_to_itself(setup);
+  EXPECT_NE(text.find("start_x_mm = 0.1"), std::string::npos) << text;
+  EXPECT_NE(text.find("vertical_oscillation"), std::string::npos) << text;
+  EXPECT_NE(text.find("phase_deg = 90"), std::string::npos) << text;
+}
+
+TEST(SpreadingSetup, AVibratingPlateMovesTheBedAloneAndComesBackToRestForTheAnalysis) {
+  const SpreadingSetup setup = build_spreading_setup(
+      read_mini({"kinematics.terms=[{type='vertical_oscillation', body='plate', amplitude_um=2, "
+                 "frequency_hz=800}]"}));
+  const auto& st = setup.stages;
+  const auto& plate = setup.bodies[0].motion;
+  ASSERT_EQ(setup.bodies[0].name, "bed");
+  const double w = 2 * std::numbers::pi * 800.0;
+  EXPECT_EQ(norm(plate.at(st.lift_end_s - 1e-6).position), 0.0);
+  for (const double tau : {1e-4, 3.3e-4, 1.7e-3}) {
+    const auto s = plate.at(st.lift_end_s + tau);
+    EXPECT_NEAR(s.position.z, 2e-6 * std::sin(w * tau), 1e-18) << tau;
+    EXPECT_NEAR(s.velocity.z, 2e-6 * w * std::cos(w * tau), 1e-14) << tau;
+    EXPECT_EQ(s.position.x, 0.0);
+    EXPECT_EQ(s.position.y, 0.0);
+  }
+  // It stops at a zero crossing within half a period of the spread's end, and stays there.
+  const auto analysed = plate.at(st.relax_end_s);
+  EXPECT_NEAR(analysed.position.z, 0.0, 1e-17);
+  EXPECT_EQ(analysed.velocity.z, 0.0);
+  EXPECT_NE(plate.at(st.spread_end_s - 1.0 / 800.0).velocity.z, 0.0);
+  // The tool does not vibrate; the piston neither.
+  EXPECT_EQ(setup.bodies[2].motion.at(st.lift_end_s + 3.3e-4).velocity.z, 0.0);
+  EXPECT_EQ(setup.bodies[1].motion.at(st.lift_end_s + 3.3e-4).velocity.z, 0.0);
+  EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', body='plate', "
+                      "amplitude_um=2, frequency_hz=800, phase_deg=90}]"})
+                .find("the plate starts from rest"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.terms=[{type='transverse_oscillation', body='plate', "
+                      "amplitude_mm=0.01, frequency_hz=800}]"})
+                .find("vertical_oscillation only"),
+            std::string::npos);
+}
+
+TEST(SpreadingSetup, MotionTermMistakesNameTheirKeys) {
+  EXPECT_NE(error_of({"kinematics.terms=[{amplitude_um=5}]"}).find("kinematics.terms[0].type"),
+            std::string::npos)
+      << error_of({"kinematics.terms=[{amplitude_um=5}]"});
+  EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=100, "
+                      "frequency_hz=10}]"})
+                .find("less than geometry.gap_um"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, "
+                      "frequency_hz=10, amplitude_mm=1}]"})
+                .find("amplitude_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5}]"})
+                .find("frequency_hz"),
+            std::string::npos);
+  try {
+    build_spreading_setup(read_mini({"kinematics.start_x_mm=50"}));
+    ADD_FAILURE() << "a start beyond the tool's stop was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("kinematics.start_x_mm = 50 mm must lie on the tool's"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {

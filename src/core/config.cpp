@@ -334,12 +334,31 @@ std::string ConfigSection::string(const std::string& key, const std::string& fal
   return *node->value<std::string>();
 }
 
-std::string ConfigSection::choice(const std::string& key, const std::string& fallback,
-                                  const std::vector<std::string>& choices) const {
+namespace {
+
+std::string choice_list(const std::vector<std::string>& choices) {
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+  return list;
+}
+
+}  // namespace
+
+std::string ConfigSection::choice(const std::string& key, const std::string& fallback,
+                                  const std::vector<std::string>& choices) const {
+  const std::string list = choice_list(choices);
   note(key, "choice", quoted(fallback), false, list);
   const std::string value = string(key, fallback);
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  fail(key, "\"" + value + "\" is not one of " + list);
+}
+
+std::string ConfigSection::required_choice(const std::string& key,
+                                           const std::vector<std::string>& choices) const {
+  const std::string list = choice_list(choices);
+  note(key, "choice", "", true, list);
+  if (!lookup(key)) fail(key, "required, one of " + list);
+  const std::string value = string(key, "");
   if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
   fail(key, "\"" + value + "\" is not one of " + list);
 }

@@ -74,6 +74,8 @@ class ConfigSection {
   // One of `choices`; anything else is an error listing them.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices) const;
+  std::string required_choice(const std::string& key,
+                              const std::vector<std::string>& choices) const;
   Vec3 vec3(const std::string& key, const Vec3& fallback) const;
   Vec3 required_vec3(const std::string& key) const;
   std::array<bool, 3> bool3(const std::string& key, const std::array<bool, 3>& fallback) const;

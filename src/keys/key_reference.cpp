@@ -88,17 +88,28 @@ constexpr const char* kMaterialsProbe =
     "normal_stiffness_n_m = 1\nrestitution = 0.5\nfriction = 0.5\nrolling_friction = 0.05\n"
     "surface_energy_j_m2 = 1e-4\n";
 
+// One motion term of each type, so that each type's keys are read.
+constexpr const char* kTermsProbe =
+    "[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\namplitude_mm = 0.087\n"
+    "frequency_hz = 477\n"
+    "[[kinematics.terms]]\ntype = 'counter_rotation'\nrpm = 100\n"
+    "[[kinematics.terms]]\ntype = 'angular_oscillation'\namplitude_deg = 1\nrpm = 100\n"
+    "[[kinematics.terms]]\ntype = 'transverse_oscillation'\namplitude_mm = 0.02\n"
+    "frequency_hz = 100\n"
+    "[[kinematics.terms]]\ntype = 'vertical_oscillation'\namplitude_um = 5\nfrequency_hz = 477\n"
+    "body = 'plate'\n";
+
 std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   const ProbeStl stl;
   const fs::path scenarios = data_dir() / "scenarios";
   std::map<std::string, std::vector<KeyRead>> reads;
-  reads["scenario"] =
-      reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
-               {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
-                "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
-                "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
-                    std::string(kMaterialsProbe),
-                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path())});
+  reads["scenario"] = reads_of(
+      [](ConfigDocument& d) { process::read_spreading_scenario(d); },
+      {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
+       "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
+       "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
+           std::string(kMaterialsProbe),
+       "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path()), kTermsProbe});
   const std::string explicit_probe =
       "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
       "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +

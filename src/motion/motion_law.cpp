@@ -7,7 +7,14 @@
 namespace spreadsim::motion {
 namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
+
+// The oscillation's argument 2 pi f (t - start) + phase, the time clamped to the window.
+double oscillation_argument(double frequency_hz, double phase_rad, const ActiveWindow& window,
+                            double t) {
+  return two_pi * frequency_hz * window.elapsed(t) + phase_rad;
 }
+
+}  // namespace
 
 Vec3 Traverse::displacement(double t) const {
   return (std::clamp(t, start_s, end_s) - start_s) * velocity;
@@ -34,25 +41,29 @@ Vec3 SmoothTraverse::velocity_at(double t) const {
          distance;
 }
 
+// Nothing before the window, the sine inside it, held after it.
 Vec3 LinearOscillation::displacement(double t) const {
-  return (amplitude_m * std::sin(two_pi * frequency_hz * window.elapsed(t))) * direction;
+  if (t < window.start_s) return {};
+  return (amplitude_m * std::sin(oscillation_argument(frequency_hz, phase_rad, window, t))) *
+         direction;
 }
 
 Vec3 LinearOscillation::velocity_at(double t) const {
   if (!window.contains(t)) return {};
   return (amplitude_m * two_pi * frequency_hz *
-          std::cos(two_pi * frequency_hz * window.elapsed(t))) *
+          std::cos(oscillation_argument(frequency_hz, phase_rad, window, t))) *
          direction;
 }
 
 double AngularOscillation::angle(double t) const {
-  return amplitude_rad * std::sin(two_pi * frequency_hz * window.elapsed(t));
+  if (t < window.start_s) return 0.0;
+  return amplitude_rad * std::sin(oscillation_argument(frequency_hz, phase_rad, window, t));
 }
 
 double AngularOscillation::rate(double t) const {
   if (!window.contains(t)) return 0.0;
   return amplitude_rad * two_pi * frequency_hz *
-         std::cos(two_pi * frequency_hz * window.elapsed(t));
+         std::cos(oscillation_argument(frequency_hz, phase_rad, window, t));
 }
 
 BodyState BodyMotion::at(double t) const {

@@ -45,13 +45,15 @@ struct SmoothTraverse {
   Vec3 velocity_at(double t) const;
 };
 
-// x(t) = direction * amplitude * sin(2 pi f (t - start)): transverse (y) or vertical (z)
-// oscillation.
+// x(t) = direction * amplitude * sin(2 pi f (t - start) + phase): transverse (y) or vertical (z)
+// oscillation. A phase other than 0 or pi starts the body at amplitude * sin(phase), a step at
+// the window's start (how a vibration locked to another oscillation at a phase begins).
 struct LinearOscillation {
   Vec3 direction;
   double amplitude_m = 0.0;
   double frequency_hz = 0.0;
   ActiveWindow window;
+  double phase_rad = 0.0;
   Vec3 displacement(double t) const;
   Vec3 velocity_at(double t) const;
 };
@@ -64,11 +66,12 @@ struct Rotation {
   double rate(double t) const { return window.contains(t) ? angular_velocity_rad_s : 0.0; }
 };
 
-// theta(t) = theta0 sin(2 pi f (t - start)).
+// theta(t) = theta0 sin(2 pi f (t - start) + phase).
 struct AngularOscillation {
   double amplitude_rad = 0.0;
   double frequency_hz = 0.0;
   ActiveWindow window;
+  double phase_rad = 0.0;
   double angle(double t) const;
   double rate(double t) const;
 };

@@ -128,11 +128,18 @@ double oscillation_frequency(const ConfigSection& s, double rpm_to_hz) {
   return *rpm * rpm_to_hz;
 }
 
-KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
-  KinematicSpec k;
+// The keys of one motion term: [kinematics]'s own (where a vertical oscillation is not one of
+// the choices, the summaries' kinematic being the tool's main motion) or one [[kinematics.terms]].
+MotionTerm read_term(const ConfigSection& s, const ToolSpec& tool, bool in_terms) {
+  std::vector<std::string> types{"none", "counter_rotation", "angular_oscillation",
+                                 "transverse_oscillation"};
+  if (in_terms)
+    types = {"counter_rotation", "angular_oscillation", "transverse_oscillation",
+             "vertical_oscillation"};
+  MotionTerm k;
+  if (in_terms && s.choice("body", "tool", {"tool", "plate"}) == "plate") k.body = MovedBody::plate;
   const std::string type =
-      s.choice("type", "none",
-               {"none", "counter_rotation", "angular_oscillation", "transverse_oscillation"});
+      in_terms ? s.required_choice("type", types) : s.choice("type", "none", types);
   const double radius = 0.5 * tool.diameter_m;
   const double speed_per_rpm = motion::rpm_to_surface_speed(1.0, radius);
   if (type == "counter_rotation") {
@@ -140,7 +147,9 @@ KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
     k.rpm = s.required_number("rpm");
     require(k.rpm > 0.0, s, "rpm",
             "must be positive (the sense is fixed: the lower surface moves with the traverse)");
-  } else if (type == "angular_oscillation") {
+    return k;
+  }
+  if (type == "angular_oscillation") {
     k.type = Kinematic::angular_oscillation;
     k.amplitude_rad = required_positive(s, "amplitude_deg", degree);
     k.frequency_hz =
@@ -151,10 +160,26 @@ KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
     k.amplitude_m = required_positive(s, "amplitude_mm", mm);
     k.frequency_hz = oscillation_frequency(
         s, motion::transverse_frequency_for_surface_speed(speed_per_rpm, k.amplitude_m));
+  } else if (type == "vertical_oscillation") {
+    k.type = Kinematic::vertical_oscillation;
+    k.amplitude_m = required_positive(s, "amplitude_um", um);
+    k.frequency_hz = required_positive(s, "frequency_hz", 1.0);
+  } else {
+    return k;
   }
+  k.phase_rad = s.number("phase_deg", 0.0) * degree;
+  return k;
+}
+
+KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
+  KinematicSpec k;
+  static_cast<MotionTerm&>(k) = read_term(s, tool, false);
   // Keys of the other kinematics may stay in the file (a study switches type with --set).
-  for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg"})
+  for (const char* key : {"rpm", "frequency_hz", "amplitude_mm", "amplitude_deg", "phase_deg"})
     (void)s.optional_number(key);
+  for (const ConfigSection& term : s.table_array("terms"))
+    k.terms.push_back(read_term(term, tool, true));
+  if (const auto x = s.optional_number("start_x_mm")) k.start_x_m = *x * mm;
   return k;
 }
 
@@ -206,6 +231,38 @@ SpreadOutputSpec read_output(const ConfigSection& s) {
   return o;
 }
 
+// What each term needs of the tool and the bed: a turning tool is round; a transverse stroke
+// stays within the width the tool and the bed reach beyond the periodic width (so that the
+// prepared powder does not depend on the kinematic, process/preparation.hpp); a vertical one
+// within the gap.
+void check_term(const MotionTerm& term, const SpreadingScenario& sc, const ConfigSection& s,
+                const std::string& where) {
+  const bool turns =
+      term.type == Kinematic::counter_rotation || term.type == Kinematic::angular_oscillation;
+  if (turns && sc.tool.shape != ToolShape::roller && sc.tool.shape != ToolShape::cylinder)
+    s.fail(where + "type", to_string(term.type) + " needs a roller or cylinder tool");
+  if (term.type == Kinematic::transverse_oscillation && term.amplitude_m > sc.bed.width_m)
+    s.fail(where + "amplitude_mm",
+           "must not exceed geometry.width_mm (" + format_number(sc.bed.width_m * 1e3) + " mm)");
+  if (term.body == MovedBody::plate && term.type != Kinematic::vertical_oscillation)
+    s.fail(where + "type", "the plate moves by a vertical_oscillation only");
+  // A step of the plate would kick the powder against its walls: it starts where it rests (lock
+  // a tool's term to it by that term's phase).
+  if (term.body == MovedBody::plate &&
+      std::abs(std::remainder(term.phase_rad, std::numbers::pi)) > 1e-12)
+    s.fail(where + "phase_deg",
+           "the plate starts from rest: 0 or 180 (give the tool's term the phase)");
+  if (term.type == Kinematic::vertical_oscillation && term.amplitude_m >= sc.bed.gap_m)
+    s.fail(where + "amplitude_um",
+           "must be less than geometry.gap_um (" + format_number(sc.bed.gap_m * 1e6) + " um)");
+}
+
+void check_terms(const SpreadingScenario& sc, const ConfigSection& s) {
+  check_term(sc.kinematics, sc, s, "");
+  for (std::size_t i = 0; i < sc.kinematics.terms.size(); ++i)
+    check_term(sc.kinematics.terms[i], sc, s, "terms[" + std::to_string(i) + "].");
+}
+
 }  // namespace
 
 std::string to_string(Kinematic kinematic) {
@@ -216,6 +273,8 @@ std::string to_string(Kinematic kinematic) {
       return "angular_oscillation";
     case Kinematic::transverse_oscillation:
       return "transverse_oscillation";
+    case Kinematic::vertical_oscillation:
+      return "vertical_oscillation";
     default:
       return "none";
   }
@@ -254,17 +313,7 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   sc.analysis = read_analysis(root.section("analysis"), sc.bed);
   sc.numerics = read_numerics(root.section("simulation"));
   sc.output = read_output(root.section("output"));
-  if (sc.kinematics.type != Kinematic::none && sc.tool.shape != ToolShape::roller &&
-      sc.tool.shape != ToolShape::cylinder &&
-      sc.kinematics.type != Kinematic::transverse_oscillation)
-    root.section("kinematics")
-        .fail("type", to_string(sc.kinematics.type) + " needs a roller or cylinder tool");
-  // The tool and the bed reach one width beyond the periodic width on either side, whatever the
-  // kinematic, so that the prepared powder does not depend on it (process/preparation.hpp).
-  if (sc.kinematics.amplitude_m > sc.bed.width_m)
-    root.section("kinematics")
-        .fail("amplitude_mm",
-              "must not exceed geometry.width_mm (" + format_number(sc.bed.width_m * 1e3) + " mm)");
+  check_terms(sc, root.section("kinematics"));
   document.reject_unknown_keys();
   return sc;
 }
@@ -289,15 +338,30 @@ void insert_optional(toml::table& t, const char* key, const std::optional<double
   if (value) t.insert(key, in_unit(*value, unit));
 }
 
-toml::table kinematics_table(const KinematicSpec& k) {
+toml::table term_table(const MotionTerm& k) {
   toml::table t{{"type", to_string(k.type)}};
+  if (k.body == MovedBody::plate) t.insert("body", "plate");
   if (k.type == Kinematic::counter_rotation) t.insert("rpm", k.rpm);
-  if (k.type == Kinematic::angular_oscillation || k.type == Kinematic::transverse_oscillation)
-    t.insert("frequency_hz", k.frequency_hz);
+  if (k.type == Kinematic::none || k.type == Kinematic::counter_rotation) return t;
+  t.insert("frequency_hz", k.frequency_hz);
   if (k.type == Kinematic::angular_oscillation)
     t.insert("amplitude_deg", in_unit(k.amplitude_rad, degree));
   if (k.type == Kinematic::transverse_oscillation)
     t.insert("amplitude_mm", in_unit(k.amplitude_m, mm));
+  if (k.type == Kinematic::vertical_oscillation)
+    t.insert("amplitude_um", in_unit(k.amplitude_m, um));
+  if (k.phase_rad != 0.0) t.insert("phase_deg", in_unit(k.phase_rad, degree));
+  return t;
+}
+
+toml::table kinematics_table(const KinematicSpec& k) {
+  toml::table t = term_table(k);
+  if (!k.terms.empty()) {
+    toml::array terms;
+    for (const auto& term : k.terms) terms.push_back(term_table(term));
+    t.insert("terms", std::move(terms));
+  }
+  insert_optional(t, "start_x_mm", k.start_x_m, mm);
   return t;
 }
 

@@ -15,7 +15,13 @@
 
 namespace spreadsim::process {
 
-enum class Kinematic { none, counter_rotation, angular_oscillation, transverse_oscillation };
+enum class Kinematic {
+  none,
+  counter_rotation,
+  angular_oscillation,
+  transverse_oscillation,
+  vertical_oscillation
+};
 std::string to_string(Kinematic kinematic);
 
 struct PowderSpec {
@@ -53,12 +59,28 @@ struct ToolSpec {
   std::string material;  // a name in [materials] (then the two above are unused)
 };
 
-struct KinematicSpec {
+// What a term moves: the tool, or the build plate (the bed: substrate, reservoir walls and frame).
+enum class MovedBody { tool, plate };
+
+// One term of the tool's motion beside its traverse, or of the plate's.
+struct MotionTerm {
   Kinematic type = Kinematic::none;
+  MovedBody body = MovedBody::tool;
   double frequency_hz = 0.0;   // oscillations
-  double amplitude_m = 0.0;    // transverse oscillation
+  double amplitude_m = 0.0;    // transverse and vertical oscillation
   double amplitude_rad = 0.0;  // angular oscillation
   double rpm = 0.0;            // counter-rotation
+  double phase_rad = 0.0;      // oscillations: sin(2 pi f t + phase)
+};
+
+// The tool's kinematic (`type` and its keys, a vertical oscillation excepted) and any further
+// terms summed with it ([[kinematics.terms]]: e.g. a vertical vibration locked to a transverse
+// oscillation).
+struct KinematicSpec : MotionTerm {
+  std::vector<MotionTerm> terms;
+  // Every term starts when the tool's reference point reaches this x (the experiment starts the
+  // oscillation at the plate's edge); by default with the traverse.
+  std::optional<double> start_x_m;
 };
 
 // Stage durations and tool travel; absent values are derived when the set-up is built.

@@ -237,6 +237,12 @@ Resolution resolve(const SpreadingScenario& scenario) {
                 described("tool_start_x_mm", *sc.stages.tool_start_x_m, start_given) +
                 (start_given ? "" : ", which puts the tool's front behind the reservoir") +
                 ": the tool moves in +x");
+  if (const auto x = sc.kinematics.start_x_m;
+      x && !(*x >= *sc.stages.tool_start_x_m && *x < *sc.stages.tool_stop_x_m))
+    throw Error("kinematics.start_x_mm = " + format_number(*x * 1e3) +
+                " mm must lie on the tool's path: from " +
+                described("tool_start_x_mm", *sc.stages.tool_start_x_m, start_given) + " to " +
+                described("tool_stop_x_mm", *sc.stages.tool_stop_x_m, stop_given));
   require_feasible_run(sc);
   return r;
 }
@@ -251,6 +257,9 @@ StageTimes stage_times(const SpreadingScenario& resolved) {
   st.spread_end_s =
       st.lift_end_s + (*s.tool_stop_x_m - *s.tool_start_x_m) / s.traverse_velocity_m_s;
   st.relax_end_s = st.spread_end_s + s.relax_s;
+  const auto start_x = resolved.kinematics.start_x_m;
+  st.kinematics_start_s =
+      st.lift_end_s + (start_x ? (*start_x - *s.tool_start_x_m) / s.traverse_velocity_m_s : 0.0);
   return st;
 }
 
@@ -264,6 +273,39 @@ std::string stage_at(const StageTimes& s, double t) {
 
 SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario) {
   return resolve(scenario).sc;
+}
+
+// A term of the tool's motion within its window. Counter-rotation turns the lower surface with
+// the traverse: negative about +y (motion/motion_law.hpp).
+void add_motion_term(motion::BodyMotion& tool, const MotionTerm& k,
+                     const motion::ActiveWindow& window) {
+  switch (k.type) {
+    case Kinematic::counter_rotation:
+      tool.rotations.push_back(motion::Rotation{-k.rpm * 2.0 * pi / 60.0, window});
+      break;
+    case Kinematic::angular_oscillation:
+      tool.rotations.push_back(
+          motion::AngularOscillation{k.amplitude_rad, k.frequency_hz, window, k.phase_rad});
+      break;
+    case Kinematic::transverse_oscillation:
+      tool.translations.push_back(
+          motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, window, k.phase_rad});
+      break;
+    case Kinematic::vertical_oscillation:
+      tool.translations.push_back(
+          motion::LinearOscillation{{0, 0, 1}, k.amplitude_m, k.frequency_hz, window, k.phase_rad});
+      break;
+    case Kinematic::none:
+      break;
+  }
+}
+
+// The window cut at the oscillation's last zero before its end, so that a vibrating plate
+// carries the layer it was spread on back to its own height for the analysis.
+motion::ActiveWindow at_rest_by_the_end(const MotionTerm& k, const motion::ActiveWindow& window) {
+  const double w = 2.0 * pi * k.frequency_hz;
+  const double half_periods = std::floor((w * (window.end_s - window.start_s) + k.phase_rad) / pi);
+  return {window.start_s, window.start_s + (half_periods * pi - k.phase_rad) / w};
 }
 
 SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
@@ -289,16 +331,10 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   tool_motion.origin = {*sc.stages.tool_start_x_m, 0.0, bed.gap_m - extent.lowest_z};
   tool_motion.translations.push_back(
       motion::Traverse{{sc.stages.traverse_velocity_m_s, 0, 0}, st.lift_end_s, st.spread_end_s});
-  const motion::ActiveWindow spreading{st.lift_end_s, st.spread_end_s};
-  const auto& k = sc.kinematics;
-  if (k.type == Kinematic::counter_rotation)
-    tool_motion.rotations.push_back(motion::Rotation{-k.rpm * 2.0 * pi / 60.0, spreading});
-  if (k.type == Kinematic::angular_oscillation)
-    tool_motion.rotations.push_back(
-        motion::AngularOscillation{k.amplitude_rad, k.frequency_hz, spreading});
-  if (k.type == Kinematic::transverse_oscillation)
-    tool_motion.translations.push_back(
-        motion::LinearOscillation{{0, 1, 0}, k.amplitude_m, k.frequency_hz, spreading});
+  const motion::ActiveWindow kinematic{st.kinematics_start_s, st.spread_end_s};
+  add_motion_term(tool_motion, sc.kinematics, kinematic);
+  for (const auto& term : sc.kinematics.terms)
+    if (term.body == MovedBody::tool) add_motion_term(tool_motion, term, kinematic);
 
   // The bed: substrate, reservoir walls and the frame behind the reservoir, one rigid body.
   // The substrate is a block's top with a face at its far end: powder falling off the end meets
@@ -322,6 +358,9 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
                                         {0, wide, 0}));  // frame
   frame.name = "bed";
   setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, sc));
+  for (const auto& term : sc.kinematics.terms)
+    if (term.body == MovedBody::plate)
+      add_motion_term(setup.bodies.back().motion, term, at_rest_by_the_end(term, kinematic));
 
   // The piston is a solid block: its top lifts the powder and, once above the substrate, its
   // front face is the step of one gap down onto the bed (the bed is a layer below the supply).

@@ -18,6 +18,7 @@ struct StageTimes {
   double lift_end_s = 0.0;
   double spread_end_s = 0.0;
   double relax_end_s = 0.0;
+  double kinematics_start_s = 0.0;  // the lift's end, or when the tool reaches start_x_mm
 };
 std::string stage_at(const StageTimes& stages, double t);
 // The stage end times of a resolved scenario (every stage duration and tool position set).
