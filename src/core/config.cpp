@@ -267,6 +267,10 @@ void ConfigSection::mark_all_used() const {
               prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
           doc_->used_keys_->insert(path);
           if (const auto* sub = node.as_table()) mark(*sub, path);
+          if (const auto* array = node.as_array())
+            for (std::size_t i = 0; i < array->size(); ++i)
+              if (const auto* element = array->get(i)->as_table())
+                mark(*element, path + "[" + std::to_string(i) + "]");
         }
       };
   doc_->used_keys_->insert(prefix_);
