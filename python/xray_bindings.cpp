@@ -95,8 +95,9 @@ process::XrayConversionRequest conversion_of(const py::kwargs& options,
                                                         {"composition_csv", &r.composition_csv}};
   for (const auto& [key, into] : files) text(key, *into);
   text("anode", r.anode);
-  if (options.contains("filters")) r.filters = options["filters"].cast<std::vector<std::string>>();
-  if (options.contains("energy_integrating"))
+  if (options.contains("filters") && !options["filters"].is_none())
+    r.filters = options["filters"].cast<std::vector<std::string>>();
+  if (options.contains("energy_integrating") && !options["energy_integrating"].is_none())
     r.energy_integrating = options["energy_integrating"].cast<bool>();
   return r;
 }

@@ -199,12 +199,13 @@ TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
   EXPECT_NE(stderr_text().find("no unfinished run"), std::string::npos) << stderr_text();
 }
 
-// A run with the tool vibrating vertically a quarter period ahead and the plate vibrating too:
-// thermo.csv's tool and bed positions follow their sines through the spread stage, and the
-// plate is back at rest when the layer is analysed.
+// A run with the tool vibrating vertically a quarter period ahead and the plate vibrating too,
+// from x = 0.15 mm: thermo.csv's tool and bed positions follow their sines from there through the
+// spread stage, hold still before, and the plate is back at rest when the layer is analysed.
 TEST_F(SpreadingRun, AVibratingToolAndPlateMoveInTheRunAsTheirSines) {
   const SpreadingScenario scenario = test::small_spread(
-      {"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, frequency_hz=477, "
+      {"kinematics.start_x_mm=0.15",
+       "kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, frequency_hz=477, "
        "phase_deg=90}, {type='vertical_oscillation', body='plate', amplitude_um=2, "
        "frequency_hz=800}]"});
   const SpreadingSetup setup = build_spreading_setup(scenario);
@@ -224,14 +225,16 @@ TEST_F(SpreadingRun, AVibratingToolAndPlateMoveInTheRunAsTheirSines) {
       EXPECT_NEAR(tool_y[r], 87e-6 * std::sin(w_tool * tau), 1e-10) << table.where(r);
       EXPECT_NEAR(bed_z[r], 2e-6 * std::sin(w_plate * tau), 1e-11) << table.where(r);
     }
-    if (stage[r] == "settle" || stage[r] == "lift") {
+    if (stage[r] == "settle" || stage[r] == "lift" || tau < 0.0) {
       EXPECT_EQ(bed_z[r], 0.0) << table.where(r);
+      EXPECT_EQ(tool_y[r], 0.0) << table.where(r);
+      EXPECT_NEAR(tool_z[r], z0, 1e-11) << table.where(r);  // 9 digits in thermo.csv
     }
     if (stage[r] == "analyse") {
       EXPECT_NEAR(bed_z[r], 0.0, 1e-15) << table.where(r);
     }
   }
-  EXPECT_GT(spreading, 50u);
+  EXPECT_GT(spreading, 15u);
 }
 
 }  // namespace

@@ -35,6 +35,16 @@ std::string error_of(const std::vector<std::string>& overrides) {
   return "";
 }
 
+// The error building the set-up from the mini scenario gives (empty: none).
+std::string setup_error_of(const std::vector<std::string>& overrides) {
+  try {
+    build_spreading_setup(read_mini(overrides));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(SpreadingScenario, DefaultsAreTheStudysSetUp) {
   ConfigDocument document = ConfigDocument::from_string("[spreading]\n", "defaults.toml");
   const SpreadingScenario sc = read_spreading_scenario(document);
@@ -233,9 +243,10 @@ TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
 }
 
 // The study's transverse oscillation with a vertical vibration a quarter period ahead of it and
-// a slow counter-rotation, all three from where the tool reaches x = 0.1 mm.
+// a slow counter-rotation, all three from where the tool reaches x = 0.2 mm (past the piston,
+// which the tool clears by nothing).
 const std::vector<std::string> kCombinedMotion{
-    "kinematics.start_x_mm=0.1",
+    "kinematics.start_x_mm=0.2",
     "kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, frequency_hz=477, "
     "phase_deg=90}, {type='counter_rotation', rpm=60}]"};
 
@@ -245,7 +256,7 @@ TEST(SpreadingSetup, MotionTermsAddUpFromWhereTheToolReachesTheirStart) {
   const auto& stages = setup.resolved.stages;
   const auto& tool = setup.bodies[2].motion;
   const double v = stages.traverse_velocity_m_s, x0 = *stages.tool_start_x_m;
-  const double start = st.lift_end_s + (0.1e-3 - x0) / v;
+  const double start = st.lift_end_s + (0.2e-3 - x0) / v;
   ASSERT_NEAR(st.kinematics_start_s, start, 1e-15);
   const double w = 2 * std::numbers::pi * 477.0, z0 = tool.origin.z;
   // Before it the tool only traverses.
@@ -269,7 +280,7 @@ TEST(SpreadingSetup, MotionTermsAddUpFromWhereTheToolReachesTheirStart) {
   }
   // The resolved scenario keeps the terms and their start.
   const std::string text = resolved_text_reading_back_to_itself(setup);
-  EXPECT_NE(text.find("start_x_mm = 0.1"), std::string::npos) << text;
+  EXPECT_NE(text.find("start_x_mm = 0.2"), std::string::npos) << text;
   EXPECT_NE(text.find("vertical_oscillation"), std::string::npos) << text;
   EXPECT_NE(text.find("phase_deg = 90"), std::string::npos) << text;
 }
@@ -323,14 +334,34 @@ TEST(SpreadingSetup, MotionTermMistakesNameTheirKeys) {
   EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5}]"})
                 .find("frequency_hz"),
             std::string::npos);
-  try {
-    build_spreading_setup(read_mini({"kinematics.start_x_mm=50"}));
-    ADD_FAILURE() << "a start beyond the tool's stop was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("kinematics.start_x_mm = 50 mm must lie on the tool's"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, "
+                      "frequency_hz=10, phase_deg=270}]"})
+                .find("a step down into the powder"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.terms=[{type='transverse_oscillation', amplitude_mm=0.95, "
+                      "frequency_hz=10}]"})
+                .find("the transverse amplitudes (1.037 mm in all) must not exceed"),
+            std::string::npos);
+  // Over the piston the tool has no clearance: a vertical vibration waits until it has passed.
+  const std::string pressed =
+      setup_error_of({"kinematics.terms=[{type='vertical_oscillation', amplitude_um=5, "
+                      "frequency_hz=10}]"});
+  EXPECT_NE(pressed.find("would press it into the powder on the piston, which it clears by 0 um"),
+            std::string::npos)
+      << pressed;
+  EXPECT_EQ(setup_error_of({"kinematics.start_x_mm=0.2",
+                            "kinematics.terms=[{type='vertical_"
+                            "oscillation', amplitude_um=5, frequency_hz=10}]"}),
+            "");
+  EXPECT_NE(setup_error_of({"kinematics.start_x_mm=0.2",
+                            "kinematics.terms=[{type='vertical_oscillation', amplitude_um=60, "
+                            "frequency_hz=10}, {type='vertical_oscillation', body='plate', "
+                            "amplitude_um=45, frequency_hz=10}]"})
+                .find("add up to the gap or more"),
+            std::string::npos);
+  EXPECT_NE(setup_error_of({"kinematics.start_x_mm=50"})
+                .find("kinematics.start_x_mm = 50 mm must lie on the tool's"),
+            std::string::npos);
 }
 
 TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {
@@ -353,18 +384,11 @@ TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThr
 }
 
 TEST(SpreadingSetup, ImpossibleSetUpsNameTheirKeys) {
-  auto error = [](const std::vector<std::string>& overrides) {
-    try {
-      build_spreading_setup(read_mini(overrides));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(error({"geometry.width_mm=0.2"}).find("geometry.width_mm"), std::string::npos);
-  EXPECT_NE(error({"geometry.reservoir_length_mm=0.05"}).find("geometry.reservoir_length_mm"),
-            std::string::npos);
-  EXPECT_NE(error({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"),
+  EXPECT_NE(setup_error_of({"geometry.width_mm=0.2"}).find("geometry.width_mm"), std::string::npos);
+  EXPECT_NE(
+      setup_error_of({"geometry.reservoir_length_mm=0.05"}).find("geometry.reservoir_length_mm"),
+      std::string::npos);
+  EXPECT_NE(setup_error_of({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"),
             std::string::npos);
 }
 

@@ -66,6 +66,31 @@ TEST_F(StudyCli, SerialAndWorkersGiveTheSameSummary) {
   EXPECT_NE(stdout_text().find("pending: 0"), std::string::npos) << stdout_text();
 }
 
+// A preparation in which every particle leaves the domain (gravity a hundred million times the
+// Earth's): it fails, not a silent success with nothing in it, and each case that shares it
+// records its error in a .failed file although no case had made the study's folder yet.
+TEST_F(StudyCli, AFailedSharedPreparationFailsItsCasesWithItsError) {
+  const std::string mini = std::string(SPREADSIM_TEST_DATA_DIR) + "/spreading_mini.toml";
+  write(
+      "study.toml",
+      "base = \"" + mini +
+          "\"\n[set]\n\"powder.particles\" = 300\n\"geometry.reservoir_length_mm\" = 0.7\n"
+          "\"geometry.bed_length_mm\" = 0.5\n\"analysis.window_start_mm\" = 0.1\n"
+          "\"analysis.window_length_mm\" = 0.3\n\"simulation.gravity_m_s2\" = [0.0, 0.0, -1e9]\n"
+          "[[axis]]\nkey = \"kinematics.type\"\nvalues = [\"none\", \"transverse_oscillation\"]\n");
+  const int status = run_study("", "out");
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << text_of(dir_ / "out.stderr");  // cases failed
+  for (const char* name : {"case_0000.failed", "case_0001.failed"}) {
+    const std::string failed = text_of(dir_ / "out" / "cases" / name);
+    EXPECT_NE(failed.find("the shared preparation"), std::string::npos) << name << failed;
+    EXPECT_NE(failed.find("every particle has left the bed and the reservoir"), std::string::npos)
+        << name << failed;
+  }
+  EXPECT_NE(text_of(dir_ / "out.stdout").find("failed: 2"), std::string::npos)
+      << text_of(dir_ / "out.stdout");
+}
+
 TEST_F(StudyCli, AFailedCaseFailsTheStudyAfterTheSummary) {
   write_tiny_base(dir_, "2e-4");
   // Two particles at one point: the case starts, and its state turns NaN at the first step.

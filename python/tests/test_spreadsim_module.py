@@ -355,6 +355,9 @@ def test_xray_input_errors_are_the_clis(tmp_path):
         spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, energy_kev=60)
     with pytest.raises(spreadsim.Error, match="unknown argument 'energy'"):
         spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5, energy=60)
+    with pytest.raises(spreadsim.Error, match="--density-kg-m3 -1: must be positive"):
+        spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5, energy_kev=60,
+                               density_kg_m3=-1, filters=None)
     with pytest.raises(spreadsim.Error, match="exclude each other"):
         spreadsim.xray.analyze(powder, bare, nominal_thickness_um=50, pixel_um=5, energy_kev=60, tube_kv=80)
     with pytest.raises(spreadsim.Error, match="the bare array: image is 100 x 10 pixels"):

@@ -269,8 +269,11 @@ void ConfigSection::mark_all_used() const {
           if (const auto* sub = node.as_table()) mark(*sub, path);
           if (const auto* array = node.as_array())
             for (std::size_t i = 0; i < array->size(); ++i)
-              if (const auto* element = array->get(i)->as_table())
-                mark(*element, path + "[" + std::to_string(i) + "]");
+              if (const auto* element = array->get(i)->as_table()) {
+                const std::string at = path + "[" + std::to_string(i) + "]";
+                doc_->used_keys_->insert(at);
+                mark(*element, at);
+              }
         }
       };
   doc_->used_keys_->insert(prefix_);

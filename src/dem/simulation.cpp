@@ -90,7 +90,7 @@ void Simulation::rebuild_neighbours() {
   if (removing) removed_ += static_cast<std::int64_t>(particles_.size() - keep.size());
   const auto order = neighbours_.build(particles_, settings_.domain, settings_.neighbours,
                                        removing ? &keep : nullptr);
-  if (!order.empty())
+  if (!order.empty() || removing)  // removing every particle leaves the order empty
     for (std::size_t w = 0; w < wall_history_.size(); ++w) {
       apply_permutation(wall_history_[w], order);
       apply_permutation(wall_touching_[w], order);

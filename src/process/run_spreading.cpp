@@ -227,6 +227,10 @@ class SpreadingRun {
   }
 
   void guard() {
+    if (sim_.particles().size() == 0)
+      throw RunFailed("every particle has left the bed and the reservoir by t = " +
+                      format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
+                      "; they are removed there): nothing is left to spread or analyse");
     const auto bad = sim_.find_instability(setup_.resolved.numerics.max_particle_speed_m_s);
     if (!bad) return;
     const fs::path last = checkpoint_file();

@@ -241,9 +241,10 @@ void check_term(const MotionTerm& term, const SpreadingScenario& sc, const Confi
       term.type == Kinematic::counter_rotation || term.type == Kinematic::angular_oscillation;
   if (turns && sc.tool.shape != ToolShape::roller && sc.tool.shape != ToolShape::cylinder)
     s.fail(where + "type", to_string(term.type) + " needs a roller or cylinder tool");
-  if (term.type == Kinematic::transverse_oscillation && term.amplitude_m > sc.bed.width_m)
-    s.fail(where + "amplitude_mm",
-           "must not exceed geometry.width_mm (" + format_number(sc.bed.width_m * 1e3) + " mm)");
+  if (term.type == Kinematic::vertical_oscillation && term.body == MovedBody::tool &&
+      std::sin(term.phase_rad) < -1e-12)
+    s.fail(where + "phase_deg",
+           "would start the tool below its height, a step down into the powder: give 0 to 180");
   if (term.body == MovedBody::plate && term.type != Kinematic::vertical_oscillation)
     s.fail(where + "type", "the plate moves by a vertical_oscillation only");
   // A step of the plate would kick the powder against its walls: it starts where it rests (lock
@@ -259,8 +260,18 @@ void check_term(const MotionTerm& term, const SpreadingScenario& sc, const Confi
 
 void check_terms(const SpreadingScenario& sc, const ConfigSection& s) {
   check_term(sc.kinematics, sc, s, "");
-  for (std::size_t i = 0; i < sc.kinematics.terms.size(); ++i)
-    check_term(sc.kinematics.terms[i], sc, s, "terms[" + std::to_string(i) + "].");
+  double transverse =
+      sc.kinematics.type == Kinematic::transverse_oscillation ? sc.kinematics.amplitude_m : 0.0;
+  for (std::size_t i = 0; i < sc.kinematics.terms.size(); ++i) {
+    const MotionTerm& term = sc.kinematics.terms[i];
+    check_term(term, sc, s, "terms[" + std::to_string(i) + "].");
+    if (term.type == Kinematic::transverse_oscillation) transverse += term.amplitude_m;
+  }
+  if (transverse > sc.bed.width_m)
+    s.fail(sc.kinematics.terms.empty() ? "amplitude_mm" : "terms",
+           "the transverse amplitudes (" + format_number(transverse * 1e3) +
+               " mm in all) must not exceed geometry.width_mm (" +
+               format_number(sc.bed.width_m * 1e3) + " mm)");
 }
 
 }  // namespace

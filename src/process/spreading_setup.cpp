@@ -168,6 +168,37 @@ void require_feasible_run(const SpreadingScenario& sc) {
   require_analysis_grid(sc.analysis.pixel_m, "pixel_um", sc);
 }
 
+double vertical_amplitudes(const KinematicSpec& k, MovedBody body) {
+  double sum = 0.0;
+  for (const auto& term : k.terms)
+    if (term.type == Kinematic::vertical_oscillation && term.body == body) sum += term.amplitude_m;
+  return sum;
+}
+
+// Vertical terms must leave the tool above the plate, and must not press the tool into the
+// powder on the piston, whose top the tool clears by gap - piston_end_height (none by default):
+// there the terms start only once the part of the tool within their amplitude of its lowest
+// point has passed the piston's front (a largest diameter ahead of the bed's start).
+void check_vertical_clearance(const Resolution& r) {
+  const SpreadingScenario& sc = r.sc;
+  const double tool = vertical_amplitudes(sc.kinematics, MovedBody::tool);
+  const double plate = vertical_amplitudes(sc.kinematics, MovedBody::plate);
+  const auto um = [](double m) { return format_number(m * 1e6) + " um"; };
+  if (tool + plate >= sc.bed.gap_m)
+    throw Error("kinematics.terms: the vertical amplitudes of the tool (" + um(tool) +
+                ") and the plate (" + um(plate) +
+                ") add up to the gap or more (geometry.gap_um = " + um(sc.bed.gap_m) + ")");
+  const double clearance = sc.bed.gap_m - *sc.bed.piston_end_height_m;
+  if (tool == 0.0 || tool < clearance) return;
+  const double past_piston = r.d_max + tool_extent(r.tool, tool).front_x_below;
+  const double start = sc.kinematics.start_x_m.value_or(*sc.stages.tool_start_x_m);
+  if (start < past_piston)
+    throw Error("kinematics.terms: a vertical vibration of the tool by " + um(tool) +
+                " would press it into the powder on the piston, which it clears by " +
+                um(clearance) + ": start the terms past the piston, kinematics.start_x_mm >= " +
+                format_number(past_piston * 1e3) + " (or lower geometry.piston_end_height_um)");
+}
+
 Resolution resolve(const SpreadingScenario& scenario) {
   Resolution r{
       scenario, sample_diameters(scenario.powder), {}, 0.0, 0.0, 0.0, 0.0, geometry::Cylinder{},
@@ -243,6 +274,7 @@ Resolution resolve(const SpreadingScenario& scenario) {
                 " mm must lie on the tool's path: from " +
                 described("tool_start_x_mm", *sc.stages.tool_start_x_m, start_given) + " to " +
                 described("tool_stop_x_mm", *sc.stages.tool_stop_x_m, stop_given));
+  check_vertical_clearance(r);
   require_feasible_run(sc);
   return r;
 }
@@ -398,9 +430,10 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   sim.neighbours.skin = *sc.numerics.neighbour_skin_m;
   sim.neighbours.resort_every_builds = sc.numerics.resort_every_builds;
   constexpr double huge = dem::Bounds::huge;
-  sim.keep_regions = {dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
-                      dem::Bounds{{0.0, -huge, -d_max},
-                                  {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
+  sim.keep_regions = {
+      dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
+      dem::Bounds{{0.0, -huge, -d_max - vertical_amplitudes(sc.kinematics, MovedBody::plate)},
+                  {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
   const double needed = dem::shortest_periodic_length(sim.material, sim.neighbours, 0.5 * d_max);
   if (bed.width_m < needed)
     throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) +

@@ -152,6 +152,12 @@ ResolvedConversion from_spectrum(const XrayConversionRequest& a, const std::stri
 
 ResolvedConversion resolve_conversion(const XrayConversionRequest& a,
                                       const std::string& command_name) {
+  for (const auto& [name, value] :
+       {std::pair{"--energy-kev", a.energy_kev}, std::pair{"--tube-kv", a.tube_kv}})
+    if (!(value >= 0.0))
+      throw Error(std::string(name) + " " + format_number(value) + ": must be positive");
+  if (!(a.density_kg_m3 > 0.0))
+    throw Error("--density-kg-m3 " + format_number(a.density_kg_m3) + ": must be positive");
   const int sources =
       (a.energy_kev > 0.0) + !a.calibration.empty() + !a.spectrum.empty() + (a.tube_kv > 0.0);
   if (sources > 1)
