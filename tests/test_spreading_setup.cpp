@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "dem/body_surface.hpp"
+#include "motion/motion_law.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/spreading_setup.hpp"
 #include "spreadsim/build_info.hpp"
@@ -362,6 +363,45 @@ TEST(SpreadingSetup, MotionTermMistakesNameTheirKeys) {
   EXPECT_NE(setup_error_of({"kinematics.start_x_mm=50"})
                 .find("kinematics.start_x_mm = 50 mm must lie on the tool's"),
             std::string::npos);
+}
+
+// The vertices' mean: the centre of a roller's segments.
+Vec3 centroid(const geometry::TriangleMesh& mesh) {
+  Vec3 sum{};
+  for (const auto& v : mesh.vertices) sum += v;
+  return (1.0 / static_cast<double>(mesh.vertices.size())) * sum;
+}
+
+TEST(SpreadingSetup, ARollerWithRunOutTurnsItsCentreAboutTheAxisAndItsGapWithIt) {
+  const SpreadingSetup setup = build_spreading_setup(
+      read_mini({"kinematics.type=counter_rotation", "kinematics.rpm=600", "tool.runout_um=20"}));
+  const auto& st = setup.stages;
+  const auto& bed = setup.resolved.bed;
+  const PosedBodies posed(setup.bodies, bed.width_m);
+  const auto& tool = setup.bodies[2].motion;
+  // At the start the centre lies 20 um straight below the axis, and the lowest point at the gap.
+  EXPECT_NEAR(lowest_z(posed.at(0.0)[2]), bed.gap_m, 1e-12);
+  const Vec3 below = centroid(posed.at(0.0)[2]) - tool.at(0.0).position;
+  EXPECT_NEAR(below.x, 0.0, 1e-12);
+  EXPECT_NEAR(below.z, -20e-6, 1e-12);
+  const double w = 600.0 * 2 * std::numbers::pi / 60.0;
+  ASSERT_GT(st.spread_end_s - st.lift_end_s, 0.03);
+  for (const double tau : {1e-3, 0.01, 0.025, 0.03}) {  // up to 1.8 rad, within the spread
+    const double t = st.lift_end_s + tau;
+    const auto state = tool.at(t);
+    // The centre has turned with the roller (counter-rotation: -w about +y).
+    const Vec3 centre = centroid(posed.at(t)[2]) - state.position;
+    const Vec3 expected = motion::rotate({0.0, 0.0, -20e-6}, {0, 1, 0}, -w * tau);
+    EXPECT_NEAR(centre.x, expected.x, 1e-12) << tau;
+    EXPECT_NEAR(centre.z, expected.z, 1e-12) << tau;
+    // The gap follows: 20 um (1 - cos w t) above the smallest, within the facets' 1.6 um sagitta.
+    EXPECT_NEAR(lowest_z(posed.at(t)[2]) - state.position.z + tool.at(0.0).position.z,
+                bed.gap_m + 20e-6 * (1.0 - std::cos(w * tau)), 1.6e-6)
+        << tau;
+  }
+  EXPECT_NE(error_of({"tool.runout_um=2000"}).find("tool.runout_um"), std::string::npos);
+  EXPECT_NE(error_of({"tool.type=cylinder", "tool.runout_um=20"}).find("tool.runout_um"),
+            std::string::npos);  // the analytic cylinder has none
 }
 
 TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {

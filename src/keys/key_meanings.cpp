@@ -100,6 +100,14 @@ const std::vector<KeyMeaning>& key_meanings() {
       {"scenario", "tool.diameter_mm", "roller and cylinder diameter"},
       {"scenario", "tool.segments",
        "roller: straight segments around the circumference, corners on the circle"},
+      {"scenario", "tool.runout_um",
+       "roller: run-out, the distance of its centre from the axis it turns about (a rotating "
+       "roller's gap then varies by twice this over a turn)",
+       "0: none (the resolved scenario holds it when set)"},
+      {"scenario", "tool.runout_phase_deg",
+       "roller: where its centre lies at the start, from straight below the axis (0: the gap is "
+       "the smallest clearance, 180: the largest), turning towards +x",
+       "0 (held with runout_um)"},
       {"scenario", "tool.thickness_mm", "blade thickness along the spreading direction"},
       {"scenario", "tool.height_mm", "blade height"},
       {"scenario", "tool.stl_file",

@@ -95,6 +95,10 @@ ToolSpec read_tool(const ConfigSection& s, const dem::Material& material,
     t.diameter_m = positive(s, "diameter_mm", t.diameter_m, mm);
   if (t.shape == ToolShape::roller) {
     t.segments = static_cast<int>(s.integer("segments", t.segments, 3, 10'000));
+    t.runout_m = s.number("runout_um", 0.0) * um;
+    require(t.runout_m >= 0.0 && t.runout_m < 0.1 * t.diameter_m, s, "runout_um",
+            "must lie from 0 to a tenth of the diameter");
+    t.runout_phase_rad = s.number("runout_phase_deg", 0.0) * degree;
   }
   if (t.shape == ToolShape::blade) {
     t.blade_thickness_m = positive(s, "thickness_mm", t.blade_thickness_m, mm);
@@ -389,6 +393,10 @@ toml::table tool_table(const ToolSpec& t) {
   if (t.shape == ToolShape::roller || t.shape == ToolShape::cylinder)
     out.insert("diameter_mm", in_unit(t.diameter_m, mm));
   if (t.shape == ToolShape::roller) out.insert("segments", t.segments);
+  if (t.runout_m > 0.0) {
+    out.insert("runout_um", in_unit(t.runout_m, um));
+    out.insert("runout_phase_deg", in_unit(t.runout_phase_rad, degree));
+  }
   if (t.shape == ToolShape::blade) {
     out.insert("thickness_mm", in_unit(t.blade_thickness_m, mm));
     out.insert("height_mm", in_unit(t.blade_height_m, mm));

@@ -51,6 +51,9 @@ struct ToolSpec {
   ToolShape shape = ToolShape::roller;
   double diameter_m = 10e-3;  // roller and cylinder
   int segments = 125;         // roller
+  // Roller: its centre lies runout_m from the axis it turns about, runout_phase_rad from straight
+  // below it (0: the gap is the smallest clearance over a turn, at the start).
+  double runout_m = 0.0, runout_phase_rad = 0.0;
   double blade_thickness_m = 1e-3, blade_height_m = 5e-3;
   std::filesystem::path stl_file;
   double stl_unit_m = 1e-3;  // STL coordinates are millimetres unless told

@@ -82,6 +82,14 @@ std::vector<double> sample_diameters(const PowderSpec& p) {
 // body's y axis.
 using ToolGeometry = std::variant<geometry::TriangleMesh, geometry::Cylinder>;
 
+// A roller whose centre lies `runout` from the axis it turns about (the body's y axis), at
+// `phase` from straight below it, turning towards +x.
+geometry::TriangleMesh eccentric(geometry::TriangleMesh roller, double runout, double phase) {
+  const Vec3 centre{runout * std::sin(phase), 0.0, -runout * std::cos(phase)};
+  for (Vec3& v : roller.vertices) v += centre;
+  return roller;
+}
+
 ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
   switch (t.shape) {
     case ToolShape::cylinder:
@@ -91,7 +99,8 @@ ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
     case ToolShape::stl:
       return geometry::read_stl(t.stl_file, t.stl_unit_m);
     default:
-      return geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end);
+      return eccentric(geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end), t.runout_m,
+                       t.runout_phase_rad);
   }
 }
 
