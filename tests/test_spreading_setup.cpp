@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "dem/body_surface.hpp"
+#include "geometry/mesh_index.hpp"
 #include "motion/motion_law.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/spreading_setup.hpp"
@@ -402,6 +403,31 @@ TEST(SpreadingSetup, ARollerWithRunOutTurnsItsCentreAboutTheAxisAndItsGapWithIt)
   EXPECT_NE(error_of({"tool.runout_um=2000"}).find("tool.runout_um"), std::string::npos);
   EXPECT_NE(error_of({"tool.type=cylinder", "tool.runout_um=20"}).find("tool.runout_um"),
             std::string::npos);  // the analytic cylinder has none
+}
+
+TEST(SpreadingSetup, ARaisedPlateEdgeStandsAboveTheBedAndStepsDownBeforeTheWindow) {
+  const SpreadingSetup setup = build_spreading_setup(
+      read_mini({"geometry.edge_height_um=20", "geometry.edge_length_mm=0.1"}));
+  const auto& bed_index =
+      *std::get<std::shared_ptr<const geometry::MeshIndex>>(setup.bodies[0].surface);
+  const auto surface_below = [&](double x_mm) {
+    const auto hit = bed_index.closest({x_mm * 1e-3, 0.2e-3, 45e-6}, bed_index.query_radius());
+    return hit ? hit->point : Vec3{1, 1, 1};
+  };
+  EXPECT_NEAR(surface_below(0.05).z, 20e-6, 1e-15);  // on the edge
+  EXPECT_NEAR(surface_below(0.3).z, 0.0, 1e-15);     // on the bed beyond it
+  // Just past the step the nearest surface is its face, at x = 0.1 mm.
+  const Vec3 step = surface_below(0.101);
+  EXPECT_NEAR(step.x, 0.1e-3, 1e-15);
+  EXPECT_LE(step.z, 20e-6);
+  const std::string text = resolved_text_reading_back_to_itself(setup);
+  EXPECT_NE(text.find("edge_height_um = 20"), std::string::npos) << text;
+  EXPECT_NE(error_of({"geometry.edge_height_um=20"}).find("geometry.edge_length_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of({"geometry.edge_height_um=20", "geometry.edge_length_mm=0.3"})
+                .find("must end before the evaluation window"),
+            std::string::npos);
+  EXPECT_NE(error_of({"geometry.edge_height_um=100"}).find("less than gap_um"), std::string::npos);
 }
 
 TEST(SpreadingSetup, PowderFallingOffTheBedsFarEndIsPushedAwayFromTheBedNotUpThroughIt) {

@@ -85,6 +85,13 @@ const std::vector<KeyMeaning>& key_meanings() {
        "length of the reservoir behind the bed; its depth follows from the powder"},
       {"scenario", "geometry.piston_end_height_um", "height the piston lifts the powder's floor to",
        "the gap"},
+      {"scenario", "geometry.edge_height_um",
+       "the raised edge of the build plate: its first edge_length_mm stand this much above the "
+       "rest (the tool's clearance there is the gap less this)",
+       "0: a flat bed (the resolved scenario holds it when set)"},
+      {"scenario", "geometry.edge_length_mm",
+       "length of the raised edge from the bed's start; it ends before the evaluation window",
+       "required with edge_height_um"},
       {"scenario", "substrate", "the substrate, the reservoir walls and the piston"},
       {"scenario", "substrate.material",
        "a name in [materials]: the substrate, reservoir and piston are of it (instead of friction "

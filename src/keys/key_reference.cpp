@@ -103,13 +103,14 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
   const ProbeStl stl;
   const fs::path scenarios = data_dir() / "scenarios";
   std::map<std::string, std::vector<KeyRead>> reads;
-  reads["scenario"] = reads_of(
-      [](ConfigDocument& d) { process::read_spreading_scenario(d); },
-      {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
-       "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
-       "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
-           std::string(kMaterialsProbe),
-       "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path()), kTermsProbe});
+  reads["scenario"] =
+      reads_of([](ConfigDocument& d) { process::read_spreading_scenario(d); },
+               {"[spreading]", "[spreading]\n[tool]\ntype = 'blade'",
+                "[spreading]\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
+                "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
+                    std::string(kMaterialsProbe),
+                "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path()), kTermsProbe,
+                "[spreading]\n[geometry]\nedge_height_um = 20\nedge_length_mm = 1\n"});
   const std::string explicit_probe =
       "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
       "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +

@@ -73,6 +73,14 @@ BedSpec read_bed(const ConfigSection& g, const ConfigSection& substrate,
   b.gap_m = positive(g, "gap_um", b.gap_m, um);
   b.reservoir_length_m = positive(g, "reservoir_length_mm", b.reservoir_length_m, mm);
   if (const auto h = g.optional_number("piston_end_height_um")) b.piston_end_height_m = *h * um;
+  b.edge_height_m = g.number("edge_height_um", 0.0) * um;
+  require(b.edge_height_m >= 0.0 && b.edge_height_m < b.gap_m, g, "edge_height_um",
+          "must lie from 0 to less than gap_um");
+  if (b.edge_height_m > 0.0) {
+    b.edge_length_m = required_positive(g, "edge_length_mm", mm);
+    require(b.edge_length_m < b.bed_length_m, g, "edge_length_mm",
+            "must be less than bed_length_mm");
+  }
   b.substrate_material = read_material_name(substrate, bodies);
   if (!b.substrate_material.empty()) return b;
   b.substrate_friction = substrate.number("friction", material.friction);
@@ -329,6 +337,12 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   sc.numerics = read_numerics(root.section("simulation"));
   sc.output = read_output(root.section("output"));
   check_terms(sc, root.section("kinematics"));
+  if (sc.bed.edge_length_m > sc.analysis.window_start_m)
+    root.section("geometry")
+        .fail("edge_length_mm",
+              "the raised edge must end before the evaluation window (analysis.window_start_mm = " +
+                  format_number(sc.analysis.window_start_m / mm) +
+                  "): the layer is measured from the substrate's level");
   document.reject_unknown_keys();
   return sc;
 }
@@ -418,6 +432,10 @@ toml::table scenario_table(const SpreadingScenario& sc) {
                        {"gap_um", in_unit(b.gap_m, um)},
                        {"reservoir_length_mm", in_unit(b.reservoir_length_m, mm)}};
   insert_optional(geometry, "piston_end_height_um", b.piston_end_height_m, um);
+  if (b.edge_height_m > 0.0) {
+    geometry.insert("edge_height_um", in_unit(b.edge_height_m, um));
+    geometry.insert("edge_length_mm", in_unit(b.edge_length_m, mm));
+  }
   toml::table spreading{{"traverse_velocity_mm_s", in_unit(sc.stages.traverse_velocity_m_s, mm)},
                         {"relax_s", sc.stages.relax_s}};
   insert_optional(spreading, "settle_s", sc.stages.settle_s, 1.0);

@@ -39,6 +39,8 @@ struct BedSpec {
   double gap_m = 100e-6;  // tool's lowest point above the substrate
   double reservoir_length_m = 2e-3;
   std::optional<double> piston_end_height_m;  // piston top after the lift; default: the gap
+  // The raised edge of a build plate: its first edge_length_m stand edge_height_m above the rest.
+  double edge_height_m = 0.0, edge_length_m = 0.0;
   double substrate_friction = 0.8;
   double substrate_surface_energy_factor = 1.0;
   std::string substrate_material;  // a name in [materials] (then the two above are unused)

@@ -349,6 +349,19 @@ motion::ActiveWindow at_rest_by_the_end(const MotionTerm& k, const motion::Activ
   return {window.start_s, window.start_s + (half_periods * pi - k.phase_rad) / w};
 }
 
+// The substrate's top, facing +z, from x = 0 to the bed's length; with a raised edge, its first
+// edge_length at edge_height and a step down facing +x.
+geometry::TriangleMesh substrate(const BedSpec& bed, double y0, double wide) {
+  const double h = bed.edge_height_m, l = bed.edge_length_m;
+  geometry::TriangleMesh top =
+      geometry::make_rectangle({l, y0, 0}, {bed.bed_length_m - l, 0, 0}, {0, wide, 0});
+  if (h > 0.0) {
+    top.append(geometry::make_rectangle({0, y0, h}, {l, 0, 0}, {0, wide, 0}));  // the edge
+    top.append(geometry::make_rectangle({l, y0, 0}, {0, wide, 0}, {0, 0, h}));  // its step
+  }
+  return top;
+}
+
 SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   Resolution r = resolve(scenario);
   SpreadingSetup setup;
@@ -384,13 +397,11 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double floor_z = -depth - 2.0 * d_max;
   const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) -
                              0.5 * sc.tool.diameter_m - 1e-3;
-  geometry::TriangleMesh frame;
-  frame.append(
-      geometry::make_rectangle({0, y0, 0}, {bed.bed_length_m, 0, 0}, {0, wide, 0}));  // substrate
+  geometry::TriangleMesh frame = substrate(bed, y0, wide);
   frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, -floor_z}));  // far end
-  frame.append(
-      geometry::make_rectangle({0, y0, floor_z}, {0, 0, -floor_z}, {0, wide, 0}));  // front wall
+  frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, bed.edge_height_m - floor_z},
+                                        {0, wide, 0}));  // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, piston_end - floor_z}));  // back wall
   // The frame ends where the piston's top begins, so that the two do not overlap when level.
