@@ -14,7 +14,7 @@ TEST_F(XrayWavelengthFit, RecoversTheConstantOfExactRuns) {
   // C_f = 3927 mm um / s (2 pi v^2 with v = 25 mm/s, as mm^2/s^2 read in these units).
   std::vector<WavelengthRun> runs;
   for (const auto& [f, a] : {std::pair{250.0, 40.0}, {800.0, 20.0}, {1050.0, 18.0}, {1250.0, 20.0}})
-    runs.push_back({f, a, 3927.0 / (f * a)});
+    runs.push_back({f, a, 3927.0 / (f * a), std::nullopt});
   const auto fit = fit_wavelength(runs);
   EXPECT_EQ(fit.runs, 4u);
   EXPECT_NEAR(fit.c_f_mm_um_per_s, 3927.0, 1e-9);
@@ -45,7 +45,7 @@ TEST_F(XrayWavelengthFit, BadRunsAreErrors) {
     EXPECT_NE(std::string(e.what()).find("missing column 'amplitude_um'"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(fit_wavelength({{100.0, 10.0, 1.0}}), Error);
+  EXPECT_THROW(fit_wavelength({{100.0, 10.0, 1.0, std::nullopt}}), Error);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ std::vector<WavelengthRun> read_wavelength_runs(const std::filesystem::path& fil
     // A study's summary.csv holds cases of other kinematics, and unfinished ones: no such row
     // has a frequency, amplitude and wavelength all three.
     if (row.cells[f].empty() || row.cells[a].empty() || row.cells[l].empty()) continue;
-    runs.push_back({csv.number(row, f), csv.number(row, a), csv.number(row, l)});
+    runs.push_back({csv.number(row, f), csv.number(row, a), csv.number(row, l), std::nullopt});
     const auto& r = runs.back();
     if (!(r.frequency_hz > 0.0 && r.amplitude_um > 0.0 && r.wavelength_mm > 0.0))
       throw Error(csv.where(row) + ": frequency, amplitude and wavelength must be positive");
