@@ -20,6 +20,8 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
+from study_cases import finished_rows
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -162,13 +164,7 @@ def main():
         sys.exit(__doc__)
     study = Path(sys.argv[1])
     out = Path(sys.argv[2]) if len(sys.argv) == 3 else Path(__file__).resolve().parent.parent / "docs" / "validation"
-    cases = sorted(p for p in (study / "cases").glob("case_*") if p.is_dir() and not p.name.endswith(".partial"))
-    rows = [row_of(c) for c in cases if (c / "metrics.json").exists()]
-    pending = sorted({p.name.split(".")[0] for p in (study / "cases").glob("case_*")} - {r["case"] for r in rows})
-    if pending:
-        print("not finished: " + ", ".join(pending), file=sys.stderr)
-    if not rows:
-        sys.exit(f"{study}: no finished case")
+    rows = finished_rows(study, row_of)
     out.mkdir(parents=True, exist_ok=True)
     write_results(rows, out)
     plot_packing(rows, out)

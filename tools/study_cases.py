@@ -1,0 +1,17 @@
+"""The finished cases of a study folder, for the tools that tabulate them (validation_report.py,
+cracking_report.py): one row per case with a metrics.json, the others named on stderr."""
+import sys
+from pathlib import Path
+
+
+def finished_rows(study, row_of):
+    """row_of(case_folder) for every finished case of `study`, in case order; exits when none is."""
+    study = Path(study)
+    cases = sorted(p for p in (study / "cases").glob("case_*") if p.is_dir() and not p.name.endswith(".partial"))
+    rows = [row_of(c) for c in cases if (c / "metrics.json").exists()]
+    pending = sorted({p.name.split(".")[0] for p in (study / "cases").glob("case_*")} - {r["case"] for r in rows})
+    if pending:
+        print("not finished: " + ", ".join(pending), file=sys.stderr)
+    if not rows:
+        sys.exit(f"{study}: no finished case")
+    return rows
