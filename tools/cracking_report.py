@@ -15,9 +15,8 @@ import csv
 import json
 import sys
 import tomllib
-from pathlib import Path
 
-from study_cases import finished_rows
+from study_cases import finished_rows, study_and_output
 
 import matplotlib
 
@@ -81,10 +80,7 @@ def plot(rows, study, out):
 
 
 def main():
-    if len(sys.argv) not in (2, 3):
-        sys.exit(__doc__)
-    study = Path(sys.argv[1])
-    out = Path(sys.argv[2]) if len(sys.argv) == 3 else Path(__file__).resolve().parent.parent / "docs" / "validation"
+    study, out = study_and_output(sys.argv, __doc__)
     rows = finished_rows(study, row_of)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "cracking.csv", "w", newline="") as f:

@@ -4,6 +4,15 @@ import sys
 from pathlib import Path
 
 
+def study_and_output(argv, usage):
+    """STUDY_FOLDER [OUT] from the command line (OUT defaults to docs/validation); `usage` when
+    there are neither one nor two."""
+    if len(argv) not in (2, 3):
+        sys.exit(usage)
+    default = Path(__file__).resolve().parent.parent / "docs" / "validation"
+    return Path(argv[1]), Path(argv[2]) if len(argv) == 3 else default
+
+
 def finished_rows(study, row_of):
     """row_of(case_folder) for every finished case of `study`, in case order; exits when none is."""
     study = Path(study)

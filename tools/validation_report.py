@@ -20,7 +20,7 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-from study_cases import finished_rows
+from study_cases import finished_rows, study_and_output
 
 import matplotlib
 
@@ -160,10 +160,7 @@ def redraw_from_results(argv):
 def main():
     if len(sys.argv) in (3, 4) and sys.argv[1] == "--from-results":
         return redraw_from_results(sys.argv[2:])
-    if len(sys.argv) not in (2, 3):
-        sys.exit(__doc__)
-    study = Path(sys.argv[1])
-    out = Path(sys.argv[2]) if len(sys.argv) == 3 else Path(__file__).resolve().parent.parent / "docs" / "validation"
+    study, out = study_and_output(sys.argv, __doc__)
     rows = finished_rows(study, row_of)
     out.mkdir(parents=True, exist_ok=True)
     write_results(rows, out)
