@@ -96,6 +96,23 @@ TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
   EXPECT_EQ(csv[2].rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << csv[2];
 }
 
+TEST(StudySummary, OnlyAPlainTransverseOscillationGivesTheWavelengthFitAWavelength) {
+  nlohmann::json metrics{
+      {"psd_peak_wavelength_mm_total", 0.42},
+      {"scenario",
+       {{"kinematics",
+         {{"type", "transverse_oscillation"}, {"frequency_hz", 250.0}, {"amplitude_mm", 0.03}}},
+        {"spreading", {{"traverse_velocity_mm_s", 25.0}}}}}};
+  const nlohmann::json plain = motion_columns(metrics);
+  EXPECT_EQ(plain["wavelength_mm"], 0.42);
+  EXPECT_EQ(plain["amplitude_um"], 30.0);
+  metrics["scenario"]["kinematics"]["terms"] = nlohmann::json::array(
+      {{{"type", "vertical_oscillation"}, {"amplitude_um", 5.0}, {"frequency_hz", 250.0}}});
+  const nlohmann::json vibrated = motion_columns(metrics);
+  EXPECT_FALSE(vibrated.contains("wavelength_mm")) << vibrated.dump();
+  EXPECT_EQ(vibrated["frequency_hz"], 250.0);
+}
+
 TEST_F(Study, ErrorsNameTheKey) {
   tiny_base();
   const auto error_of = [&](const std::string& text) {

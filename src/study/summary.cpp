@@ -28,7 +28,9 @@ nlohmann::json equivalent_rpm(const nlohmann::json& scenario) {
   return 0.0;
 }
 
-nlohmann::json motion_of(const nlohmann::json& metrics) {
+}  // namespace
+
+nlohmann::json motion_columns(const nlohmann::json& metrics) {
   const nlohmann::json scenario = metrics.value("scenario", nlohmann::json::object());
   if (!scenario.contains("kinematics")) return nlohmann::json::object();
   const auto& k = scenario["kinematics"];
@@ -39,7 +41,10 @@ nlohmann::json motion_of(const nlohmann::json& metrics) {
   if (type == "transverse_oscillation") {
     motion["amplitude_mm"] = k.value("amplitude_mm", 0.0);
     motion["amplitude_um"] = 1e3 * k.value("amplitude_mm", 0.0);
-    motion["wavelength_mm"] = metrics.value("psd_peak_wavelength_mm_total", nlohmann::json());
+    // lambda = C_f / (f A) is the law of a transverse oscillation alone: a case with further
+    // motion terms (a vertical vibration, say) gives the fit no wavelength.
+    if (!k.contains("terms"))
+      motion["wavelength_mm"] = metrics.value("psd_peak_wavelength_mm_total", nlohmann::json());
   }
   if (type == "angular_oscillation") motion["amplitude_deg"] = k.value("amplitude_deg", 0.0);
   if (type == "counter_rotation") motion["rpm"] = k.value("rpm", 0.0);
@@ -48,6 +53,8 @@ nlohmann::json motion_of(const nlohmann::json& metrics) {
         scenario["spreading"].value("traverse_velocity_mm_s", nlohmann::json());
   return motion;
 }
+
+namespace {
 
 // A TOML value for reading: strings without their quotes.
 std::string plain(const std::string& toml_value) {
@@ -81,7 +88,7 @@ nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& ca
           nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
       for (const char* key : summary_metrics) row[key] = metrics.value(key, nlohmann::json());
       row["equivalent_rpm"] = equivalent_rpm(metrics.value("scenario", nlohmann::json::object()));
-      row.update(motion_of(metrics));
+      row.update(motion_columns(metrics));
     }
     rows.push_back(row);
   }

@@ -31,6 +31,9 @@ inline constexpr const char* summary_motion[] = {
     "kinematics_type", "frequency_hz", "amplitude_mm",           "amplitude_um",
     "amplitude_deg",   "rpm",          "traverse_velocity_mm_s", "wavelength_mm"};
 
+// Those columns of one finished case, from its metrics.json (which holds its resolved
+// scenario); a transverse oscillation with further [[kinematics.terms]] has no wavelength_mm.
+nlohmann::json motion_columns(const nlohmann::json& metrics);
 // Every parameter key any case of `cases` (summary.json's rows) sets, sorted: summary.csv's
 // parameter columns (listed cases may set different keys; a case without one leaves it empty).
 std::vector<std::string> parameter_keys(const nlohmann::json& cases);
