@@ -65,8 +65,7 @@ std::optional<FinishedCase> CasePool::reap(bool wait) {
     running_.erase(it);
     if (!finished.ok && !finished.stopped) {
       const StudyCase& c = cases_[finished.position];
-      std::ofstream(store_.failure_file(c)) << describe_exit(status) << "\n"
-                                            << tail_of(store_.log_file(c));
+      store_.record_failure(c, describe_exit(status) + "\n" + tail_of(store_.log_file(c)));
     }
     return finished;
   }

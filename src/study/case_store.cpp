@@ -75,6 +75,11 @@ std::string to_string(CaseState state) {
 CaseStore::CaseStore(fs::path study_folder)
     : folder_(std::move(study_folder)), cases_(folder_ / "cases") {}
 
+void CaseStore::record_failure(const StudyCase& c, const std::string& why) const {
+  fs::create_directories(cases_);
+  std::ofstream(failure_file(c)) << why;
+}
+
 bool CaseStore::has_checkpoint(const StudyCase& c) const {
   return io::has_checkpoint(partial_folder(c));
 }

@@ -60,6 +60,8 @@ class CaseStore {
     return cases_ / (c.name + ".failed");
   }
   std::filesystem::path log_file(const StudyCase& c) const { return cases_ / (c.name + ".log"); }
+  // Writes the case's .failed file (its `why`), making the study's folder if no claim has.
+  void record_failure(const StudyCase& c, const std::string& why) const;
   // Whether the case's unfinished run can be continued (a failed one too).
   bool has_checkpoint(const StudyCase& c) const;
   const std::filesystem::path& folder() const { return folder_; }

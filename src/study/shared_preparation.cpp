@@ -88,10 +88,8 @@ std::size_t fail_cases_of(const SharedPreparation& p, int status,
     const StudyCase& c = case_with_index(cases, index);
     const CaseState state = store.state(c);
     if (state != CaseState::pending && !(state == CaseState::failed && retry_failed)) continue;
-    fs::create_directories(store.failure_file(c).parent_path());  // no case has been claimed
-    std::ofstream(store.failure_file(c)) << "the shared preparation " << p.folder.string()
-                                         << " failed (" << describe_exit(status) << ")\n"
-                                         << tail_of(log_of(p));
+    store.record_failure(c, "the shared preparation " + p.folder.string() + " failed (" +
+                                describe_exit(status) + ")\n" + tail_of(log_of(p)));
     ++failed;
   }
   return failed;
