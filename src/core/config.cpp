@@ -132,6 +132,12 @@ std::string quoted(const std::string& text) {
   return text.empty() ? "" : "\"" + text + "\"";
 }
 
+std::string choice_list(const std::vector<std::string>& choices) {
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+  return list;
+}
+
 }  // namespace
 
 ConfigDocument ConfigDocument::from_file(const std::filesystem::path& file) {
@@ -340,16 +346,6 @@ std::string ConfigSection::string(const std::string& key, const std::string& fal
   if (!node->is_string()) fail(key, std::string("expected a string, got ") + type_name(*node));
   return *node->value<std::string>();
 }
-
-namespace {
-
-std::string choice_list(const std::vector<std::string>& choices) {
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
-  return list;
-}
-
-}  // namespace
 
 std::string ConfigSection::choice(const std::string& key, const std::string& fallback,
                                   const std::vector<std::string>& choices) const {

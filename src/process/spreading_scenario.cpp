@@ -243,10 +243,8 @@ SpreadOutputSpec read_output(const ConfigSection& s) {
   return o;
 }
 
-// What each term needs of the tool and the bed: a turning tool is round; a transverse stroke
-// stays within the width the tool and the bed reach beyond the periodic width (so that the
-// prepared powder does not depend on the kinematic, process/preparation.hpp); a vertical one
-// within the gap.
+// What each term needs of the tool and the bed: a turning tool is round, a vertical tool term
+// starts at or above its height, a plate term is a vertical oscillation from rest.
 void check_term(const MotionTerm& term, const SpreadingScenario& sc, const ConfigSection& s,
                 const std::string& where) {
   const bool turns =
@@ -265,11 +263,11 @@ void check_term(const MotionTerm& term, const SpreadingScenario& sc, const Confi
       std::abs(std::remainder(term.phase_rad, std::numbers::pi)) > 1e-12)
     s.fail(where + "phase_deg",
            "the plate starts from rest: 0 or 180 (give the tool's term the phase)");
-  if (term.type == Kinematic::vertical_oscillation && term.amplitude_m >= sc.bed.gap_m)
-    s.fail(where + "amplitude_um",
-           "must be less than geometry.gap_um (" + format_number(sc.bed.gap_m * 1e6) + " um)");
 }
 
+// And all together: the transverse strokes within the width the tool and the bed reach beyond
+// the periodic width (so that the prepared powder does not depend on the kinematic,
+// process/preparation.hpp), the vertical ones within the gap.
 void check_terms(const SpreadingScenario& sc, const ConfigSection& s) {
   check_term(sc.kinematics, sc, s, "");
   double transverse =
@@ -279,6 +277,15 @@ void check_terms(const SpreadingScenario& sc, const ConfigSection& s) {
     check_term(term, sc, s, "terms[" + std::to_string(i) + "].");
     if (term.type == Kinematic::transverse_oscillation) transverse += term.amplitude_m;
   }
+  // The tool stays above the plate however their vibrations meet.
+  const double tool = vertical_amplitude(sc.kinematics, MovedBody::tool),
+               plate = vertical_amplitude(sc.kinematics, MovedBody::plate);
+  if (tool + plate >= sc.bed.gap_m)
+    s.fail("terms", "the vertical amplitudes, tool " + format_number(tool * 1e6) +
+                        " um and plate " + format_number(plate * 1e6) +
+                        " um, add up to the gap or more: their sum must be less than "
+                        "geometry.gap_um (" +
+                        format_number(sc.bed.gap_m * 1e6) + " um)");
   if (transverse > sc.bed.width_m)
     s.fail(sc.kinematics.terms.empty() ? "amplitude_mm" : "terms",
            "the transverse amplitudes (" + format_number(transverse * 1e3) +
@@ -287,6 +294,13 @@ void check_terms(const SpreadingScenario& sc, const ConfigSection& s) {
 }
 
 }  // namespace
+
+double vertical_amplitude(const KinematicSpec& k, MovedBody body) {
+  double sum = 0.0;
+  for (const auto& term : k.terms)
+    if (term.type == Kinematic::vertical_oscillation && term.body == body) sum += term.amplitude_m;
+  return sum;
+}
 
 std::string to_string(Kinematic kinematic) {
   switch (kinematic) {

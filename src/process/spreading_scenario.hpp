@@ -87,6 +87,8 @@ struct KinematicSpec : MotionTerm {
   // oscillation at the plate's edge); by default with the traverse.
   std::optional<double> start_x_m;
 };
+// The sum of the vertical oscillations' amplitudes that move `body`.
+double vertical_amplitude(const KinematicSpec& kinematics, MovedBody body);
 
 // Stage durations and tool travel; absent values are derived when the set-up is built.
 struct StageSpec {

@@ -177,26 +177,14 @@ void require_feasible_run(const SpreadingScenario& sc) {
   require_analysis_grid(sc.analysis.pixel_m, "pixel_um", sc);
 }
 
-double vertical_amplitudes(const KinematicSpec& k, MovedBody body) {
-  double sum = 0.0;
-  for (const auto& term : k.terms)
-    if (term.type == Kinematic::vertical_oscillation && term.body == body) sum += term.amplitude_m;
-  return sum;
-}
-
-// Vertical terms must leave the tool above the plate, and must not press the tool into the
-// powder on the piston, whose top the tool clears by gap - piston_end_height (none by default):
-// there the terms start only once the part of the tool within their amplitude of its lowest
-// point has passed the piston's front (a largest diameter ahead of the bed's start).
+// Vertical terms of the tool must not press it into the powder on the piston, whose top the tool
+// clears by gap - piston_end_height (none by default): there the terms start only once the part of
+// the tool within their amplitude of its lowest point has passed the piston's front (a largest
+// diameter ahead of the bed's start).
 void check_vertical_clearance(const Resolution& r) {
   const SpreadingScenario& sc = r.sc;
-  const double tool = vertical_amplitudes(sc.kinematics, MovedBody::tool);
-  const double plate = vertical_amplitudes(sc.kinematics, MovedBody::plate);
+  const double tool = vertical_amplitude(sc.kinematics, MovedBody::tool);
   const auto um = [](double m) { return format_number(m * 1e6) + " um"; };
-  if (tool + plate >= sc.bed.gap_m)
-    throw Error("kinematics.terms: the vertical amplitudes of the tool (" + um(tool) +
-                ") and the plate (" + um(plate) +
-                ") add up to the gap or more (geometry.gap_um = " + um(sc.bed.gap_m) + ")");
   const double clearance = sc.bed.gap_m - *sc.bed.piston_end_height_m;
   if (tool == 0.0 || tool < clearance) return;
   const double past_piston = r.d_max + tool_extent(r.tool, tool).front_x_below;
@@ -452,7 +440,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   constexpr double huge = dem::Bounds::huge;
   sim.keep_regions = {
       dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
-      dem::Bounds{{0.0, -huge, -d_max - vertical_amplitudes(sc.kinematics, MovedBody::plate)},
+      dem::Bounds{{0.0, -huge, -d_max - vertical_amplitude(sc.kinematics, MovedBody::plate)},
                   {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
   const double needed = dem::shortest_periodic_length(sim.material, sim.neighbours, 0.5 * d_max);
   if (bed.width_m < needed)
