@@ -85,14 +85,17 @@ TEST(Roller, SegmentedRollerStaysWithinItsSagittaOfTheCylinder) {
   EXPECT_NEAR(sagitta, 1.58e-6, 0.01e-6);
 }
 
-TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
-  const TriangleMesh mesh = make_blade(0.2e-3, 2e-3, 0.0, 1e-3);
-  const MeshIndex index(mesh, 0.1e-3);
+// The index's closest point against every triangle's, for `count` points drawn by `draw`; returns
+// how many lay within the query radius of the mesh.
+template <typename Draw>
+int expect_matches_brute_force(const TriangleMesh& mesh, double query_radius, int count,
+                               Draw draw) {
+  const MeshIndex index(mesh, query_radius);
+  EXPECT_EQ(index.query_radius(), query_radius);
   std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> u(-0.5e-3, 2.5e-3);
   int found = 0;
-  for (int n = 0; n < 2000; ++n) {
-    const Vec3 p{u(rng) - 1e-3, u(rng) - 0.5e-3, u(rng)};
+  for (int n = 0; n < count; ++n) {
+    const Vec3 p = draw(rng);
     double brute = 1e300;
     TrianglePoint nearest;
     for (std::size_t t = 0; t < mesh.size(); ++t) {
@@ -103,9 +106,10 @@ TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
         nearest = q;
       }
     }
-    const auto hit = index.closest(p, 0.1e-3);
-    if (brute <= 0.1e-3) {
-      ASSERT_TRUE(hit);
+    const auto hit = index.closest(p, query_radius);
+    if (brute <= query_radius) {
+      EXPECT_TRUE(hit) << p.x << " " << p.y << " " << p.z << " at " << brute;
+      if (!hit) continue;
       EXPECT_NEAR(hit->distance, brute, 1e-15);
       EXPECT_NEAR(norm(hit->point - nearest.point), 0.0, 1e-15);
       EXPECT_EQ(hit->feature, nearest.feature);
@@ -114,7 +118,46 @@ TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
       EXPECT_FALSE(hit);
     }
   }
-  EXPECT_GT(found, 50);
+  return found;
+}
+
+TEST(MeshIndex, MatchesBruteForceAndRespectsTheDistanceLimit) {
+  std::uniform_real_distribution<double> u(-0.5e-3, 2.5e-3);
+  const auto around_the_blade = [&](std::mt19937_64& rng) {
+    return Vec3{u(rng) - 1e-3, u(rng) - 0.5e-3, u(rng)};
+  };
+  EXPECT_GT(expect_matches_brute_force(make_blade(0.2e-3, 2e-3, 0.0, 1e-3), 0.1e-3, 2000,
+                                       around_the_blade),
+            50);
+}
+
+// Points within about the query radius of the study's roller, whose slanted segments, and the
+// halves of each, are listed only in the cells near them.
+TEST(MeshIndex, MatchesBruteForceNearTheSegmentedRoller) {
+  const double r = 5e-3, query_radius = 52e-6;
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), y(-0.1e-3, 1.1e-3),
+      out(-1.5 * query_radius, 1.5 * query_radius);
+  const auto near_the_surface = [&](std::mt19937_64& rng) {
+    const double phi = angle(rng), from_axis = r + out(rng);
+    return Vec3{from_axis * std::cos(phi), y(rng), from_axis * std::sin(phi)};
+  };
+  EXPECT_GT(expect_matches_brute_force(make_roller(2 * r, 125, 0.0, 1e-3), query_radius, 4000,
+                                       near_the_surface),
+            2000);
+}
+
+// A tilted sheet too large for cells of the query radius: its cells grow, and the index still
+// answers every point within the query radius it was built for.
+TEST(MeshIndex, AnswersItsQueryRadiusWhereItsCellsGrow) {
+  const Vec3 corner{0, 0, 0}, along{0.1, 0, 0.03}, across{0, 0.05, 0.02};
+  const TriangleMesh sheet = make_rectangle(corner, along, across);
+  const double query_radius = 20e-6;
+  const Vec3 normal = (1.0 / norm(cross(along, across))) * cross(along, across);
+  std::uniform_real_distribution<double> u(0.0, 1.0), off(-1.5 * query_radius, 1.5 * query_radius);
+  const auto near_the_sheet = [&](std::mt19937_64& rng) {
+    return corner + u(rng) * along + u(rng) * across + off(rng) * normal;
+  };
+  EXPECT_GT(expect_matches_brute_force(sheet, query_radius, 2000, near_the_sheet), 1000);
 }
 
 // A step up by h at x = 0 (a raised plate edge): floor z = 0 for x < 0, riser facing -x, top

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "geometry/pseudo_normals.hpp"
@@ -18,7 +19,8 @@ std::pair<long, long> cell_range(double lo, double hi, double origin, double siz
 
 }  // namespace
 
-MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(mesh)) {
+MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius)
+    : mesh_(std::move(mesh)), query_radius_(query_radius) {
   if (mesh_.triangles.empty()) throw Error("mesh '" + mesh_.name + "' has no triangles");
   if (!(query_radius > 0.0)) throw Error("mesh query radius must be positive");
   box_ = bounding_box(mesh_);
@@ -45,21 +47,30 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
   normals_.reserve(mesh_.size());
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
   feature_normals_ = feature_normals(mesh_);
-  interior_.reserve(mesh_.size());
+  tests_.reserve(mesh_.size());
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
-    InteriorTest test;
+    TriangleTests test{normals_[t], mesh_.corner(t, 0), {}, {}};
     for (int k = 0; k < 3; ++k) {
       const Vec3& from = mesh_.corner(t, k);
-      test.inward[k] = cross(normals_[t], mesh_.corner(t, (k + 1) % 3) - from);
+      const Vec3 inward = cross(normals_[t], mesh_.corner(t, (k + 1) % 3) - from);
+      test.inward[k] = (1.0 / norm(inward)) * inward;
       test.at_edge[k] = dot(test.inward[k], from);
     }
-    interior_.push_back(test);
+    tests_.push_back(test);
   }
 
-  // Each triangle is listed in every cell its box, grown by the query radius, overlaps; a point's
-  // own cell then lists every triangle within the query radius of it.
+  // Each triangle is listed in the cells that hold a point within the query radius of it, so a
+  // point's own cell lists every triangle within the query radius of it. The cells its box, grown
+  // by the query radius, overlaps are tried: a cell is kept when its centre lies within the query
+  // radius plus half the cell's diagonal of the triangle (widened by a millionth against
+  // rounding). A slanted triangle, or half of a rectangle, is near far fewer cells than its box.
   const std::size_t cell_count = static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2]);
   std::vector<std::vector<std::uint32_t>> lists(cell_count);
+  const double listing_radius = (1.0 + 1e-6) * (query_radius + 0.5 * std::sqrt(3.0) * cell_size_);
+  const auto cell_centre = [&](long x, long y, long z) {
+    return box_.min + cell_size_ * Vec3{static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5,
+                                        static_cast<double>(z) + 0.5};
+  };
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
     std::array<std::pair<long, long>, 3> range;
     for (int a = 0; a < 3; ++a) {
@@ -72,8 +83,13 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius) : mesh_(std::move(m
     }
     for (long z = range[2].first; z <= range[2].second; ++z)
       for (long y = range[1].first; y <= range[1].second; ++y)
-        for (long x = range[0].first; x <= range[0].second; ++x)
-          lists[static_cast<std::size_t>((z * cells_[1] + y) * cells_[0] + x)].push_back(t);
+        for (long x = range[0].first; x <= range[0].second; ++x) {
+          const Vec3 centre = cell_centre(x, y, z);
+          const TrianglePoint q = closest_point_on_triangle(centre, mesh_.corner(t, 0),
+                                                            mesh_.corner(t, 1), mesh_.corner(t, 2));
+          if (norm(q.point - centre) <= listing_radius)
+            lists[static_cast<std::size_t>((z * cells_[1] + y) * cells_[0] + x)].push_back(t);
+        }
   }
   cell_start_.assign(cell_count + 1, 0);
   for (std::size_t c = 0; c < cell_count; ++c)
@@ -96,53 +112,64 @@ long MeshIndex::cell_index(const Vec3& p) const {
   return index;
 }
 
-bool MeshIndex::projects_inside(std::uint32_t t, const Vec3& p) const {
-  const InteriorTest& test = interior_[t];
-  return dot(test.inward[0], p) > test.at_edge[0] && dot(test.inward[1], p) > test.at_edge[1] &&
-         dot(test.inward[2], p) > test.at_edge[2];
-}
-
 std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) const {
   const long cell = cell_index(p);
   if (cell < 0) return std::nullopt;
-  std::optional<MeshPoint> best;
-  int best_index = 0;
+  const std::uint32_t first = cell_start_[cell], last = cell_start_[cell + 1];
+  // Faces first: most queries (a flat bed, a roller's segments) project inside a triangle. The
+  // nearest such projection then rules out every triangle whose lower bound is no nearer, and
+  // only the rest go through Ericson's edge and corner regions (most queries: none).
   double best_squared = max_distance * max_distance;
-  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+  std::uint32_t best_triangle = 0;
+  Vec3 best_point;
+  bool on_a_face = false;
+  double nearest_rim_bound = std::numeric_limits<double>::infinity();
+  for (std::uint32_t k = first; k < last; ++k) {
     const std::uint32_t t = cell_triangles_[k];
-    // Farther from the triangle's plane than the best so far: cannot be closer.
-    const double from_plane = dot(p - mesh_.corner(t, 0), normals_[t]);
-    if (from_plane * from_plane > best_squared) continue;
-    // Over the face (most queries, on a flat bed or a roller's segments): the projection, at the
-    // plane's distance, without the corner and edge regions' tests.
-    if (projects_inside(t, p)) {
-      best_squared = from_plane * from_plane;
-      best = MeshPoint{p - from_plane * normals_[t], 0.0, t, Feature::face, {}};
-      best_index = 0;
-      continue;
+    const PlaneView view = view_of(t, p);
+    const double squared = view.from_plane * view.from_plane;
+    if (view.outside > 0.0) {
+      nearest_rim_bound = std::min(nearest_rim_bound, view.squared_lower_bound());
+    } else if (squared <= best_squared) {
+      best_squared = squared;
+      best_triangle = t;
+      best_point = p - view.from_plane * normals_[t];
+      on_a_face = true;
     }
+  }
+  const auto ruled_out = [&](double bound) {
+    return on_a_face ? bound >= best_squared : bound > best_squared;
+  };
+  if (ruled_out(nearest_rim_bound)) {
+    if (!on_a_face) return std::nullopt;
+    return MeshPoint{best_point, std::sqrt(best_squared), best_triangle, Feature::face,
+                     normals_[best_triangle]};
+  }
+  TrianglePoint on_rim;  // the best edge or corner point, where no face is nearer
+  bool found = on_a_face;
+  for (std::uint32_t k = first; k < last; ++k) {
+    const std::uint32_t t = cell_triangles_[k];
+    const PlaneView view = view_of(t, p);
+    if (view.outside <= 0.0 || ruled_out(view.squared_lower_bound())) continue;
     const TrianglePoint q =
         closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
     const double d2 = norm_squared(q.point - p);
     if (d2 > best_squared) continue;
     best_squared = d2;
-    best = MeshPoint{q.point, 0.0, t, q.feature, {}};
-    best_index = q.index;
+    best_triangle = t;
+    on_rim = q;
+    found = true;
+    on_a_face = false;
   }
-  if (!best) return best;
-  best->distance = std::sqrt(best_squared);
-  switch (best->feature) {
-    case Feature::face:
-      best->outward = normals_[best->triangle];
-      break;
-    case Feature::edge:
-      best->outward = edge_normal(best->triangle, best_index);
-      break;
-    case Feature::vertex:
-      best->outward = corner_normal(best->triangle, best_index);
-      break;
-  }
-  return best;
+  if (!found) return std::nullopt;
+  if (on_a_face)
+    return MeshPoint{best_point, std::sqrt(best_squared), best_triangle, Feature::face,
+                     normals_[best_triangle]};
+  const Vec3 outward = on_rim.feature == Feature::face ? normals_[best_triangle]
+                       : on_rim.feature == Feature::edge
+                           ? edge_normal(best_triangle, on_rim.index)
+                           : corner_normal(best_triangle, on_rim.index);
+  return MeshPoint{on_rim.point, std::sqrt(best_squared), best_triangle, on_rim.feature, outward};
 }
 
 }  // namespace spreadsim::geometry

@@ -1,6 +1,7 @@
 #pragma once
 // Closest-point queries against a triangle mesh, accelerated by a uniform grid of triangle lists
 // in the mesh's body frame (built once: the mesh is rigid, particles are moved into its frame).
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <vector>
@@ -41,30 +42,50 @@ class MeshIndex {
   // Centre and radius of a sphere enclosing the mesh, for a quick rejection.
   const Vec3& centre() const { return centre_; }
   double radius() const { return radius_; }
-  // The farthest distance closest() can answer.
-  double query_radius() const { return cell_size_; }
+  // The farthest distance closest() can answer: the radius it was built for (its cells may be
+  // larger, where the mesh's box would need too many).
+  double query_radius() const { return query_radius_; }
 
  private:
   long cell_index(const Vec3& p) const;  // -1 outside the grid
-  // Whether p projects strictly inside triangle t, so that its closest point is the projection.
-  bool projects_inside(std::uint32_t t, const Vec3& p) const;
+  // What the query learns of triangle t from its plane and its edges' lines, without Ericson's
+  // regions: p's signed distance from the plane, and how far p's projection lies outside the
+  // triangle's farthest edge line (zero or less: it projects inside, the closest point is the
+  // projection). The closest point's squared distance is at least from_plane^2 + outside^2.
+  struct PlaneView {
+    double from_plane, outside;
+    double squared_lower_bound() const {
+      return from_plane * from_plane + (outside > 0.0 ? outside * outside : 0.0);
+    }
+  };
+  PlaneView view_of(std::uint32_t t, const Vec3& p) const;  // (inline, below)
   TriangleMesh mesh_;
   std::vector<Vec3> normals_;  // unit, per triangle
-  // Per triangle, for each edge k (corners k, k+1): n x edge, pointing into the triangle in its
-  // plane, and its value at the edge, so that inside means every dot(inward, p) > at_edge.
-  struct InteriorTest {
+  // Per triangle: its plane (unit normal, through its first corner) and, for each edge k (corners
+  // k, k+1), the unit vector in its plane pointing into the triangle across that edge and its
+  // value at the edge, so that p projects outside edge k by at_edge[k] - dot(inward[k], p).
+  struct TriangleTests {
+    Vec3 normal, corner;
     std::array<Vec3, 3> inward;
     std::array<double, 3> at_edge;
   };
-  std::vector<InteriorTest> interior_;
+  std::vector<TriangleTests> tests_;
   std::vector<std::array<Vec3, 6>>
       feature_normals_;  // per triangle: its 3 edges, then its 3 corners
   Box3 box_;
-  double cell_size_ = 0.0, inverse_cell_size_ = 0.0;
+  double query_radius_ = 0.0, cell_size_ = 0.0, inverse_cell_size_ = 0.0;
   std::array<long, 3> cells_{1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_triangles_;
   Vec3 centre_;
   double radius_ = 0.0;
 };
+
+inline MeshIndex::PlaneView MeshIndex::view_of(std::uint32_t t, const Vec3& p) const {
+  const TriangleTests& test = tests_[t];
+  const double outside =
+      std::max({test.at_edge[0] - dot(test.inward[0], p), test.at_edge[1] - dot(test.inward[1], p),
+                test.at_edge[2] - dot(test.inward[2], p)});
+  return {dot(p - test.corner, test.normal), outside};
+}
 
 }  // namespace spreadsim::geometry
