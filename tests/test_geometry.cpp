@@ -85,6 +85,15 @@ TEST(Roller, SegmentedRollerStaysWithinItsSagittaOfTheCylinder) {
   EXPECT_NEAR(sagitta, 1.58e-6, 0.01e-6);
 }
 
+// A step up by h at x = 0 (a raised plate edge): floor z = 0 for x < 0, riser facing -x, top
+// z = h for x > 0; solid below. Its edge at the floor is concave, the one at the top convex.
+TriangleMesh make_step(double h) {
+  TriangleMesh step = make_rectangle({-1e-3, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  step.append(make_rectangle({0, 0, 0}, {0, 0, h}, {0, 1e-3, 0}));
+  step.append(make_rectangle({0, 0, h}, {1e-3, 0, 0}, {0, 1e-3, 0}));
+  return step;
+}
+
 // The index's closest point against every triangle's, for `count` points drawn by `draw`; returns
 // how many lay within the query radius of the mesh.
 template <typename Draw>
@@ -92,27 +101,35 @@ int expect_matches_brute_force(const TriangleMesh& mesh, double query_radius, in
                                Draw draw) {
   const MeshIndex index(mesh, query_radius);
   EXPECT_EQ(index.query_radius(), query_radius);
+  const Box3 box = bounding_box(mesh);
+  const double rounding = 1e-15 + 4e-16 * norm(box.max - box.min);  // metres: a few ulps
   std::mt19937_64 rng(8);
   int found = 0;
   for (int n = 0; n < count; ++n) {
     const Vec3 p = draw(rng);
     double brute = 1e300;
     TrianglePoint nearest;
-    for (std::size_t t = 0; t < mesh.size(); ++t) {
+    Vec3 outward;
+    for (std::uint32_t t = 0; t < mesh.size(); ++t) {
+      if (norm(mesh.normal(t)) == 0.0) continue;  // zero area: its neighbours hold its edges
       const TrianglePoint q =
           closest_point_on_triangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
       if (norm(q.point - p) < brute) {
         brute = norm(q.point - p);
         nearest = q;
+        outward = q.feature == Feature::face   ? index.normal(t)
+                  : q.feature == Feature::edge ? index.edge_normal(t, q.index)
+                                               : index.corner_normal(t, q.index);
       }
     }
     const auto hit = index.closest(p, query_radius);
     if (brute <= query_radius) {
       EXPECT_TRUE(hit) << p.x << " " << p.y << " " << p.z << " at " << brute;
       if (!hit) continue;
-      EXPECT_NEAR(hit->distance, brute, 1e-15);
-      EXPECT_NEAR(norm(hit->point - nearest.point), 0.0, 1e-15);
+      EXPECT_NEAR(hit->distance, brute, rounding);
+      EXPECT_NEAR(norm(hit->point - nearest.point), 0.0, rounding);
       EXPECT_EQ(hit->feature, nearest.feature);
+      EXPECT_NEAR(norm(hit->outward - outward), 0.0, 1e-12);
       ++found;
     } else {
       EXPECT_FALSE(hit);
@@ -146,27 +163,45 @@ TEST(MeshIndex, MatchesBruteForceNearTheSegmentedRoller) {
             2000);
 }
 
-// A tilted sheet too large for cells of the query radius: its cells grow, and the index still
-// answers every point within the query radius it was built for.
+// A tilted sheet too large for cells of the query radius (20 m by 10 m, 1 mm): its cells grow,
+// and the index still answers every point within the query radius it was built for, over the
+// sheet and past its rim, where only the edges' bound can rule a triangle out.
 TEST(MeshIndex, AnswersItsQueryRadiusWhereItsCellsGrow) {
-  const Vec3 corner{0, 0, 0}, along{0.1, 0, 0.03}, across{0, 0.05, 0.02};
+  const Vec3 corner{0, 0, 0}, along{20, 0, 6}, across{0, 10, 4};
   const TriangleMesh sheet = make_rectangle(corner, along, across);
-  const double query_radius = 20e-6;
+  const double query_radius = 1e-3;
   const Vec3 normal = (1.0 / norm(cross(along, across))) * cross(along, across);
+  const Vec3 outwards = (1.0 / norm(along)) * along;  // across the far rim, in the sheet's plane
   std::uniform_real_distribution<double> u(0.0, 1.0), off(-1.5 * query_radius, 1.5 * query_radius);
-  const auto near_the_sheet = [&](std::mt19937_64& rng) {
-    return corner + u(rng) * along + u(rng) * across + off(rng) * normal;
+  int drawn = 0;
+  const auto near_the_sheet_or_its_rim = [&](std::mt19937_64& rng) {
+    const Vec3 on_the_sheet = corner + u(rng) * along + u(rng) * across + off(rng) * normal;
+    if (++drawn % 2 == 0) return on_the_sheet;
+    return corner + along + u(rng) * across + off(rng) * normal + off(rng) * outwards;
   };
-  EXPECT_GT(expect_matches_brute_force(sheet, query_radius, 2000, near_the_sheet), 1000);
+  EXPECT_GT(expect_matches_brute_force(sheet, query_radius, 2000, near_the_sheet_or_its_rim), 1000);
 }
 
-// A step up by h at x = 0 (a raised plate edge): floor z = 0 for x < 0, riser facing -x, top
-// z = h for x > 0; solid below. Its edge at the floor is concave, the one at the top convex.
-TriangleMesh make_step(double h) {
-  TriangleMesh step = make_rectangle({-1e-3, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
-  step.append(make_rectangle({0, 0, 0}, {0, 0, h}, {0, 1e-3, 0}));
-  step.append(make_rectangle({0, 0, h}, {1e-3, 0, 0}, {0, 1e-3, 0}));
-  return step;
+// Over a step up (a raised plate edge), a point above the floor can be nearer the riser's top
+// edge than the floor face it projects onto: the edge must win over the face.
+TEST(MeshIndex, MatchesBruteForceWhereAnEdgeIsNearerThanAFace) {
+  const double h = 50e-6;
+  std::uniform_real_distribution<double> x(-0.1e-3, 0.1e-3), y(0.1e-3, 0.9e-3), z(-20e-6, 0.12e-3);
+  const auto around_the_riser = [&](std::mt19937_64& rng) { return Vec3{x(rng), y(rng), z(rng)}; };
+  EXPECT_GT(expect_matches_brute_force(make_step(h), 0.1e-3, 3000, around_the_riser), 2000);
+}
+
+// A zero-area triangle (an STL may hold one) is never the answer: its neighbours' are.
+TEST(MeshIndex, PassesOverATriangleOfZeroArea) {
+  TriangleMesh sheet = make_rectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
+  const auto first = static_cast<std::uint32_t>(sheet.vertices.size());
+  sheet.vertices.push_back({0.2e-3, 0.5e-3, 0});
+  sheet.vertices.push_back({0.5e-3, 0.5e-3, 0});
+  sheet.vertices.push_back({0.8e-3, 0.5e-3, 0});
+  sheet.triangles.push_back({first, first + 1, first + 2});
+  std::uniform_real_distribution<double> u(-0.1e-3, 1.1e-3), z(-0.1e-3, 0.1e-3);
+  const auto around_the_sheet = [&](std::mt19937_64& rng) { return Vec3{u(rng), u(rng), z(rng)}; };
+  EXPECT_GT(expect_matches_brute_force(sheet, 0.1e-3, 2000, around_the_sheet), 1000);
 }
 
 // Whether p is behind the surface by the sign of the pseudo-normal at its closest point, for

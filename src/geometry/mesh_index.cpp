@@ -48,8 +48,16 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius)
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
   feature_normals_ = feature_normals(mesh_);
   tests_.reserve(mesh_.size());
+  // A triangle of zero area (an STL may hold some) has no plane: its edges lie outside at any
+  // point, so it is never a face and its bound rules it out. Its neighbours hold its edges.
+  constexpr double nowhere = std::numeric_limits<double>::infinity();
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
     TriangleTests test{normals_[t], mesh_.corner(t, 0), {}, {}};
+    if (norm_squared(normals_[t]) == 0.0) {
+      test.at_edge = {nowhere, nowhere, nowhere};
+      tests_.push_back(test);
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const Vec3& from = mesh_.corner(t, k);
       const Vec3 inward = cross(normals_[t], mesh_.corner(t, (k + 1) % 3) - from);
@@ -71,6 +79,15 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius)
     return box_.min + cell_size_ * Vec3{static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5,
                                         static_cast<double>(z) + 0.5};
   };
+  // The lower bound decides most cells: far off, or over the face (then it is the distance).
+  const auto near_cell = [&](std::uint32_t t, const Vec3& centre) {
+    const PlaneView view = view_of(t, centre);
+    if (view.squared_lower_bound() > listing_radius * listing_radius) return false;
+    if (view.outside <= 0.0) return true;
+    const TrianglePoint q = closest_point_on_triangle(centre, mesh_.corner(t, 0),
+                                                      mesh_.corner(t, 1), mesh_.corner(t, 2));
+    return norm(q.point - centre) <= listing_radius;
+  };
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
     std::array<std::pair<long, long>, 3> range;
     for (int a = 0; a < 3; ++a) {
@@ -84,10 +101,7 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius)
     for (long z = range[2].first; z <= range[2].second; ++z)
       for (long y = range[1].first; y <= range[1].second; ++y)
         for (long x = range[0].first; x <= range[0].second; ++x) {
-          const Vec3 centre = cell_centre(x, y, z);
-          const TrianglePoint q = closest_point_on_triangle(centre, mesh_.corner(t, 0),
-                                                            mesh_.corner(t, 1), mesh_.corner(t, 2));
-          if (norm(q.point - centre) <= listing_radius)
+          if (near_cell(t, cell_centre(x, y, z)))
             lists[static_cast<std::size_t>((z * cells_[1] + y) * cells_[0] + x)].push_back(t);
         }
   }
@@ -128,7 +142,7 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     const std::uint32_t t = cell_triangles_[k];
     const PlaneView view = view_of(t, p);
     const double squared = view.from_plane * view.from_plane;
-    if (view.outside > 0.0) {
+    if (view.outside >= 0.0) {  // on an edge line or outside one: Ericson's regions decide
       nearest_rim_bound = std::min(nearest_rim_bound, view.squared_lower_bound());
     } else if (squared <= best_squared) {
       best_squared = squared;
@@ -150,7 +164,7 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
   for (std::uint32_t k = first; k < last; ++k) {
     const std::uint32_t t = cell_triangles_[k];
     const PlaneView view = view_of(t, p);
-    if (view.outside <= 0.0 || ruled_out(view.squared_lower_bound())) continue;
+    if (view.outside < 0.0 || ruled_out(view.squared_lower_bound())) continue;
     const TrianglePoint q =
         closest_point_on_triangle(p, mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
     const double d2 = norm_squared(q.point - p);

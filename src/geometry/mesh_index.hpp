@@ -50,8 +50,8 @@ class MeshIndex {
   long cell_index(const Vec3& p) const;  // -1 outside the grid
   // What the query learns of triangle t from its plane and its edges' lines, without Ericson's
   // regions: p's signed distance from the plane, and how far p's projection lies outside the
-  // triangle's farthest edge line (zero or less: it projects inside, the closest point is the
-  // projection). The closest point's squared distance is at least from_plane^2 + outside^2.
+  // triangle's farthest edge line (below zero: it projects strictly inside, the closest point is
+  // the projection). The closest point's squared distance is at least from_plane^2 + outside^2.
   struct PlaneView {
     double from_plane, outside;
     double squared_lower_bound() const {
