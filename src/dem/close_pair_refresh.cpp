@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "dem/simulation.hpp"
+#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 
@@ -169,9 +170,11 @@ void Simulation::return_history(int range, NeighbourList& list) const {
     if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
 }
 
+// Each range's pairs are its own rows' pairs, so the ranges return theirs side by side.
 void Simulation::return_history(NeighbourList& list) const {
-  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
-    return_history(range, list);
+  const int ranges = static_cast<int>(close_pairs_.per_range.size());
+#pragma omp parallel for schedule(static, 1) if (worth_threading(particles_.size()))
+  for (int range = 0; range < ranges; ++range) return_history(range, list);
 }
 
 }  // namespace spreadsim::dem

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "dem/candidate_filter.hpp"
@@ -11,6 +12,15 @@
 
 namespace spreadsim::dem {
 namespace {
+
+// Thread t's even share [first, last) of `rows` rows, in a team of `team`.
+std::pair<std::uint32_t, std::uint32_t> share_of_rows(std::uint32_t rows, int t, int team) {
+  const auto at = [&](int k) {
+    return static_cast<std::uint32_t>(std::uint64_t{rows} * static_cast<std::uint64_t>(k) /
+                                      static_cast<std::uint64_t>(team));
+  };
+  return {at(t), at(t + 1)};
+}
 
 constexpr std::uint8_t image_code(int sx, int sy, int sz) {
   return static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1) + 9 * (sz + 1));
@@ -154,20 +164,34 @@ std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
     for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
   }
   auto renumber = [&](std::uint32_t old) { return new_index.empty() ? old : new_index[old]; };
+  // Each thread collects an even share of the rows; the shares are joined in row order, so the
+  // contacts come in the order one thread would find them.
+  const auto rows = static_cast<std::uint32_t>(row_count());
+  const int team = worth_threading(rows) ? omp_get_max_threads() : 1;
+  std::vector<std::vector<CarriedContact>> shares(static_cast<std::size_t>(team));
+#pragma omp parallel num_threads(team)
+  {
+    const auto [first, last] = share_of_rows(rows, omp_get_thread_num(), omp_get_num_threads());
+    std::vector<CarriedContact>& mine = shares[static_cast<std::size_t>(omp_get_thread_num())];
+    for (std::uint32_t i = first; i < last; ++i)
+      for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
+        if (!touching[p]) continue;
+        const std::uint32_t owner = renumber(i), other = renumber(partner[p]);
+        if (owner != dropped && other != dropped) mine.push_back({owner, other, history[p]});
+      }
+  }
   std::vector<CarriedContact> carried;
-  for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
-    for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
-      if (!touching[p]) continue;
-      const std::uint32_t owner = renumber(i), other = renumber(partner[p]);
-      if (owner != dropped && other != dropped) carried.push_back({owner, other, history[p]});
-    }
+  for (const auto& share : shares) carried.insert(carried.end(), share.begin(), share.end());
   return carried;
 }
 
 void NeighbourList::refresh_owners() {
   owner.resize(partner.size());
-  for (std::uint32_t i = 0; i + 1 < row_start.size(); ++i)
-    std::fill(owner.begin() + row_start[i], owner.begin() + row_start[i + 1], i);
+  const auto rows = static_cast<std::int64_t>(row_count());
+#pragma omp parallel for schedule(static) if (worth_threading(row_count()))
+  for (std::int64_t i = 0; i < rows; ++i)
+    std::fill(owner.begin() + row_start[i], owner.begin() + row_start[i + 1],
+              static_cast<std::uint32_t>(i));
 }
 
 // Each live history goes back on its pair, once the rows are built: in the row of its owner, or of
@@ -180,7 +204,11 @@ void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
     return found == last ? std::optional<std::size_t>{}
                          : static_cast<std::size_t>(found - partner.begin());
   };
-  for (const CarriedContact& c : carried) {
+  // Each contact goes to a pair of its own, so the contacts are put back side by side.
+  const auto count = static_cast<std::int64_t>(carried.size());
+#pragma omp parallel for schedule(static) if (worth_threading(row_count()))
+  for (std::int64_t n = 0; n < count; ++n) {
+    const CarriedContact& c = carried[static_cast<std::size_t>(n)];
     if (const auto k = pair_in_row(c.owner, c.other)) {
       touching[*k] = 1;
       history[*k] = c.history;

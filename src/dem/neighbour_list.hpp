@@ -54,6 +54,7 @@ class NeighbourList {
   std::vector<std::uint32_t> owner;
 
   std::size_t pair_count() const { return partner.size(); }
+  std::size_t row_count() const { return row_start.empty() ? 0 : row_start.size() - 1; }
   const Vec3& image_shift(std::uint8_t code) const { return shifts_[code]; }
   // Centre of partner j (its periodic image `code`) minus centre of owner i; of pair k's.
   Vec3 offset(std::uint32_t i, std::uint32_t j, std::uint8_t code,

@@ -483,21 +483,24 @@ std::vector<double> Simulation::estimated_row_costs(const std::vector<std::uint8
   const auto& nl = neighbours_;
   const NeighbourSettings& reach = settings_.neighbours;
   std::vector<double> cost(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    cost[i] = costs.row + costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
-  for (std::size_t k = 0; k < nl.pair_count(); ++k)
-    if (within[k]) cost[nl.owner[k]] += costs.near_pair;
-  for (const PlaneWall& wall : walls_)
-    for (std::size_t i = 0; i < p.size(); ++i) {
+  const auto rows = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (worth_threading(p.size()))
+  for (std::int64_t row = 0; row < rows; ++row) {
+    const auto i = static_cast<std::size_t>(row);
+    double c = costs.row + costs.listed_pair * (nl.row_start[i + 1] - nl.row_start[i]);
+    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+      if (within[k]) c += costs.near_pair;
+    for (const PlaneWall& wall : walls_) {
       const double gap = wall.height_of(p.position[i], time_) - p.radius[i];
       if (gap < reach.cutoff_relative * p.radius[i] + reach.cutoff_absolute)
-        cost[i] += costs.wall_contact;
+        c += costs.wall_contact;
     }
-  // A body's contacts fall to the few rows at its surface (the heap before a tool): as they were at
-  // the last step, which the next steps resemble.
-  for (std::size_t b = walls_.size(); b < wall_touching_.size(); ++b)
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (wall_touching_[b][i]) cost[i] += costs.body_contact;
+    // A body's contacts fall to the few rows at its surface (the heap before a tool): as they
+    // were at the last step, which the next steps resemble.
+    for (std::size_t b = walls_.size(); b < wall_touching_.size(); ++b)
+      if (wall_touching_[b][i]) c += costs.body_contact;
+    cost[i] = c;
+  }
   return cost;
 }
 
@@ -520,7 +523,10 @@ bool Simulation::within_reach(std::size_t k, const Vec3& at_i, const Vec3& at_j,
 
 std::vector<std::uint8_t> Simulation::pairs_within_reach() const {
   std::vector<std::uint8_t> within(neighbours_.pair_count());
-  for (std::size_t k = 0; k < within.size(); ++k) within[k] = within_reach(k, 0.0);
+  const auto pairs = static_cast<std::int64_t>(within.size());
+#pragma omp parallel for schedule(static) if (worth_threading(particles_.size()))
+  for (std::int64_t k = 0; k < pairs; ++k)
+    within[static_cast<std::size_t>(k)] = within_reach(static_cast<std::size_t>(k), 0.0);
   return within;
 }
 
@@ -542,11 +548,22 @@ void Simulation::plan_closing_pass(const std::vector<std::uint8_t>& within) {
     return static_cast<std::size_t>(std::upper_bound(ranges.begin(), ranges.end(), i) -
                                     ranges.begin() - 1);
   };
+  // Each thread collects the partners of its share of the pairs; the order they are joined in
+  // does not matter, since only their median is taken.
   std::vector<std::vector<std::uint32_t>> deferred_into(ranges.size() - 1);
-  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-    const std::size_t target = range_of(j);
-    if (within[k] && target != range_of(i)) deferred_into[target].push_back(j);
+  const auto pairs = static_cast<std::int64_t>(nl.pair_count());
+#pragma omp parallel if (worth_threading(particles_.size()))
+  {
+    std::vector<std::vector<std::uint32_t>> found(deferred_into.size());
+#pragma omp for schedule(static) nowait
+    for (std::int64_t k = 0; k < pairs; ++k) {
+      const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+      const std::size_t target = range_of(j);
+      if (within[k] && target != range_of(i)) found[target].push_back(j);
+    }
+#pragma omp critical
+    for (std::size_t r = 0; r < found.size(); ++r)
+      deferred_into[r].insert(deferred_into[r].end(), found[r].begin(), found[r].end());
   }
   closing_bounds_ = ranges;
   for (std::size_t r = 1; r + 1 < ranges.size(); ++r) {
