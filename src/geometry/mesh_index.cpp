@@ -44,23 +44,21 @@ MeshIndex::MeshIndex(TriangleMesh mesh, double query_radius)
   };
   while (count_cells() > max_cells) cell_size_ *= 1.25;
   inverse_cell_size_ = 1.0 / cell_size_;
-  normals_.reserve(mesh_.size());
-  for (std::uint32_t t = 0; t < mesh_.size(); ++t) normals_.push_back(mesh_.normal(t));
   feature_normals_ = feature_normals(mesh_);
   tests_.reserve(mesh_.size());
   // A triangle of zero area (an STL may hold some) has no plane: its edges lie outside at any
   // point, so it is never a face and its bound rules it out. Its neighbours hold its edges.
   constexpr double nowhere = std::numeric_limits<double>::infinity();
   for (std::uint32_t t = 0; t < mesh_.size(); ++t) {
-    TriangleTests test{normals_[t], mesh_.corner(t, 0), {}, {}};
-    if (norm_squared(normals_[t]) == 0.0) {
+    TriangleTests test{mesh_.normal(t), mesh_.corner(t, 0), {}, {}};
+    if (norm_squared(test.normal) == 0.0) {
       test.at_edge = {nowhere, nowhere, nowhere};
       tests_.push_back(test);
       continue;
     }
     for (int k = 0; k < 3; ++k) {
       const Vec3& from = mesh_.corner(t, k);
-      const Vec3 inward = cross(normals_[t], mesh_.corner(t, (k + 1) % 3) - from);
+      const Vec3 inward = cross(test.normal, mesh_.corner(t, (k + 1) % 3) - from);
       test.inward[k] = (1.0 / norm(inward)) * inward;
       test.at_edge[k] = dot(test.inward[k], from);
     }
@@ -147,21 +145,16 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     } else if (squared <= best_squared) {
       best_squared = squared;
       best_triangle = t;
-      best_point = p - view.from_plane * normals_[t];
+      best_point = p - view.from_plane * normal(t);
       on_a_face = true;
     }
   }
   const auto ruled_out = [&](double bound) {
     return on_a_face ? bound >= best_squared : bound > best_squared;
   };
-  if (ruled_out(nearest_rim_bound)) {
-    if (!on_a_face) return std::nullopt;
-    return MeshPoint{best_point, std::sqrt(best_squared), best_triangle, Feature::face,
-                     normals_[best_triangle]};
-  }
   TrianglePoint on_rim;  // the best edge or corner point, where no face is nearer
   bool found = on_a_face;
-  for (std::uint32_t k = first; k < last; ++k) {
+  for (std::uint32_t k = first; k < last && !ruled_out(nearest_rim_bound); ++k) {
     const std::uint32_t t = cell_triangles_[k];
     const PlaneView view = view_of(t, p);
     if (view.outside < 0.0 || ruled_out(view.squared_lower_bound())) continue;
@@ -178,8 +171,8 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
   if (!found) return std::nullopt;
   if (on_a_face)
     return MeshPoint{best_point, std::sqrt(best_squared), best_triangle, Feature::face,
-                     normals_[best_triangle]};
-  const Vec3 outward = on_rim.feature == Feature::face ? normals_[best_triangle]
+                     normal(best_triangle)};
+  const Vec3 outward = on_rim.feature == Feature::face ? normal(best_triangle)
                        : on_rim.feature == Feature::edge
                            ? edge_normal(best_triangle, on_rim.index)
                            : corner_normal(best_triangle, on_rim.index);

@@ -31,7 +31,7 @@ class MeshIndex {
   // sphere touching two faces at their shared edge gets one contact, not two.
   std::optional<MeshPoint> closest(const Vec3& p, double max_distance) const;
   const TriangleMesh& mesh() const { return mesh_; }
-  const Vec3& normal(std::uint32_t triangle) const { return normals_[triangle]; }
+  const Vec3& normal(std::uint32_t triangle) const { return tests_[triangle].normal; }
   // The outward pseudo-normal of a triangle's edge k (corners k, k+1) or corner k.
   const Vec3& edge_normal(std::uint32_t triangle, int k) const {
     return feature_normals_[triangle][k];
@@ -60,10 +60,10 @@ class MeshIndex {
   };
   PlaneView view_of(std::uint32_t t, const Vec3& p) const;  // (inline, below)
   TriangleMesh mesh_;
-  std::vector<Vec3> normals_;  // unit, per triangle
-  // Per triangle: its plane (unit normal, through its first corner) and, for each edge k (corners
-  // k, k+1), the unit vector in its plane pointing into the triangle across that edge and its
-  // value at the edge, so that p projects outside edge k by at_edge[k] - dot(inward[k], p).
+  // Per triangle: its plane (unit normal, zero for no area, through its first corner) and, for each
+  // edge k (corners k, k+1), the unit vector in its plane pointing into the triangle across that
+  // edge and its value at the edge, so that p projects outside edge k by at_edge[k] -
+  // dot(inward[k], p).
   struct TriangleTests {
     Vec3 normal, corner;
     std::array<Vec3, 3> inward;
