@@ -316,19 +316,17 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     rows.partner.clear();
     rows.image.clear();
   }
-  const auto share_begin = [&](int t) {
-    return static_cast<std::uint32_t>(n * static_cast<std::size_t>(t) /
-                                      static_cast<std::size_t>(team));
-  };
+  const auto rows_of = [&](int t) { return share_of_rows(static_cast<std::uint32_t>(n), t, team); };
 #pragma omp parallel num_threads(team)
   {
     const int t = omp_get_thread_num();
-    search_rows(share_begin(t), share_begin(t + 1), shares[static_cast<std::size_t>(t)]);
+    const auto [first, last] = rows_of(t);
+    search_rows(first, last, shares[static_cast<std::size_t>(t)]);
   }
   for (int t = 0; t < team; ++t) {
     const auto offset = static_cast<std::uint32_t>(partner.size());
-    for (std::uint32_t i = share_begin(t); i < share_begin(t + 1); ++i)
-      row_start[i + 1] = offset + row_end[i];
+    const auto [first, last] = rows_of(t);
+    for (std::uint32_t i = first; i < last; ++i) row_start[i + 1] = offset + row_end[i];
     const BuildScratch::Rows& rows = shares[static_cast<std::size_t>(t)];
     partner.insert(partner.end(), rows.partner.begin(), rows.partner.end());
     image.insert(image.end(), rows.image.begin(), rows.image.end());
