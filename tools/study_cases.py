@@ -7,6 +7,9 @@ from pathlib import Path
 def study_and_output(argv, usage):
     """STUDY_FOLDER [OUT] from the command line (OUT defaults to docs/validation); `usage` when
     there are neither one nor two."""
+    if len(argv) == 2 and argv[1] in ("-h", "--help"):
+        print(usage)
+        sys.exit(0)
     if len(argv) not in (2, 3):
         sys.exit(usage)
     default = Path(__file__).resolve().parent.parent / "docs" / "validation"
