@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dem/body_surface.hpp"
+#include "dem/driven_axis.hpp"
 #include "dem/kernels/contact_parameters.hpp"
 #include "motion/motion_law.hpp"
 
@@ -20,6 +21,9 @@ struct MeshWall {
   // A body of its own material: the contact's constants (derive_pair_parameters), in place of
   // the powder's with the friction and surface energy factor above.
   std::optional<ContactParameters> contact = std::nullopt;
+  // Along this axis the body follows its drive, springs and the particles' load
+  // (dem/driven_axis.hpp) besides its laws.
+  std::optional<DrivenAxis> driven = std::nullopt;
 };
 
 // Total load the particles put on a body at the last force evaluation.

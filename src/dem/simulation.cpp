@@ -56,6 +56,10 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
     add_boundary(mesh);
   }
   mesh_loads_.assign(meshes_.size(), {});
+  driven_states_.assign(meshes_.size(), {});
+  for (const auto& mesh : meshes_)
+    if (mesh.driven && !(mesh.driven->mass_kg > 0.0 && mesh.driven->drive))
+      throw Error("body '" + mesh.name + "': a driven axis needs a positive mass and a drive");
   for (const auto& mesh : meshes_)
     body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
@@ -107,11 +111,37 @@ void Simulation::rebuild_neighbours() {
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
     const Moved moved = kick_and_drift(s == 0 ? 1 : 2);
+    const double step_start = time_;
+    open_driven_axes(step_start);
     time_ += time_step_;
     if (moved.beyond_skin) rebuild_neighbours();
     if (moved.beyond_margin) close_pairs_.some_moved = true;
     compute_forces(s + 1 == steps);
+    close_driven_axes(step_start);
     ++steps_;
+  }
+}
+
+void Simulation::open_driven_axes(double time_s) {
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    MeshWall& body = meshes_[m];
+    if (!body.driven) continue;
+    const DrivenAxis& axis = *body.driven;
+    DrivenAxisState& state = driven_states_[m];
+    open_axis_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
+    body.motion.driven_offset = state.displacement_m * axis.direction;
+    body.motion.driven_velocity = state.velocity_m_s * axis.direction;
+  }
+}
+
+void Simulation::close_driven_axes(double time_s) {
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    MeshWall& body = meshes_[m];
+    if (!body.driven) continue;
+    const DrivenAxis& axis = *body.driven;
+    DrivenAxisState& state = driven_states_[m];
+    close_axis_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
+    body.motion.driven_velocity = state.velocity_m_s * axis.direction;
   }
 }
 
@@ -665,7 +695,9 @@ std::optional<Instability> Simulation::find_instability(double speed_limit_m_s) 
 }
 
 namespace {
-constexpr std::uint64_t state_format = 2;
+// Format 3 adds the driven axes' states; a state of format 2 has none (bodies at rest on them).
+constexpr std::uint64_t state_format = 3;
+constexpr std::uint64_t state_format_without_axes = 2;
 
 // The particle arrays, in one order for writing (const store) and reading.
 template <typename Archive, typename Store>
@@ -700,12 +732,15 @@ void Simulation::save_state(BinaryWriter& out) const {
     out.array(wall_touching_[b]);
   }
   out.array(mesh_loads_);
+  out.array(driven_states_);
 }
 
 void Simulation::restore_state(BinaryReader& in) {
-  if (const auto format = in.value<std::uint64_t>(); format != state_format)
+  const auto format = in.value<std::uint64_t>();
+  if (format != state_format && format != state_format_without_axes)
     throw Error(in.source() + ": checkpoint format " + std::to_string(format) +
-                ", this spreadsim reads format " + std::to_string(state_format) +
+                ", this spreadsim reads formats " + std::to_string(state_format_without_axes) +
+                " and " + std::to_string(state_format) +
                 " (a checkpoint of another version: run the case again)");
   if (in.value<double>() != time_step_)
     throw Error(in.source() +
@@ -746,6 +781,31 @@ void Simulation::restore_state(BinaryReader& in) {
   }
   in.array(mesh_loads_);
   if (mesh_loads_.size() != meshes_.size()) throw Error(in.source() + ": inconsistent body loads");
+  restore_driven_axes(in, format == state_format);
+}
+
+void Simulation::restore_driven_axes(BinaryReader& in, bool saved) {
+  if (saved)
+    in.array(driven_states_);
+  else
+    driven_states_.assign(meshes_.size(), {});
+  if (driven_states_.size() != meshes_.size())
+    throw Error(in.source() + ": inconsistent body axes");
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    MeshWall& body = meshes_[m];
+    const DrivenAxisState& state = driven_states_[m];
+    if (!body.driven) {
+      if (state.displacement_m != 0.0 || state.velocity_m_s != 0.0 || state.samples != 0)
+        throw Error(in.source() + ": body '" + body.name +
+                    "' moved on a driven axis that this scenario does not give it");
+      continue;
+    }
+    if (!saved && time_ >= body.driven->start_s)
+      throw Error(in.source() + ": a checkpoint after the start of the driven axis of body '" +
+                  body.name + "', without the axis' state");
+    body.motion.driven_offset = state.displacement_m * body.driven->direction;
+    body.motion.driven_velocity = state.velocity_m_s * body.driven->direction;
+  }
 }
 
 std::size_t Simulation::touching_pairs() const {

@@ -75,6 +75,8 @@ class Simulation {
   const std::vector<MeshWall>& meshes() const { return meshes_; }
   // Force and torque the particles exert on each mesh body (same order as meshes()).
   const std::vector<BodyLoad>& mesh_loads() const { return mesh_loads_; }
+  // The state of each body's driven axis (same order as meshes(); at rest for a body without).
+  const std::vector<DrivenAxisState>& driven_states() const { return driven_states_; }
   const NeighbourList& neighbours() const { return neighbours_; }
   const SimulationSettings& settings() const { return settings_; }
   double time() const { return time_; }
@@ -192,6 +194,13 @@ class Simulation {
   std::pair<long, long> particle_share(int thread, int team) const;
   std::pair<long, long> deferred_load_range(int thread, int team) const;
   void sum_mesh_loads();
+  // The two halves of a step of the bodies' driven axes (dem/driven_axis.hpp), from the step's
+  // start `time_s`, each with the loads at hand.
+  void open_driven_axes(double time_s);
+  void close_driven_axes(double time_s);
+  // The axes' states of a checkpoint (`saved`: it holds them; else they are at rest), checked
+  // against the bodies' axes.
+  void restore_driven_axes(BinaryReader& in, bool saved);
   struct Moved {
     bool beyond_skin, beyond_margin;  // some particle, since the last rebuild and the last set
   };
@@ -245,7 +254,8 @@ class Simulation {
   std::vector<std::vector<std::uint8_t>> wall_touching_;
   std::vector<BodyLoad> mesh_loads_;
   std::vector<std::vector<BodyLoad>> range_mesh_loads_;
-  std::vector<double> body_levers_;  // rotation_lever of each body
+  std::vector<DrivenAxisState> driven_states_;  // per body
+  std::vector<double> body_levers_;             // rotation_lever of each body
   std::vector<std::vector<BodyCandidates>>
       boundary_candidates_;  // per range, per plane wall then body
   // Pair loads on particles outside the row range that computed them, per range.

@@ -67,7 +67,7 @@ double AngularOscillation::rate(double t) const {
 }
 
 BodyState BodyMotion::at(double t) const {
-  BodyState s{origin, {}, 0.0, 0.0};
+  BodyState s{origin + driven_offset, driven_velocity, 0.0, 0.0};
   for (const auto& law : translations)
     std::visit(
         [&](const auto& l) {

@@ -92,6 +92,11 @@ struct BodyMotion {
   Vec3 axis{0.0, 1.0, 0.0};  // unit rotation axis through the reference point
   std::vector<TranslationLaw> translations;
   std::vector<RotationLaw> rotations;
+  // Where the body stands beyond its laws, and how fast it moves there: a degree of freedom the
+  // simulation integrates (dem/driven_axis.hpp), zero for a body that its laws alone move. at(t)
+  // adds the present value at any t: it is a state, not a law of time.
+  Vec3 driven_offset;
+  Vec3 driven_velocity;
 
   BodyState at(double t) const;
   bool moves() const { return !translations.empty() || !rotations.empty(); }
