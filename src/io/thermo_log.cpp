@@ -2,33 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
-
-#include "core/error.hpp"
 
 namespace spreadsim::io {
 namespace {
 
 constexpr std::int64_t default_rows = 500;
 
-std::string cell(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", value);
-  return text;
-}
-
 double largest_speed(const dem::ParticleStore& p) {
   double fastest = 0.0;
   for (const Vec3& v : p.velocity) fastest = std::max(fastest, norm(v));
   return fastest;
-}
-
-// The time in the first cell of a data row, or NaN for a line that is not one.
-double row_time(const std::string& line) {
-  char* end = nullptr;
-  const double t = std::strtod(line.c_str(), &end);
-  return end != line.c_str() && *end == ',' ? t : std::nan("");
 }
 
 }  // namespace
@@ -44,39 +28,22 @@ std::string thermo_header(const std::vector<dem::MeshWall>& bodies) {
   return header;
 }
 
-ThermoLog::ThermoLog(const std::filesystem::path& file, std::ios::openmode mode)
-    : file_(file), out_(file, mode) {
-  if (!out_) throw Error(file.string() + ": cannot write");
-}
-
 ThermoLog ThermoLog::start(const std::filesystem::path& file,
                            const std::vector<dem::MeshWall>& bodies) {
-  ThermoLog log(file, std::ios::trunc);
-  log.out_ << thermo_header(bodies) << "\n" << std::flush;
-  return log;
+  return ThermoLog(SeriesFile::start(file, thermo_header(bodies)));
 }
 
 ThermoLog ThermoLog::resume(const std::filesystem::path& file,
                             const std::vector<dem::MeshWall>& bodies, double time_s) {
-  const std::string header = thermo_header(bodies);
-  std::ifstream in(file);
-  std::string line, kept;
-  if (!std::getline(in, line) || line != header) return start(file, bodies);
-  kept = line + "\n";
-  // Rows are written in time order; the last kept one is the checkpoint's own or before it.
-  while (std::getline(in, line) && row_time(line) <= time_s) kept += line + "\n";
-  in.close();
-  ThermoLog log(file, std::ios::trunc);
-  log.out_ << kept << std::flush;
-  return log;
+  return ThermoLog(SeriesFile::resume(file, thermo_header(bodies), time_s));
 }
 
 void ThermoLog::write(const dem::Simulation& simulation, const std::string& stage) {
   const dem::ParticleStore& p = simulation.particles();
   std::ostringstream row;
-  row << cell(simulation.time()) << ',' << stage << ',' << p.size() << ','
-      << simulation.touching_pairs() << ',' << cell(p.kinetic_energy()) << ','
-      << cell(p.rotational_energy()) << ',' << cell(largest_speed(p)) << ','
+  row << series_cell(simulation.time()) << ',' << stage << ',' << p.size() << ','
+      << simulation.touching_pairs() << ',' << series_cell(p.kinetic_energy()) << ','
+      << series_cell(p.rotational_energy()) << ',' << series_cell(largest_speed(p)) << ','
       << simulation.counters().neighbour_builds;
   const auto& bodies = simulation.meshes();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -84,10 +51,9 @@ void ThermoLog::write(const dem::Simulation& simulation, const std::string& stag
     const Vec3 where = bodies[b].motion.at(simulation.time()).position;
     for (const double value : {load.force.x, load.force.y, load.force.z, load.torque.x,
                                load.torque.y, load.torque.z, where.x, where.y, where.z})
-      row << ',' << cell(value);
+      row << ',' << series_cell(value);
   }
-  out_ << row.str() << '\n' << std::flush;
-  if (!out_) throw Error(file_.string() + ": write failed");
+  file_.append(row.str());
 }
 
 std::int64_t thermo_every_steps(const std::optional<double>& every_s, double time_step,

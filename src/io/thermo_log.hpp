@@ -5,11 +5,11 @@
 // torque the particles put on it and where its reference point is.
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "dem/simulation.hpp"
+#include "io/series_file.hpp"
 
 namespace spreadsim::io {
 
@@ -30,9 +30,8 @@ class ThermoLog {
   void write(const dem::Simulation& simulation, const std::string& stage);
 
  private:
-  ThermoLog(const std::filesystem::path& file, std::ios::openmode mode);
-  std::filesystem::path file_;
-  std::ofstream out_;
+  explicit ThermoLog(SeriesFile file) : file_(std::move(file)) {}
+  SeriesFile file_;
 };
 
 // Steps between rows: every `every_s`, or, without it, about 500 rows over `total_steps`.
