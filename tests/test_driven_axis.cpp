@@ -31,7 +31,7 @@ actuator::Oscillator roller(double stiffness_n_m) {
 
 actuator::FeedforwardDrive drive_of(const actuator::Oscillator& o, double amplitude_m,
                                     double force_limit_n, double phase_rad = 0.0) {
-  return {o, {477.0, amplitude_m, phase_rad, 0.0}, 0.01, force_limit_n};
+  return {o, {477.0, amplitude_m, phase_rad, 0.0}, 0.01, 1.0, force_limit_n};
 }
 
 dem::DrivenAxis axis_of(const actuator::FeedforwardDrive& drive, double sample_period_s) {

@@ -79,10 +79,13 @@ toml::table resolved(const std::string& text) {
 }
 
 TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
-  // Spreading scenarios with nothing but their tool's shape, resolved: every default the
-  // reference shows as a value is the value the scenario then holds.
+  // Spreading scenarios with nothing but their tool's shape (or the actuator's drive), resolved:
+  // every default the reference shows as a value is the value the scenario then holds.
   const toml::table roller = resolved("[spreading]"),
-                    blade = resolved("[spreading]\n[tool]\ntype = 'blade'");
+                    blade = resolved("[spreading]\n[tool]\ntype = 'blade'"),
+                    driven = resolved(
+                        "[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\n"
+                        "amplitude_mm = 0.087\nfrequency_hz = 477\n[kinematics.actuator]\n");
   int compared = 0;
   for (const KeyEntry& e : reference().entries) {
     if (e.document != "scenario" || e.read.fallback.empty() || e.shown_default != e.read.fallback)
@@ -90,6 +93,7 @@ TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
     if (e.read.key.find("[]") != std::string::npos) continue;  // a table of an array: none here
     const toml::node* held = roller.at_path(e.read.key).node();
     if (!held) held = blade.at_path(e.read.key).node();
+    if (!held) held = driven.at_path(e.read.key).node();
     if (!held) {
       EXPECT_EQ(e.read.key, "tool.stl_unit_m") << "not in the resolved scenarios";
       continue;

@@ -237,5 +237,43 @@ TEST_F(SpreadingRun, AVibratingToolAndPlateMoveInTheRunAsTheirSines) {
   EXPECT_GT(spreading, 15u);
 }
 
+// The roller's transverse oscillation driven by a heavily damped actuator (its transient gone
+// before the analysis window): the roller swings at the amplitude the actuator model gives it
+// without powder (the powder's load being a ten-thousandth of the drive's force), the trace holds
+// a row per controller sample, and a restart continues the same run.
+TEST_F(SpreadingRun, AnActuatorDrivenRollerSwingsAsTheModelSaysAndARestartContinuesIt) {
+  const std::string design = (data / "actuator_damped.toml").string();
+  const SpreadingScenario scenario = test::small_spread(
+      {"kinematics.frequency_hz=1000", "kinematics.amplitude_mm=0.02",
+       "analysis.window_length_mm=0.4", "kinematics.actuator.spring_sets_file='" + design + "'"});
+  const SpreadingOutcome whole = run_spreading(scenario, options(dir_ / "whole"));
+  ASSERT_TRUE(whole.finished);
+  const nlohmann::json& m = whole.metrics;
+  EXPECT_EQ(m["actuator_spring_set"], "stiff");
+  EXPECT_NEAR(m["actuator_commanded_amplitude_um"].get<double>(), 20.0, 1e-9);
+  const double free = m["actuator_free_amplitude_um"];
+  EXPECT_NEAR(free, 20.0 * std::sin(std::numbers::pi / 8) / (std::numbers::pi / 8), 1e-9);
+  EXPECT_NEAR(m["actuator_amplitude_um"].get<double>(), free, 0.01 * free);
+  EXPECT_NEAR(m["actuator_frequency_hz"].get<double>(), 1000.0, 5.0);
+  EXPECT_LT(m["actuator_powder_load_rms_n"].get<double>(),
+            1e-3 * m["actuator_drive_force_amplitude_n"].get<double>());
+
+  const CsvTable trace = CsvTable::read(dir_ / "whole" / "actuator.csv");
+  const auto time = trace.numbers("time_s");
+  const SpreadingSetup setup = build_spreading_setup(scenario);
+  const double start = setup.stages.kinematics_start_s, end = setup.stages.relax_end_s;
+  ASSERT_GT(time.size(), 20u);
+  EXPECT_GE(time.front(), start);
+  EXPECT_NEAR(static_cast<double>(time.size()), (end - start) * 8000.0 + 1.0, 2.0);
+
+  const double middle = 0.5 * (start + end);
+  ASSERT_FALSE(run_spreading(scenario, options(dir_ / "halves", false, middle)).finished);
+  ASSERT_TRUE(run_spreading(scenario_of_work_folder(dir_ / "halves.partial"),
+                            options(dir_ / "halves", true))
+                  .finished);
+  EXPECT_EQ(text_of(dir_ / "whole" / "actuator.csv"), text_of(dir_ / "halves" / "actuator.csv"));
+  EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
+}
+
 }  // namespace
 }  // namespace spreadsim::process

@@ -366,6 +366,40 @@ TEST(SpreadingSetup, MotionTermMistakesNameTheirKeys) {
             std::string::npos);
 }
 
+// [kinematics.actuator]: the set that needs the least force by default, the tool's axis in place
+// of the prescribed oscillation, and its mistakes named by key.
+TEST(SpreadingSetup, AnActuatorDrivesTheRollersTransverseOscillation) {
+  const SpreadingScenario scenario = read_mini({"kinematics.actuator.roller_length_mm=72"});
+  ASSERT_TRUE(scenario.kinematics.actuator);
+  // At 477 Hz and 87 um, set A (natural frequency 450 Hz) needs the least force of the sets.
+  EXPECT_EQ(scenario.kinematics.actuator->spring_set, "A");
+  const SpreadingSetup setup = build_spreading_setup(scenario);
+  const dem::MeshWall& tool = setup.bodies[2];
+  ASSERT_EQ(tool.name, "tool");
+  ASSERT_TRUE(tool.driven);
+  EXPECT_DOUBLE_EQ(tool.driven->load_scale, 72.0 / 0.36);
+  EXPECT_DOUBLE_EQ(tool.driven->sample_period_s, 1.0 / 8000.0);
+  EXPECT_EQ(tool.driven->start_s, setup.stages.kinematics_start_s);
+  const double t = setup.stages.kinematics_start_s + 0.3e-3;
+  EXPECT_EQ(tool.motion.at(t).position.y, 0.0);  // no prescribed oscillation besides the axis
+  EXPECT_NE(resolved_text_reading_back_to_itself(setup).find("spring_set = 'A'"),
+            std::string::npos);
+
+  EXPECT_NE(error_of({"kinematics.type='none'", "kinematics.actuator.roller_length_mm=80"})
+                .find("key 'kinematics.actuator': drives a transverse oscillation"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.actuator.spring_set='Q'"})
+                .find("key 'kinematics.actuator.spring_set': 'Q' is not a set of"),
+            std::string::npos)
+      << error_of({"kinematics.actuator.spring_set='Q'"});
+  EXPECT_NE(error_of({"kinematics.actuator.controller_rate_hz=900"})
+                .find("must exceed twice the oscillation's frequency (477 Hz)"),
+            std::string::npos);
+  EXPECT_NE(error_of({"kinematics.actuator.spring_sets_file='nowhere.toml'"})
+                .find("key 'kinematics.actuator.spring_sets_file': file not found"),
+            std::string::npos);
+}
+
 // The vertices' mean: the centre of a roller's segments.
 Vec3 centroid(const geometry::TriangleMesh& mesh) {
   Vec3 sum{};

@@ -16,7 +16,7 @@ double FeedforwardDrive::force_amplitude_n() const {
 }
 
 double FeedforwardDrive::force_n(double time_s) const {
-  if (time_s < start_s) return 0.0;
+  if (time_s < start_s || time_s >= end_s) return 0.0;
   const double w = 2.0 * std::numbers::pi * target.frequency_hz;
   const double phase = w * (time_s - start_s) + target.phase_rad;
   const Oscillator& o = oscillator;

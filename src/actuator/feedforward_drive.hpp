@@ -5,6 +5,8 @@
 // commanded sine is scaled down to the limit, so that the oscillator alone settles at the
 // amplitude the actuator model calls reachable. Nothing is fed back: what the powder's load takes
 // off the amplitude shows in the motion (dem/driven_axis.hpp integrates it).
+#include <limits>
+
 #include "actuator/oscillator.hpp"
 #include "actuator/sampling.hpp"
 
@@ -14,13 +16,14 @@ struct FeedforwardDrive {
   Oscillator oscillator;
   SineWave target;  // offset unused
   double start_s = 0.0;
+  double end_s = std::numeric_limits<double>::infinity();  // the drive stops: no force after it
   double force_limit_n = 0.0;
 
   // The amplitude the commanded force sustains: the target's, or less at the force limit (or the
   // oscillator's amplitude limit).
   double commanded_amplitude_m() const;
   double force_amplitude_n() const;  // of the commanded force
-  // The force at time t (0 before the start).
+  // The force at time t (0 outside [start, end)).
   double force_n(double time_s) const;
 };
 

@@ -163,6 +163,23 @@ const std::vector<KeyMeaning>& key_meanings() {
        "vertical oscillation: amplitude along z, less than the gap"},
       {"scenario", "kinematics.terms[].phase_deg", "oscillations: phase phi of sin(2 pi f t + phi)",
        "0 (the resolved scenario writes it when set)"},
+      {"scenario", "kinematics.actuator",
+       "the transverse oscillation driven by the testbed's voice coil instead of prescribed: the "
+       "roller's y follows the actuator model (mass, spring set, damping, force limit, controller "
+       "samples) under a feedforward drive and the powder's load; the run writes actuator.csv"},
+      {"scenario", "kinematics.actuator.spring_sets_file",
+       "the actuator's design, as `spreadsim actuator force` reads it",
+       "scenarios/actuator/spring_sets.toml"},
+      {"scenario", "kinematics.actuator.spring_set", "a set's name in the design",
+       "the set needing the least force for the oscillation"},
+      {"scenario", "kinematics.actuator.force_limit",
+       "the voice coil's continuous or intermittent force limit; a target that needs more is "
+       "scaled down to the limit"},
+      {"scenario", "kinematics.actuator.controller_rate_hz",
+       "the controller's samples per second: the force is held between them"},
+      {"scenario", "kinematics.actuator.roller_length_mm",
+       "the real roller's length: the powder's load on the simulated width, times length / width, "
+       "acts on the roller"},
       {"scenario", "spreading", "the stages; its presence makes a file a spreading scenario"},
       {"scenario", "spreading.traverse_velocity_mm_s", "speed of the tool across the bed"},
       {"scenario", "spreading.settle_s", "duration of the settle stage",

@@ -88,10 +88,10 @@ constexpr const char* kMaterialsProbe =
     "normal_stiffness_n_m = 1\nrestitution = 0.5\nfriction = 0.5\nrolling_friction = 0.05\n"
     "surface_energy_j_m2 = 1e-4\n";
 
-// One motion term of each type, so that each type's keys are read.
+// One motion term of each type, so that each type's keys are read, and the actuator's drive.
 constexpr const char* kTermsProbe =
     "[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\namplitude_mm = 0.087\n"
-    "frequency_hz = 477\n"
+    "frequency_hz = 477\n[kinematics.actuator]\n"
     "[[kinematics.terms]]\ntype = 'counter_rotation'\nrpm = 100\n"
     "[[kinematics.terms]]\ntype = 'angular_oscillation'\namplitude_deg = 1\nrpm = 100\n"
     "[[kinematics.terms]]\ntype = 'transverse_oscillation'\namplitude_mm = 0.02\n"

@@ -19,6 +19,7 @@
 #include "io/run_folder.hpp"
 #include "io/thermo_log.hpp"
 #include "io/vtk_writer.hpp"
+#include "process/actuator_trace.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/preparation.hpp"
 #include "process/run_scenario.hpp"
@@ -56,6 +57,13 @@ std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const d
   return spheres;
 }
 
+// The tool's index among the bodies when its transverse oscillation is driven by the actuator.
+std::optional<std::size_t> driven_tool(const std::vector<dem::MeshWall>& bodies) {
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (bodies[b].name == "tool" && bodies[b].driven) return b;
+  return std::nullopt;
+}
+
 class SpreadingRun {
  public:
   // A preparation stops after the last step before the spread stage: the kinematic acts from
@@ -83,6 +91,7 @@ class SpreadingRun {
 
   void start_fresh() {
     start_thermo();
+    start_actuator_trace(std::nullopt);
     write_frame();
     log("fill: " + std::to_string(sim_.particles().size()) +
         " particles on the reservoir grid, reservoir depth " +
@@ -97,6 +106,7 @@ class SpreadingRun {
     if (!saved.verified) log(unverified_note(io::checkpoint_in(preparation)));
     preparation_ = PreparationUsed{fs::absolute(preparation), saved.wall_time_s};
     start_thermo();
+    start_actuator_trace(std::nullopt);
     write_frame();
     log("from the preparation " + preparation_->folder.string() + " at t = " +
         format_number(sim_.time()) + " s (step " + std::to_string(sim_.counters().steps) + ")");
@@ -107,6 +117,7 @@ class SpreadingRun {
     if (!saved.verified) log(unverified_note(checkpoint_file()));
     wall_before_ = saved.wall_time_s;
     thermo_.emplace(io::ThermoLog::resume(folder_.file(thermo_file), sim_.meshes(), sim_.time()));
+    start_actuator_trace(sim_.time());
     if (frames_) {
       std::vector<std::string> names;
       for (const auto& body : sim_.meshes()) names.push_back(body.name);
@@ -132,6 +143,7 @@ class SpreadingRun {
     for (std::int64_t s = first + 1; s <= total_steps_; ++s) {
       if (stop_before_s_ && sim_.time() + sim_.time_step() >= *stop_before_s_) break;
       sim_.step();
+      if (actuator_) actuator_->record(sim_);
       particle_steps_ += static_cast<std::int64_t>(sim_.particles().size());
       if (frames_ && s % frame_every_ == 0) write_frame();
       if (const std::string now = stage_at(setup_.stages, sim_.time()); now != stage) {
@@ -188,6 +200,7 @@ class SpreadingRun {
     for (const auto& [key, value] : layer_numbers.items()) metrics[key] = value;
     metrics["particles_above_layer"] = sim_.particles().size() - layer.size();
     add_process_metrics(metrics);
+    add_actuator_metrics(metrics);
     io::write_layer_report(folder_.path(), quality, setup_.analysis,
                            {{"particles", sim_.particles().size()}});
     io::write_json_file(folder_.file("metrics.json"), metrics);
@@ -201,8 +214,35 @@ class SpreadingRun {
 
  private:
   static constexpr const char* thermo_file = "thermo.csv";
+  static constexpr const char* actuator_file = "actuator.csv";
 
   fs::path checkpoint_file() const { return io::checkpoint_in(folder_.path()); }
+
+  // Only a spreading run has one: a preparation ends before the oscillation starts.
+  void start_actuator_trace(std::optional<double> resume_time_s) {
+    const auto tool = driven_tool(sim_.meshes());
+    if (!tool || stop_before_s_) return;
+    actuator_.emplace(actuator_drive(setup_.resolved, setup_.stages.kinematics_start_s,
+                                     setup_.stages.spread_end_s),
+                      *tool, folder_.file(actuator_file), sim_, resume_time_s);
+  }
+
+  // Over the tool's pass over the analysis window, the part of the spread that lays the layer.
+  void add_actuator_metrics(nlohmann::json& m) const {
+    if (!actuator_) return;
+    const auto& sc = setup_.resolved;
+    const auto at_x = [&](double x) {
+      return setup_.stages.lift_end_s +
+             (x - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
+    };
+    const double from =
+        std::max(at_x(sc.analysis.window_start_m), setup_.stages.kinematics_start_s);
+    const double to = std::min(at_x(sc.analysis.window_start_m + sc.analysis.window_length_m),
+                               setup_.stages.spread_end_s);
+    m["actuator_spring_set"] = sc.kinematics.actuator->spring_set;
+    const nlohmann::json achieved = actuator_->report(from, to);
+    for (const auto& [key, value] : achieved.items()) m[key] = value;
+  }
 
   void start_thermo() {
     thermo_.emplace(io::ThermoLog::start(folder_.file(thermo_file), sim_.meshes()));
@@ -231,6 +271,7 @@ class SpreadingRun {
       throw RunFailed("every particle has left the bed and the reservoir by t = " +
                       format_number(sim_.time()) + " s (" + stage_at(setup_.stages, sim_.time()) +
                       "; they are removed there): nothing is left to spread or analyse");
+    guard_driven_tool();
     const auto bad = sim_.find_instability(setup_.resolved.numerics.max_particle_speed_m_s);
     if (!bad) return;
     const fs::path last = checkpoint_file();
@@ -244,6 +285,20 @@ class SpreadingRun {
                     (fs::exists(last) ? "the last good checkpoint is " + last.string()
                                       : "no checkpoint was written yet") +
                     "; a smaller simulation.time_step_s usually cures it");
+  }
+
+  // The bodies reach beyond the periodic width by the width (the largest transverse amplitude the
+  // set-up allows); a driven roller that swings further has gone astray.
+  void guard_driven_tool() const {
+    const auto tool = driven_tool(sim_.meshes());
+    if (!tool) return;
+    const double y = sim_.driven_states()[*tool].displacement_m;
+    const double width = setup_.resolved.bed.width_m;
+    if (std::isfinite(y) && std::abs(y) <= width) return;
+    throw RunFailed(
+        "the actuator-driven roller swung " + format_number(y * 1e3) + " mm across at t = " +
+        format_number(sim_.time()) + " s, beyond geometry.width_mm (" + format_number(width * 1e3) +
+        " mm): check [kinematics.actuator] (spring_set, force_limit) and the time step");
   }
 
   void checkpoint(Clock::time_point session_start) {
@@ -299,6 +354,7 @@ class SpreadingRun {
   std::int64_t frame_every_ = 0;
   std::optional<io::ThermoLog> thermo_;
   std::int64_t thermo_every_ = 1;
+  std::optional<ActuatorTrace> actuator_;
   double wall_before_ = 0.0, wall_session_ = 0.0;
   std::int64_t particle_steps_ = 0;
 };

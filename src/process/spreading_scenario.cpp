@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
 
+#include "actuator/frequency_sweep.hpp"
 #include "core/format.hpp"
 #include "motion/equivalence.hpp"
 #include "process/scenario_sections.hpp"
@@ -183,6 +185,36 @@ MotionTerm read_term(const ConfigSection& s, const ToolSpec& tool, bool in_terms
   return k;
 }
 
+// [kinematics.actuator]: the design's file and spring set (by default the one that needs the least
+// force for the oscillation), checked here so that errors name the key.
+ActuatorDriveSpec read_actuator_drive(const ConfigSection& s, const MotionTerm& oscillation) {
+  ActuatorDriveSpec a;
+  a.spring_sets_file = s.path("spring_sets_file", actuator::default_spring_sets_file().string());
+  if (!std::filesystem::is_regular_file(a.spring_sets_file))
+    s.fail("spring_sets_file", "file not found: " + a.spring_sets_file.string());
+  const actuator::ActuatorDesign design = actuator::read_actuator_design(a.spring_sets_file);
+  if (design.sets.empty()) s.fail("spring_sets_file", "the design has no spring sets");
+  const auto sweep =
+      actuator::sweep_force(design, oscillation.amplitude_m, {oscillation.frequency_hz});
+  a.spring_set = s.string("spring_set", design.sets[sweep.best_set.front()].name);
+  const bool known = std::any_of(design.sets.begin(), design.sets.end(),
+                                 [&](const auto& set) { return set.name == a.spring_set; });
+  if (!known) {
+    std::string names;
+    for (const auto& set : design.sets) names += (names.empty() ? "" : ", ") + set.name;
+    s.fail("spring_set", "'" + a.spring_set + "' is not a set of " + a.spring_sets_file.string() +
+                             " (" + names + ")");
+  }
+  a.continuous_force_limit =
+      s.choice("force_limit", "intermittent", {"continuous", "intermittent"}) == "continuous";
+  a.controller_rate_hz = positive(s, "controller_rate_hz", a.controller_rate_hz, 1.0);
+  require(a.controller_rate_hz > 2.0 * oscillation.frequency_hz, s, "controller_rate_hz",
+          "must exceed twice the oscillation's frequency (" +
+              format_number(oscillation.frequency_hz) + " Hz)");
+  a.roller_length_m = positive(s, "roller_length_mm", a.roller_length_m, mm);
+  return a;
+}
+
 KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
   KinematicSpec k;
   static_cast<MotionTerm&>(k) = read_term(s, tool, false);
@@ -192,6 +224,11 @@ KinematicSpec read_kinematics(const ConfigSection& s, const ToolSpec& tool) {
   for (const ConfigSection& term : s.table_array("terms"))
     k.terms.push_back(read_term(term, tool, true));
   if (const auto x = s.optional_number("start_x_mm")) k.start_x_m = *x * mm;
+  if (s.has("actuator")) {
+    if (k.type != Kinematic::transverse_oscillation)
+      s.fail("actuator", "drives a transverse oscillation: give type = \"transverse_oscillation\"");
+    k.actuator = read_actuator_drive(s.section("actuator"), k);
+  }
   return k;
 }
 
@@ -405,6 +442,14 @@ toml::table kinematics_table(const KinematicSpec& k) {
     t.insert("terms", std::move(terms));
   }
   insert_optional(t, "start_x_mm", k.start_x_m, mm);
+  if (const auto& a = k.actuator)
+    t.insert(
+        "actuator",
+        toml::table{{"spring_sets_file", std::filesystem::absolute(a->spring_sets_file).string()},
+                    {"spring_set", a->spring_set},
+                    {"force_limit", a->continuous_force_limit ? "continuous" : "intermittent"},
+                    {"controller_rate_hz", a->controller_rate_hz},
+                    {"roller_length_mm", in_unit(a->roller_length_m, mm)}});
   return t;
 }
 

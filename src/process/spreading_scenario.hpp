@@ -78,6 +78,18 @@ struct MotionTerm {
   double phase_rad = 0.0;      // oscillations: sin(2 pi f t + phase)
 };
 
+// The tool's transverse oscillation driven by the testbed's voice coil instead of prescribed
+// ([kinematics.actuator]): the roller's displacement along y follows the actuator model
+// (actuator/spring_sets.hpp) under a feedforward controller and the powder's load.
+struct ActuatorDriveSpec {
+  std::filesystem::path spring_sets_file;  // the design; default: the shipped spring sets
+  std::string spring_set;                  // default: the set needing least force at the frequency
+  bool continuous_force_limit = false;     // the voice coil's continuous limit, else intermittent
+  double controller_rate_hz = 8000.0;
+  // The real roller's length: the load on the simulated width, scaled to it, acts on the roller.
+  double roller_length_m = 80e-3;
+};
+
 // The tool's kinematic (`type` and its keys, a vertical oscillation excepted) and any further
 // terms summed with it ([[kinematics.terms]]: e.g. a vertical vibration locked to a transverse
 // oscillation).
@@ -86,6 +98,7 @@ struct KinematicSpec : MotionTerm {
   // Every term starts when the tool's reference point reaches this x (the experiment starts the
   // oscillation at the plate's edge); by default with the traverse.
   std::optional<double> start_x_m;
+  std::optional<ActuatorDriveSpec> actuator;  // drives the transverse oscillation
 };
 // The sum of the vertical oscillations' amplitudes that move `body`.
 double vertical_amplitude(const KinematicSpec& kinematics, MovedBody body);

@@ -11,6 +11,7 @@
 #include "core/format.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
+#include "process/actuator_drive.hpp"
 #include "process/scenario_sections.hpp"
 
 namespace spreadsim::process {
@@ -374,7 +375,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   tool_motion.translations.push_back(
       motion::Traverse{{sc.stages.traverse_velocity_m_s, 0, 0}, st.lift_end_s, st.spread_end_s});
   const motion::ActiveWindow kinematic{st.kinematics_start_s, st.spread_end_s};
-  add_motion_term(tool_motion, sc.kinematics, kinematic);
+  if (!sc.kinematics.actuator) add_motion_term(tool_motion, sc.kinematics, kinematic);
   for (const auto& term : sc.kinematics.terms)
     if (term.body == MovedBody::tool) add_motion_term(tool_motion, term, kinematic);
 
@@ -423,6 +424,9 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   setup.bodies.push_back(std::move(piston));
   setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction,
                           sc.tool.surface_energy_factor, body_contact(sc, sc.tool.material)});
+  if (sc.kinematics.actuator)
+    setup.bodies.back().driven =
+        driven_axis(actuator_drive(sc, st.kinematics_start_s, st.spread_end_s));
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
   // falling below the substrate's level is removed.
