@@ -112,35 +112,24 @@ void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
     const Moved moved = kick_and_drift(s == 0 ? 1 : 2);
     const double step_start = time_;
-    open_driven_axes(step_start);
+    move_driven_axes(step_start, open_axis_step);
     time_ += time_step_;
     if (moved.beyond_skin) rebuild_neighbours();
     if (moved.beyond_margin) close_pairs_.some_moved = true;
     compute_forces(s + 1 == steps);
-    close_driven_axes(step_start);
+    move_driven_axes(step_start, close_axis_step);
     ++steps_;
   }
 }
 
-void Simulation::open_driven_axes(double time_s) {
+void Simulation::move_driven_axes(double time_s, AxisHalfStep half_step) {
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     MeshWall& body = meshes_[m];
     if (!body.driven) continue;
     const DrivenAxis& axis = *body.driven;
     DrivenAxisState& state = driven_states_[m];
-    open_axis_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
+    half_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
     body.motion.driven_offset = state.displacement_m * axis.direction;
-    body.motion.driven_velocity = state.velocity_m_s * axis.direction;
-  }
-}
-
-void Simulation::close_driven_axes(double time_s) {
-  for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    MeshWall& body = meshes_[m];
-    if (!body.driven) continue;
-    const DrivenAxis& axis = *body.driven;
-    DrivenAxisState& state = driven_states_[m];
-    close_axis_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
     body.motion.driven_velocity = state.velocity_m_s * axis.direction;
   }
 }

@@ -194,10 +194,10 @@ class Simulation {
   std::pair<long, long> particle_share(int thread, int team) const;
   std::pair<long, long> deferred_load_range(int thread, int team) const;
   void sum_mesh_loads();
-  // The two halves of a step of the bodies' driven axes (dem/driven_axis.hpp), from the step's
-  // start `time_s`, each with the loads at hand.
-  void open_driven_axes(double time_s);
-  void close_driven_axes(double time_s);
+  // One half of a step of the bodies' driven axes (dem/driven_axis.hpp: open_axis_step or
+  // close_axis_step) from the step's start `time_s`, with the loads at hand.
+  using AxisHalfStep = void (*)(const DrivenAxis&, DrivenAxisState&, double, double, double);
+  void move_driven_axes(double time_s, AxisHalfStep half_step);
   // The axes' states of a checkpoint (`saved`: it holds them; else they are at rest), checked
   // against the bodies' axes.
   void restore_driven_axes(BinaryReader& in, bool saved);
