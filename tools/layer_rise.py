@@ -76,10 +76,10 @@ def rise(run):
           f"{np.mean(ends > gap):.3f} of them with their top above the gap at the end, "
           f"{high.sum()} more than 10 um above it")
     for name in moments:
-        print(f"  those {high.sum()}: mean top {np.nanmean(seen[name][high]) * 1e6:6.1f} um with the "
-              f"roller's lowest line {name}")
-    print(f"  those {high.sum()}: mean top {np.mean(ends[high]) * 1e6:6.1f} um at the end; "
-          f"all the layer's: {np.mean(ends) * 1e6:.1f} um")
+        print(f"  mean top with the roller's lowest line {name + ':':12s} those {high.sum()} "
+              f"{np.nanmean(seen[name][high]) * 1e6:6.1f} um, the layer's {np.nanmean(seen[name]) * 1e6:5.1f} um")
+    print(f"  mean top at the end:{'':23s} those {high.sum()} {np.mean(ends[high]) * 1e6:6.1f} um, "
+          f"the layer's {np.mean(ends) * 1e6:5.1f} um")
 
 
 def main(argv):
