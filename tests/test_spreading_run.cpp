@@ -12,6 +12,7 @@
 #include "cli_fixture.hpp"
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
+#include "process/roller_load.hpp"
 #include "process/run_spreading.hpp"
 #include "process/spreading_setup.hpp"
 #include "small_spread.hpp"
@@ -273,6 +274,46 @@ TEST_F(SpreadingRun, AnActuatorDrivenRollerSwingsAsTheModelSaysAndARestartContin
                   .finished);
   EXPECT_EQ(text_of(dir_ / "whole" / "actuator.csv"), text_of(dir_ / "halves" / "actuator.csv"));
   EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
+
+  // `spreadsim actuator load`: the run's own load series, set and roller; the amplitude its
+  // component at 1000 Hz moves the design's roller by, through |k - m w^2 + i b w|.
+  const RollerLoad load = roller_load(dir_ / "whole", {});
+  EXPECT_EQ(load.source, dir_ / "whole" / "actuator.csv");
+  EXPECT_EQ(load.spring_set, "stiff");
+  EXPECT_DOUBLE_EQ(load.load_scale, 80.0 / 0.36);
+  EXPECT_NEAR(static_cast<double>(load.samples), (load.to_s - load.from_s) * 8000.0, 1.0);
+  const double w = 2 * std::numbers::pi * 1000.0;
+  EXPECT_NEAR(load.dynamic_stiffness_n_m, std::hypot(8e6 - 0.2 * w * w, 500.0 * w), 1e-3);
+  EXPECT_GT(load.harmonic_n, 0.0);
+  EXPECT_LE(load.harmonic_n, 2.0 * std::sqrt(2.0) * load.rms_n);
+  EXPECT_DOUBLE_EQ(load.amplitude_change_m, load.harmonic_n / load.dynamic_stiffness_n_m);
+}
+
+// A prescribed run's thermo.csv serves only where its rows resolve the oscillation.
+TEST_F(SpreadingRun, TheRollerLoadOfAPrescribedRunNeedsRowsThatResolveTheOscillation) {
+  const SpreadingScenario scenario =
+      test::small_spread({"kinematics.frequency_hz=1000", "kinematics.amplitude_mm=0.02",
+                          "analysis.window_length_mm=0.4", "output.thermo_every_s=4e-4"});
+  ASSERT_TRUE(run_spreading(scenario, options(dir_ / "coarse")).finished);
+  try {
+    roller_load(dir_ / "coarse", {});
+    FAIL() << "a load sampled coarser than the oscillation was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run it again with output.thermo_every_s = 0.00025"),
+              std::string::npos)
+        << e.what();
+  }
+  const SpreadingScenario fine =
+      test::small_spread({"kinematics.frequency_hz=1000", "kinematics.amplitude_mm=0.02",
+                          "analysis.window_length_mm=0.4", "output.thermo_every_s=2e-5"});
+  ASSERT_TRUE(run_spreading(fine, options(dir_ / "fine")).finished);
+  const RollerLoad load = roller_load(dir_ / "fine", {"", "B", 0.1});
+  EXPECT_EQ(load.source, dir_ / "fine" / "thermo.csv");
+  EXPECT_EQ(load.spring_set, "B");
+  EXPECT_DOUBLE_EQ(load.load_scale, 0.1 / 0.36e-3);
+  EXPECT_NEAR(static_cast<double>(load.samples), (load.to_s - load.from_s) / 2e-5,
+              4.0);  // rows a whole number of steps apart
+  EXPECT_GT(load.harmonic_n, 0.0);
 }
 
 }  // namespace

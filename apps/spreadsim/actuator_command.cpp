@@ -297,12 +297,14 @@ void add_fit(CLI::App* parent) {
 void add_actuator_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "actuator",
-      "Oscillating-roller actuator: force per spring set, reach, controller sampling, sine fits");
+      "Oscillating-roller actuator: force per spring set, reach, controller sampling, sine fits, "
+      "a run's roller load");
   cmd->require_subcommand(1);
   add_force(cmd);
   add_reach(cmd);
   add_sample(cmd);
   add_fit(cmd);
+  add_actuator_load(cmd);
 }
 
 }  // namespace spreadsim::cli

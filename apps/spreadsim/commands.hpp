@@ -10,6 +10,7 @@ void add_keys_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_xray_command(CLI::App& app);
 void add_actuator_command(CLI::App& app);
+void add_actuator_load(CLI::App* actuator);  // its `load` subcommand
 void add_powder_command(CLI::App& app);
 void add_kinematics_command(CLI::App& app);
 void add_study_command(CLI::App& app);

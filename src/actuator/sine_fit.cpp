@@ -189,6 +189,23 @@ void add_uncertainties(const CentredTrace& s, double w, const LinearSine& p, Sin
 
 }  // namespace
 
+SineFit fit_sine_at(const Trace& trace, double frequency_hz) {
+  const std::size_t n = trace.time_s.size();
+  if (n < kMinimumSamples || trace.position_m.size() != n)
+    throw Error("sine fit: needs at least " + std::to_string(kMinimumSamples) + " samples");
+  const CentredTrace s = centre(trace);
+  const double w = kTwoPi * frequency_hz;
+  const LinearSine p = fit_at(s, w);
+  SineFit fit;
+  fit.samples = n;
+  fit.frequency_hz = fit.start_frequency_hz = frequency_hz;
+  fit.amplitude_m = std::hypot(p.cos_m, p.sin_m);
+  fit.phase_rad = wrap_phase(std::atan2(p.cos_m, p.sin_m) - w * s.origin_s);
+  fit.offset_m = p.offset_m;
+  fit.residual_rms_m = std::sqrt(p.residual_m2 / static_cast<double>(n));
+  return fit;
+}
+
 double SineFit::position_m(double time_s) const {
   return offset_m + amplitude_m * std::sin(kTwoPi * frequency_hz * time_s + phase_rad);
 }

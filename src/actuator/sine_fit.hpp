@@ -29,4 +29,8 @@ struct SineFit {
 // Needs at least 8 samples and two periods of the oscillation in the trace.
 SineFit fit_sine(const Trace& trace);
 
+// The three-parameter fit at a known frequency (amplitude, phase and offset; no uncertainties):
+// a trace's component at that frequency, e.g. a load at the drive's. Needs at least 8 samples.
+SineFit fit_sine_at(const Trace& trace, double frequency_hz);
+
 }  // namespace spreadsim::actuator

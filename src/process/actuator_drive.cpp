@@ -32,4 +32,13 @@ dem::DrivenAxis driven_axis(const ActuatorDrive& d) {
           d.sample_period_s, [drive = d.drive](double t) { return drive.force_n(t); }};
 }
 
+TimeWindow analysis_window_pass(const SpreadingScenario& sc, const StageTimes& st) {
+  const auto at_x = [&](double x) {
+    return st.lift_end_s + (x - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
+  };
+  return {
+      std::max(at_x(sc.analysis.window_start_m), st.kinematics_start_s),
+      std::min(at_x(sc.analysis.window_start_m + sc.analysis.window_length_m), st.spread_end_s)};
+}
+
 }  // namespace spreadsim::process

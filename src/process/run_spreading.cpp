@@ -230,17 +230,9 @@ class SpreadingRun {
   // Over the tool's pass over the analysis window, the part of the spread that lays the layer.
   void add_actuator_metrics(nlohmann::json& m) const {
     if (!actuator_) return;
-    const auto& sc = setup_.resolved;
-    const auto at_x = [&](double x) {
-      return setup_.stages.lift_end_s +
-             (x - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
-    };
-    const double from =
-        std::max(at_x(sc.analysis.window_start_m), setup_.stages.kinematics_start_s);
-    const double to = std::min(at_x(sc.analysis.window_start_m + sc.analysis.window_length_m),
-                               setup_.stages.spread_end_s);
-    m["actuator_spring_set"] = sc.kinematics.actuator->spring_set;
-    const nlohmann::json achieved = actuator_->report(from, to);
+    const TimeWindow pass = analysis_window_pass(setup_.resolved, setup_.stages);
+    m["actuator_spring_set"] = setup_.resolved.kinematics.actuator->spring_set;
+    const nlohmann::json achieved = actuator_->report(pass.from_s, pass.to_s);
     for (const auto& [key, value] : achieved.items()) m[key] = value;
   }
 
