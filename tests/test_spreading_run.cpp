@@ -132,6 +132,21 @@ TEST_F(SpreadingRun, RunawayGuardStopsWithTheStateAndKeepsTheWorkFolder) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "unstable"));
 }
 
+// A roller that the powder's load swings beyond the width stops the run, its work folder kept.
+TEST_F(SpreadingRun, ADrivenRollerSwingingBeyondTheWidthStopsTheRun) {
+  const SpreadingScenario scenario = test::small_spread(
+      {"kinematics.actuator.spring_sets_file='" + (data / "actuator_light.toml").string() + "'"});
+  try {
+    run_spreading(scenario, options(dir_ / "astray"));
+    FAIL() << "a roller swinging beyond the width went on";
+  } catch (const RunFailed& e) {
+    EXPECT_NE(std::string(e.what()).find("the actuator-driven roller swung"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "astray.partial" / "actuator.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "astray"));
+}
+
 class SpreadingCli : public test::CliTest {};
 
 TEST_F(SpreadingCli, SigtermWritesACheckpointAndTheRunContinuesFromIt) {

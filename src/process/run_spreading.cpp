@@ -290,7 +290,7 @@ class SpreadingRun {
     throw RunFailed(
         "the actuator-driven roller swung " + format_number(y * 1e3) + " mm across at t = " +
         format_number(sim_.time()) + " s, beyond geometry.width_mm (" + format_number(width * 1e3) +
-        " mm): check [kinematics.actuator] (spring_set, force_limit) and the time step");
+        " mm): check [kinematics.actuator] and its design (moving mass, springs, damping)");
   }
 
   void checkpoint(Clock::time_point session_start) {
