@@ -373,9 +373,12 @@ void Simulation::mesh_forces(int range, long begin, long end) {
         [&](const auto& surface) {
           const auto& shape = shape_of(surface);
           const motion::BodyState state = meshes_[m].motion.at(time_);
+          // Summed on this thread's stack, written once: the ranges' small load arrays may share
+          // a cache line, which a store per contact from two threads would then bounce.
+          BodyLoad load;
           body_forces<Law>(m, shape, state,
-                           candidates<Law>(range, m, shape, state, begin, end).particles,
-                           range_mesh_loads_[range][m]);
+                           candidates<Law>(range, m, shape, state, begin, end).particles, load);
+          range_mesh_loads_[range][m] = load;
         },
         meshes_[m].surface);
 }
