@@ -96,6 +96,37 @@ TEST_F(Study, SummaryCsvHasAColumnForEveryKeyAnyCaseSets) {
   EXPECT_EQ(csv[2].rfind("case_0001,pending,0.02,transverse_oscillation,", 0), 0u) << csv[2];
 }
 
+// An actuator-driven case adds its set and amplitudes as the last columns; a study without one
+// has none of them.
+TEST_F(Study, SummaryCsvHasTheActuatorsColumnsWhereACaseIsDriven) {
+  nlohmann::json summary{
+      {"study", "s"},
+      {"cases",
+       {{{"case", "case_0000"}, {"state", "done"}, {"parameters", nlohmann::json::object()}},
+        {{"case", "case_0001"},
+         {"state", "done"},
+         {"parameters", nlohmann::json::object()},
+         {"actuator_spring_set", "C"},
+         {"actuator_target_amplitude_um", 50.0},
+         {"actuator_free_amplitude_um", 49.18},
+         {"actuator_amplitude_um", 49.2}}}}};
+  const CaseStore store(dir_ / "out");
+  std::filesystem::create_directories(dir_ / "out");
+  write_summary(summary, store);
+  auto csv = lines_of(dir_ / "out" / "summary.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  const std::string columns =
+      ",actuator_spring_set,actuator_target_amplitude_um,actuator_free_amplitude_um,"
+      "actuator_amplitude_um";
+  EXPECT_TRUE(csv[0].ends_with(columns)) << csv[0];
+  EXPECT_TRUE(csv[1].ends_with(",,,,")) << csv[1];
+  EXPECT_TRUE(csv[2].ends_with(",C,50.0,49.18,49.2")) << csv[2];
+  summary["cases"].erase(1);
+  write_summary(summary, store);
+  csv = lines_of(dir_ / "out" / "summary.csv");
+  EXPECT_EQ(csv[0].find("actuator"), std::string::npos) << csv[0];
+}
+
 TEST(StudySummary, OnlyAPlainTransverseOscillationGivesTheWavelengthFitAWavelength) {
   nlohmann::json metrics{
       {"psd_peak_wavelength_mm_total", 0.42},

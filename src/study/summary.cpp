@@ -1,5 +1,6 @@
 #include "study/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -87,6 +88,8 @@ nlohmann::json summarise(const StudyPlan& plan, const std::vector<StudyCase>& ca
       const nlohmann::json metrics =
           nlohmann::json::parse(std::ifstream(store.run_folder(c) / "metrics.json"));
       for (const char* key : summary_metrics) row[key] = metrics.value(key, nlohmann::json());
+      for (const char* key : summary_actuator)
+        if (metrics.contains(key)) row[key] = metrics[key];
       row["equivalent_rpm"] = equivalent_rpm(metrics.value("scenario", nlohmann::json::object()));
       row.update(motion_columns(metrics));
     }
@@ -106,9 +109,17 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
   for (const char* key : summary_motion) out << "," << key;
   out << ",equivalent_rpm";
   for (const char* key : summary_metrics) out << "," << key;
+  const bool driven = std::any_of(rows.begin(), rows.end(), [](const nlohmann::json& row) {
+    return row.contains("actuator_target_amplitude_um");
+  });
+  if (driven)
+    for (const char* key : summary_actuator) out << "," << key;
   out << "\n";
   const auto number = [](const nlohmann::json& value) {
     return value.is_number() ? value.dump() : std::string();
+  };
+  const auto cell = [&](const nlohmann::json& value) {
+    return value.is_string() ? io::csv_field(value.get<std::string>()) : number(value);
   };
   for (const auto& row : rows) {
     out << row["case"].get<std::string>() << "," << row["state"].get<std::string>();
@@ -117,12 +128,11 @@ void write_summary(const nlohmann::json& summary, const CaseStore& store) {
       out << ","
           << (parameters.contains(key) ? io::csv_field(parameters[key].get<std::string>())
                                        : std::string());
-    for (const char* key : summary_motion) {
-      const nlohmann::json value = row.value(key, nlohmann::json());
-      out << "," << (value.is_string() ? io::csv_field(value.get<std::string>()) : number(value));
-    }
+    for (const char* key : summary_motion) out << "," << cell(row.value(key, nlohmann::json()));
     out << "," << number(row.value("equivalent_rpm", nlohmann::json()));
     for (const char* key : summary_metrics) out << "," << number(row.value(key, nlohmann::json()));
+    if (driven)
+      for (const char* key : summary_actuator) out << "," << cell(row.value(key, nlohmann::json()));
     out << "\n";
   }
   if (!out) throw Error((store.folder() / "summary.csv").string() + ": write failed");

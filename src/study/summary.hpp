@@ -23,6 +23,11 @@ inline constexpr const char* summary_metrics[] = {"packing_fraction_mean",
                                                   "kinetic_energy_j",
                                                   "wall_time_s",
                                                   "particle_steps_per_s"};
+// An actuator-driven roller's set and amplitudes (target, without powder, achieved: the run's
+// metrics), in columns of their own where some case has them.
+inline constexpr const char* summary_actuator[] = {
+    "actuator_spring_set", "actuator_target_amplitude_um", "actuator_free_amplitude_um",
+    "actuator_amplitude_um"};
 // What a spreading case's resolved scenario says of its tool's motion, in summary columns:
 // kinematics_type, frequency_hz, amplitude_mm and amplitude_um (transverse), amplitude_deg
 // (angular), rpm (counter-rotation), traverse_velocity_mm_s; and wavelength_mm, the peak of the
