@@ -37,4 +37,10 @@ void close_axis_step(const DrivenAxis& axis, DrivenAxisState& s, double time_s, 
   s.velocity_m_s += 0.5 * dt * acceleration(axis, s, time_s + dt, load_n);
 }
 
+void place_on_axis(motion::BodyMotion& motion, const DrivenAxis& axis,
+                   const DrivenAxisState& state) {
+  motion.driven_offset = state.displacement_m * axis.direction;
+  motion.driven_velocity = state.velocity_m_s * axis.direction;
+}
+
 }  // namespace spreadsim::dem

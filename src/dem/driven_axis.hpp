@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "core/vec3.hpp"
+#include "motion/motion_law.hpp"
 
 namespace spreadsim::dem {
 
@@ -42,5 +43,9 @@ void open_axis_step(const DrivenAxis& axis, DrivenAxisState& state, double time_
                     double load_n);
 void close_axis_step(const DrivenAxis& axis, DrivenAxisState& state, double time_s, double dt,
                      double load_n);
+
+// Puts the body's motion where the axis' state says (driven_offset and driven_velocity).
+void place_on_axis(motion::BodyMotion& motion, const DrivenAxis& axis,
+                   const DrivenAxisState& state);
 
 }  // namespace spreadsim::dem

@@ -57,11 +57,11 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
   }
   mesh_loads_.assign(meshes_.size(), {});
   driven_states_.assign(meshes_.size(), {});
-  for (const auto& mesh : meshes_)
+  for (const auto& mesh : meshes_) {
     if (mesh.driven && !(mesh.driven->mass_kg > 0.0 && mesh.driven->drive))
       throw Error("body '" + mesh.name + "': a driven axis needs a positive mass and a drive");
-  for (const auto& mesh : meshes_)
     body_levers_.push_back(rotation_lever(mesh.surface, mesh.motion.axis));
+  }
   settings_.neighbours = with_reach_of(settings_.material, settings_.neighbours);
   if (settings_.close_pair_sets)
     close_pairs_.margin = kClosePairMarginOfSkin * settings_.neighbours.skin;
@@ -129,8 +129,7 @@ void Simulation::move_driven_axes(double time_s, AxisHalfStep half_step) {
     const DrivenAxis& axis = *body.driven;
     DrivenAxisState& state = driven_states_[m];
     half_step(axis, state, time_s, time_step_, dot(mesh_loads_[m].force, axis.direction));
-    body.motion.driven_offset = state.displacement_m * axis.direction;
-    body.motion.driven_velocity = state.velocity_m_s * axis.direction;
+    place_on_axis(body.motion, axis, state);
   }
 }
 
@@ -795,8 +794,7 @@ void Simulation::restore_driven_axes(BinaryReader& in, bool saved) {
     if (!saved && time_ >= body.driven->start_s)
       throw Error(in.source() + ": a checkpoint after the start of the driven axis of body '" +
                   body.name + "', without the axis' state");
-    body.motion.driven_offset = state.displacement_m * body.driven->direction;
-    body.motion.driven_velocity = state.velocity_m_s * body.driven->direction;
+    place_on_axis(body.motion, *body.driven, state);
   }
 }
 
