@@ -15,6 +15,10 @@ double FeedforwardDrive::force_amplitude_n() const {
   return actuator::force_amplitude_n(oscillator, target.frequency_hz, commanded_amplitude_m());
 }
 
+double FeedforwardDrive::target_m(double time_s) const {
+  return time_s < start_s ? 0.0 : target.position_m(time_s - start_s);
+}
+
 double FeedforwardDrive::force_n(double time_s) const {
   if (time_s < start_s || time_s >= end_s) return 0.0;
   const double w = 2.0 * std::numbers::pi * target.frequency_hz;

@@ -23,6 +23,8 @@ struct FeedforwardDrive {
   // oscillator's amplitude limit).
   double commanded_amplitude_m() const;
   double force_amplitude_n() const;  // of the commanded force
+  // Where the target puts the roller at time t (0 before the start).
+  double target_m(double time_s) const;
   // The force at time t (0 outside [start, end)).
   double force_n(double time_s) const;
 };

@@ -156,4 +156,9 @@ std::filesystem::path default_measured_motion_file() {
   return reference_dir() / "camera_validation.csv";
 }
 
+const SpringSet& least_force_set(const ActuatorDesign& design, double amplitude_m,
+                                 double frequency_hz) {
+  return design.sets[sweep_force(design, amplitude_m, {frequency_hz}).best_set.front()];
+}
+
 }  // namespace spreadsim::actuator

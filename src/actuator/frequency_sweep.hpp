@@ -48,6 +48,9 @@ struct ForceSweep {
 };
 ForceSweep sweep_force(const ActuatorDesign& design, double amplitude_m,
                        const std::vector<double>& frequencies_hz);
+// The set needing the least force for `amplitude_m` at `frequency_hz`: the one to use there.
+const SpringSet& least_force_set(const ActuatorDesign& design, double amplitude_m,
+                                 double frequency_hz);
 
 // Largest amplitude per set and the best of all sets, within one force limit.
 struct ReachCurves {

@@ -119,6 +119,12 @@ ActuatorDesign read_actuator_design(const std::filesystem::path& file) {
   return read_actuator_design(ConfigDocument::from_file(file));
 }
 
+const SpringSet* find_spring_set(const ActuatorDesign& design, const std::string& name) {
+  const auto set = std::find_if(design.sets.begin(), design.sets.end(),
+                                [&](const SpringSet& s) { return s.name == name; });
+  return set == design.sets.end() ? nullptr : &*set;
+}
+
 std::filesystem::path default_spring_sets_file() {
   return data_dir() / "scenarios/actuator/spring_sets.toml";
 }

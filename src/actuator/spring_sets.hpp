@@ -48,6 +48,8 @@ double total_stiffness_n_m(const SpringSet& set);
 // Force each side's stack presses on the roller at rest.
 double preload_force_n(const SpringSet& set);
 Oscillator oscillator_of(const ActuatorDesign& design, const SpringSet& set);
+// The set of that name, or null.
+const SpringSet* find_spring_set(const ActuatorDesign& design, const std::string& name);
 
 // Reads [oscillator], [motor] and [[spring_sets]]; errors name file, line and key, and unknown
 // keys are rejected.

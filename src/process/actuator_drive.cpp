@@ -1,16 +1,15 @@
 #include "process/actuator_drive.hpp"
 
-#include <algorithm>
-
 #include "actuator/spring_sets.hpp"
+#include "core/error.hpp"
 
 namespace spreadsim::process {
 
 ActuatorDrive actuator_drive(const SpreadingScenario& sc, double start_s, double end_s) {
   const ActuatorDriveSpec& a = *sc.kinematics.actuator;
   const actuator::ActuatorDesign design = actuator::read_actuator_design(a.spring_sets_file);
-  const auto set = std::find_if(design.sets.begin(), design.sets.end(),
-                                [&](const auto& s) { return s.name == a.spring_set; });
+  const actuator::SpringSet* set = actuator::find_spring_set(design, a.spring_set);
+  if (!set) throw Error(a.spring_sets_file.string() + ": no spring set '" + a.spring_set + "'");
   const actuator::VoiceCoilLimits& motor = design.motor;
   const MotionTerm& k = sc.kinematics;
   ActuatorDrive d;
@@ -30,15 +29,6 @@ dem::DrivenAxis driven_axis(const ActuatorDrive& d) {
           o.stiffness_n_m,   o.damping_n_s_m,
           d.load_scale,      d.drive.start_s,
           d.sample_period_s, [drive = d.drive](double t) { return drive.force_n(t); }};
-}
-
-TimeWindow analysis_window_pass(const SpreadingScenario& sc, const StageTimes& st) {
-  const auto at_x = [&](double x) {
-    return st.lift_end_s + (x - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
-  };
-  return {
-      std::max(at_x(sc.analysis.window_start_m), st.kinematics_start_s),
-      std::min(at_x(sc.analysis.window_start_m + sc.analysis.window_length_m), st.spread_end_s)};
 }
 
 }  // namespace spreadsim::process

@@ -5,7 +5,6 @@
 #include "actuator/feedforward_drive.hpp"
 #include "dem/driven_axis.hpp"
 #include "process/spreading_scenario.hpp"
-#include "process/spreading_setup.hpp"
 
 namespace spreadsim::process {
 
@@ -20,12 +19,5 @@ struct ActuatorDrive {
 // (the spread's end: the roller then rings down on its springs).
 ActuatorDrive actuator_drive(const SpreadingScenario& resolved, double start_s, double end_s);
 dem::DrivenAxis driven_axis(const ActuatorDrive& drive);
-
-// When the tool's reference point passes over the analysis window, within the oscillation's
-// time: the part of the spread that lays the analysed layer, over which its motion is judged.
-struct TimeWindow {
-  double from_s = 0.0, to_s = 0.0;
-};
-TimeWindow analysis_window_pass(const SpreadingScenario& resolved, const StageTimes& stages);
 
 }  // namespace spreadsim::process

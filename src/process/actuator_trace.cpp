@@ -1,7 +1,6 @@
 #include "process/actuator_trace.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "actuator/sine_fit.hpp"
@@ -12,13 +11,6 @@ namespace {
 
 constexpr double um = 1e-6;
 constexpr const char* header = "time_s,position_um,target_um,drive_force_n,powder_load_n";
-
-double target_m(const actuator::FeedforwardDrive& d, double t) {
-  if (t < d.start_s) return 0.0;
-  return d.target.amplitude_m *
-         std::sin(2.0 * std::numbers::pi * d.target.frequency_hz * (t - d.start_s) +
-                  d.target.phase_rad);
-}
 
 io::SeriesFile series_of(const std::filesystem::path& file, std::optional<double> resume_time_s) {
   return resume_time_s ? io::SeriesFile::resume(file, header, *resume_time_s)
@@ -44,7 +36,7 @@ void ActuatorTrace::record(const dem::Simulation& sim) {
   const double load = drive_.load_scale * sim.mesh_loads()[body_].force.y;
   std::ostringstream row;
   row << io::series_cell(t) << ',' << io::series_cell(s.displacement_m / um) << ','
-      << io::series_cell(target_m(drive_.drive, t) / um) << ',' << io::series_cell(s.drive_force_n)
+      << io::series_cell(drive_.drive.target_m(t) / um) << ',' << io::series_cell(s.drive_force_n)
       << ',' << io::series_cell(load);
   series_.append(row.str());
 }

@@ -1,6 +1,5 @@
 #include "process/roller_load.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "actuator/frequency_sweep.hpp"
@@ -8,20 +7,13 @@
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "process/actuator_drive.hpp"
+#include "process/run_spreading.hpp"
+#include "process/spreading_setup.hpp"
 
 namespace spreadsim::process {
 namespace {
 
 namespace fs = std::filesystem;
-
-SpreadingScenario scenario_of(const fs::path& run) {
-  const fs::path file = run / "scenario.toml";
-  if (!fs::is_regular_file(file))
-    throw Error(run.string() + ": not a run folder (no scenario.toml)");
-  ConfigDocument document = ConfigDocument::from_file(file);
-  return read_spreading_scenario(document);
-}
 
 // The load on the whole roller over the window: actuator.csv's own, or thermo.csv's scaled.
 actuator::Trace load_series(const fs::path& run, double scale, const TimeWindow& w,
@@ -40,19 +32,12 @@ actuator::Trace load_series(const fs::path& run, double scale, const TimeWindow&
   return trace;
 }
 
-std::size_t set_index(const actuator::ActuatorDesign& design, const std::string& name,
-                      double amplitude_m, double frequency_hz) {
-  if (name.empty())
-    return actuator::sweep_force(design, amplitude_m, {frequency_hz}).best_set.front();
-  for (std::size_t i = 0; i < design.sets.size(); ++i)
-    if (design.sets[i].name == name) return i;
-  throw Error("spring set '" + name + "' is not one of " + design.source);
-}
-
 }  // namespace
 
 RollerLoad roller_load(const fs::path& run, const RollerLoadOptions& o) {
-  const SpreadingScenario sc = scenario_of(run);
+  if (!fs::is_regular_file(run / "scenario.toml"))
+    throw Error(run.string() + ": not a run folder (no scenario.toml there)");
+  const SpreadingScenario sc = scenario_of_work_folder(run);
   const KinematicSpec& k = sc.kinematics;
   if (k.type != Kinematic::transverse_oscillation)
     throw Error(run.string() + ": the run's roller does not oscillate transversely (kinematics " +
@@ -89,10 +74,13 @@ RollerLoad roller_load(const fs::path& run, const RollerLoadOptions& o) {
   const std::string wanted = !o.spring_set.empty() ? o.spring_set
                              : k.actuator          ? k.actuator->spring_set
                                                    : "";
-  const std::size_t set = set_index(design, wanted, r.target_amplitude_m, r.frequency_hz);
-  r.spring_set = design.sets[set].name;
-  r.dynamic_stiffness_n_m = actuator::force_amplitude_n(
-      actuator::oscillator_of(design, design.sets[set]), r.frequency_hz, 1.0);
+  const actuator::SpringSet* set =
+      wanted.empty() ? &actuator::least_force_set(design, r.target_amplitude_m, r.frequency_hz)
+                     : actuator::find_spring_set(design, wanted);
+  if (!set) throw Error("spring set '" + wanted + "' is not one of " + design.source);
+  r.spring_set = set->name;
+  r.dynamic_stiffness_n_m =
+      actuator::force_amplitude_n(actuator::oscillator_of(design, *set), r.frequency_hz, 1.0);
   r.amplitude_change_m = r.harmonic_n / r.dynamic_stiffness_n_m;
   return r;
 }

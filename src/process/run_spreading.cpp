@@ -75,6 +75,7 @@ class SpreadingRun {
         options_(options),
         sim_(setup_.simulation, setup_.particles, {}, setup_.bodies),
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
+        driven_tool_(driven_tool(sim_.meshes())),
         stop_before_s_(preparing ? std::optional<double>(setup_.stages.lift_end_s) : std::nullopt),
         total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s,
                                sim_.time_step())),
@@ -220,11 +221,9 @@ class SpreadingRun {
 
   // Only a spreading run has one: a preparation ends before the oscillation starts.
   void start_actuator_trace(std::optional<double> resume_time_s) {
-    const auto tool = driven_tool(sim_.meshes());
-    if (!tool || stop_before_s_) return;
-    actuator_.emplace(actuator_drive(setup_.resolved, setup_.stages.kinematics_start_s,
-                                     setup_.stages.spread_end_s),
-                      *tool, folder_.file(actuator_file), sim_, resume_time_s);
+    if (!driven_tool_ || stop_before_s_) return;
+    actuator_.emplace(*setup_.actuator, *driven_tool_, folder_.file(actuator_file), sim_,
+                      resume_time_s);
   }
 
   // Over the tool's pass over the analysis window, the part of the spread that lays the layer.
@@ -282,9 +281,8 @@ class SpreadingRun {
   // The bodies reach beyond the periodic width by the width (the largest transverse amplitude the
   // set-up allows); a driven roller that swings further has gone astray.
   void guard_driven_tool() const {
-    const auto tool = driven_tool(sim_.meshes());
-    if (!tool) return;
-    const double y = sim_.driven_states()[*tool].displacement_m;
+    if (!driven_tool_) return;
+    const double y = sim_.driven_states()[*driven_tool_].displacement_m;
     const double width = setup_.resolved.bed.width_m;
     if (std::isfinite(y) && std::abs(y) <= width) return;
     throw RunFailed(
@@ -334,6 +332,7 @@ class SpreadingRun {
   const SpreadingRunOptions& options_;
   dem::Simulation sim_;
   PosedBodies bodies_;
+  std::optional<std::size_t> driven_tool_;  // the tool's body index when the actuator drives it
   std::optional<double> stop_before_s_;
   std::int64_t total_steps_;
   io::StateKey key_;  // of the scenario values this run's state depends on

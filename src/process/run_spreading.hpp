@@ -38,7 +38,8 @@ struct SpreadingOutcome {
 SpreadingOutcome run_spreading(const SpreadingScenario& scenario,
                                const SpreadingRunOptions& options);
 
-// The scenario a work folder was started with (its resolved scenario.toml).
+// The scenario a work folder, or a finished run's folder, was started with (its resolved
+// scenario.toml).
 SpreadingScenario scenario_of_work_folder(const std::filesystem::path& partial_folder);
 
 }  // namespace spreadsim::process

@@ -194,12 +194,10 @@ ActuatorDriveSpec read_actuator_drive(const ConfigSection& s, const MotionTerm& 
     s.fail("spring_sets_file", "file not found: " + a.spring_sets_file.string());
   const actuator::ActuatorDesign design = actuator::read_actuator_design(a.spring_sets_file);
   if (design.sets.empty()) s.fail("spring_sets_file", "the design has no spring sets");
-  const auto sweep =
-      actuator::sweep_force(design, oscillation.amplitude_m, {oscillation.frequency_hz});
-  a.spring_set = s.string("spring_set", design.sets[sweep.best_set.front()].name);
-  const bool known = std::any_of(design.sets.begin(), design.sets.end(),
-                                 [&](const auto& set) { return set.name == a.spring_set; });
-  if (!known) {
+  a.spring_set = s.string(
+      "spring_set",
+      actuator::least_force_set(design, oscillation.amplitude_m, oscillation.frequency_hz).name);
+  if (!actuator::find_spring_set(design, a.spring_set)) {
     std::string names;
     for (const auto& set : design.sets) names += (names.empty() ? "" : ", ") + set.name;
     s.fail("spring_set", "'" + a.spring_set + "' is not a set of " + a.spring_sets_file.string() +

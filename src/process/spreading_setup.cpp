@@ -11,7 +11,6 @@
 #include "core/format.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
-#include "process/actuator_drive.hpp"
 #include "process/scenario_sections.hpp"
 
 namespace spreadsim::process {
@@ -301,6 +300,15 @@ std::string stage_at(const StageTimes& s, double t) {
   return "analyse";
 }
 
+TimeWindow analysis_window_pass(const SpreadingScenario& sc, const StageTimes& st) {
+  const auto at_x = [&](double x) {
+    return st.lift_end_s + (x - *sc.stages.tool_start_x_m) / sc.stages.traverse_velocity_m_s;
+  };
+  return {
+      std::max(at_x(sc.analysis.window_start_m), st.kinematics_start_s),
+      std::min(at_x(sc.analysis.window_start_m + sc.analysis.window_length_m), st.spread_end_s)};
+}
+
 SpreadingScenario resolve_spreading_scenario(const SpreadingScenario& scenario) {
   return resolve(scenario).sc;
 }
@@ -424,9 +432,10 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   setup.bodies.push_back(std::move(piston));
   setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction,
                           sc.tool.surface_energy_factor, body_contact(sc, sc.tool.material)});
-  if (sc.kinematics.actuator)
-    setup.bodies.back().driven =
-        driven_axis(actuator_drive(sc, st.kinematics_start_s, st.spread_end_s));
+  if (sc.kinematics.actuator) {
+    setup.actuator = actuator_drive(sc, st.kinematics_start_s, st.spread_end_s);
+    setup.bodies.back().driven = driven_axis(*setup.actuator);
+  }
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
   // falling below the substrate's level is removed.

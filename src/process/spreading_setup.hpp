@@ -3,11 +3,13 @@
 // its reservoir and piston, the tool and its kinematic, and the stage schedule. Every body moves
 // by motion laws fixed here as functions of time, so a run is reproducible from the scenario
 // alone and a checkpoint needs only the engine state.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/layer_quality.hpp"
 #include "dem/simulation.hpp"
+#include "process/actuator_drive.hpp"
 #include "process/spreading_scenario.hpp"
 
 namespace spreadsim::process {
@@ -34,7 +36,15 @@ struct SpreadingSetup {
   double largest_diameter_m = 0.0;
   double powder_solid_volume_m3 = 0.0;
   analysis::LayerAnalysisSettings analysis;
+  std::optional<ActuatorDrive> actuator;  // with [kinematics.actuator]: what drives the tool
 };
+
+// When the tool's reference point passes over the analysis window, within the oscillation's
+// time: the part of the spread that lays the analysed layer, over which its motion is judged.
+struct TimeWindow {
+  double from_s = 0.0, to_s = 0.0;
+};
+TimeWindow analysis_window_pass(const SpreadingScenario& resolved, const StageTimes& stages);
 
 // The scenario with every derived default filled in (time step, stage durations, tool start
 // and stop), without building the world: what a run folder's scenario.toml records.
