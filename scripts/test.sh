@@ -5,7 +5,8 @@
 #                                the one-thread tests (memory errors and undefined behaviour do not
 #                                depend on the thread count) except the mini spread, whose pipeline
 #                                SpreadingCli.PauseAndRestartFromTheCommandLine also runs (it takes
-#                                4 min under ASan; both keep CI under 30 minutes)
+#                                4 min under ASan; both keep CI under 30 minutes), and the
+#                                three-layer spread, whose stages the set-up tests check
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build
@@ -14,7 +15,7 @@ select=()
 if [ "${1:-}" = "--sanitize" ]; then
   dir=build-sanitize
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPREADSIM_SANITIZE=ON)
-  select=(-R '^threads1[.]' -E 'SpreadingRun[.]MiniSpread')
+  select=(-R '^threads1[.]' -E 'SpreadingRun[.](MiniSpread|ThreeLayers)')
 fi
 cmake -S . -B "$dir" "${flags[@]}" >/dev/null
 cmake --build "$dir" -j"$(nproc)"

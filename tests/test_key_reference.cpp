@@ -79,10 +79,12 @@ toml::table resolved(const std::string& text) {
 }
 
 TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
-  // Spreading scenarios with nothing but their tool's shape (or the actuator's drive), resolved:
-  // every default the reference shows as a value is the value the scenario then holds.
+  // Spreading scenarios with nothing but their tool's shape (or the actuator's drive, or a
+  // second layer), resolved: every default the reference shows as a value is the value the
+  // scenario then holds.
   const toml::table roller = resolved("[spreading]"),
                     blade = resolved("[spreading]\n[tool]\ntype = 'blade'"),
+                    layered = resolved("[spreading]\nlayers = 2"),
                     driven = resolved(
                         "[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\n"
                         "amplitude_mm = 0.087\nfrequency_hz = 477\n[kinematics.actuator]\n");
@@ -94,8 +96,12 @@ TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
     const toml::node* held = roller.at_path(e.read.key).node();
     if (!held) held = blade.at_path(e.read.key).node();
     if (!held) held = driven.at_path(e.read.key).node();
+    // The second layer's probe holds its own layer count, not the default.
+    const bool layer_count = e.read.key == "spreading.layers";
+    if (!held && !layer_count) held = layered.at_path(e.read.key).node();
     if (!held) {
-      EXPECT_EQ(e.read.key, "tool.stl_unit_m") << "not in the resolved scenarios";
+      EXPECT_TRUE(e.read.key == "tool.stl_unit_m" || layer_count)
+          << e.read.key << ": not in the resolved scenarios";
       continue;
     }
     EXPECT_TRUE(same_value(e.read.fallback, *held)) << e.read.key << ": shown " << e.read.fallback;

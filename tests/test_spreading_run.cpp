@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "core/config.hpp"
 #include "core/csv_table.hpp"
 #include "core/error.hpp"
 #include "process/roller_load.hpp"
@@ -329,6 +330,53 @@ TEST_F(SpreadingRun, TheRollerLoadOfAPrescribedRunNeedsRowsThatResolveTheOscilla
   EXPECT_NEAR(static_cast<double>(load.samples), (load.to_s - load.from_s) / 2e-5,
               4.0);  // rows a whole number of steps apart
   EXPECT_GT(load.harmonic_n, 0.0);
+}
+
+// Three layers one on another (tests/data/spreading_layers.toml): each layer is judged when its
+// relax ends, the stack over the window from the plate where it then lies; every layer adds
+// solid, the stack's top stays under the tool's lowest point (bar a particle), and a run paused
+// between layers continues to the same layers and the same final state.
+TEST_F(SpreadingRun, ThreeLayersSpreadOneOnAnotherEachJudgedAndARestartKeepsThem) {
+  ConfigDocument document = ConfigDocument::from_file(data / "spreading_layers.toml");
+  const SpreadingScenario scenario = read_spreading_scenario(document);
+  const SpreadingOutcome whole = run_spreading(scenario, options(dir_ / "whole"));
+  ASSERT_TRUE(whole.finished);
+  const SpreadingSetup setup = build_spreading_setup(scenario);
+  const CsvTable layers = CsvTable::read(dir_ / "whole" / "layers.csv");
+  ASSERT_EQ(layers.row_count(), 3u);
+  ASSERT_EQ(whole.metrics["layers"].size(), 3u);
+  const auto plate = layers.numbers("plate_z_um"), solid = layers.numbers("solid_um");
+  const auto height = layers.numbers("mean_layer_height_um");
+  const auto deposited = layers.numbers("deposited_solid_um");
+  const double gap_um = 100.0, thickness_um = 50.0, largest_um = setup.largest_diameter_m * 1e6;
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE("layer " + std::to_string(k + 1));
+    EXPECT_NEAR(plate[k], -thickness_um * static_cast<double>(k), 1e-9);
+    EXPECT_GT(deposited[k], 0.0);
+    EXPECT_NEAR(solid[k], (k > 0 ? solid[k - 1] : 0.0) + deposited[k], 1e-9);
+    // The tool's lowest point passes gap + k thicknesses above the plate.
+    EXPECT_LT(height[k], gap_um + thickness_um * static_cast<double>(k) + largest_um);
+    if (k > 0) {
+      EXPECT_GT(height[k], height[k - 1]);
+    }
+  }
+  // The last row is the run's own analysis of the stack, from the plate at its lowest.
+  EXPECT_EQ(layers.numbers("packing_fraction_mean")[2], whole.metrics["packing_fraction_mean"]);
+  EXPECT_NEAR(whole.metrics["substrate_z_mm"].get<double>(), -0.1, 1e-15);
+  // Every particle is in the final state or was removed.
+  EXPECT_EQ(whole.metrics["particles"].get<std::int64_t>() +
+                whole.metrics["particles_removed"].get<std::int64_t>(),
+            1500);
+
+  // Paused during the second layer's return, after the first was judged.
+  const double pause = setup.stages.later_layers[0].lift_start_s - 2e-3;
+  ASSERT_FALSE(run_spreading(scenario, options(dir_ / "halves", false, pause)).finished);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "halves.partial" / "layer_1.json"));
+  ASSERT_TRUE(run_spreading(scenario_of_work_folder(dir_ / "halves.partial"),
+                            options(dir_ / "halves", true))
+                  .finished);
+  EXPECT_EQ(text_of(dir_ / "whole" / "layers.csv"), text_of(dir_ / "halves" / "layers.csv"));
+  EXPECT_EQ(text_of(dir_ / "whole" / "final.csv"), text_of(dir_ / "halves" / "final.csv"));
 }
 
 }  // namespace

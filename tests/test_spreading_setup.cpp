@@ -215,11 +215,11 @@ TEST(SpreadingScenario, BodyMaterialMistakesNameTheirKeys) {
 TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
   const SpreadingSetup setup = build_spreading_setup(read_mini());
   const auto& st = setup.stages;
-  EXPECT_LT(0.0, st.settle_end_s);
-  EXPECT_LT(st.settle_end_s, st.lift_end_s);
+  EXPECT_LT(0.0, st.settle_end_s());
+  EXPECT_LT(st.settle_end_s(), st.lift_end_s);
   EXPECT_LT(st.lift_end_s, st.spread_end_s);
   EXPECT_LT(st.spread_end_s, st.relax_end_s);
-  EXPECT_EQ(stage_at(st, 0.5 * st.settle_end_s), "settle");
+  EXPECT_EQ(stage_at(st, 0.5 * st.settle_end_s()), "settle");
   EXPECT_EQ(stage_at(st, st.lift_end_s), "spread");
   EXPECT_EQ(stage_at(st, st.relax_end_s), "analyse");
 
@@ -239,7 +239,7 @@ TEST(SpreadingSetup, ToolAndPistonMoveStageByStage) {
   EXPECT_EQ(tool.at(st.relax_end_s).velocity.y, 0.0);
   // The piston lifts its top from the reservoir floor to the gap height, at rest at both ends.
   const auto piston_top = [&](double t) { return highest_z(posed.at(t)[1]); };
-  EXPECT_NEAR(piston_top(st.settle_end_s), -setup.reservoir_depth_m, 1e-12);
+  EXPECT_NEAR(piston_top(st.settle_end_s()), -setup.reservoir_depth_m, 1e-12);
   EXPECT_NEAR(piston_top(st.lift_end_s), bed.gap_m, 1e-12);
   EXPECT_EQ(setup.bodies[1].motion.at(st.lift_end_s).velocity.z, 0.0);
 }
@@ -490,6 +490,95 @@ TEST(SpreadingSetup, ImpossibleSetUpsNameTheirKeys) {
       std::string::npos);
   EXPECT_NE(setup_error_of({"simulation.time_step_s=1e-5"}).find("simulation.time_step_s"),
             std::string::npos);
+}
+
+// tests/data/spreading_layers.toml: three layers, the plate lowering by 50 um and the piston
+// rising by a 60 um dose between them.
+SpreadingSetup layered_setup(const std::vector<std::string>& overrides = {}) {
+  ConfigDocument document = ConfigDocument::from_file(
+      std::filesystem::path(build_info::source_dir) / "tests" / "data" / "spreading_layers.toml");
+  for (const auto& o : overrides) document.apply_override(o);
+  return build_spreading_setup(read_spreading_scenario(document));
+}
+
+TEST(SpreadingSetup, EachLaterLayerLowersThePlateReturnsTheToolAndLiftsADose) {
+  const SpreadingSetup setup = layered_setup();
+  const auto& st = setup.stages;
+  const std::vector<LayerStages> layers = every_layer(st);
+  ASSERT_EQ(layers.size(), 3u);
+  const double thickness = 50e-6, dose = 60e-6, clearance = 1e-3;
+  const double spread = st.spread_end_s - st.lift_end_s;
+  EXPECT_EQ(stage_at(st, st.relax_end_s), "return 2");
+  EXPECT_EQ(stage_at(st, layers[1].lift_start_s), "lift 2");
+  EXPECT_EQ(stage_at(st, layers[1].lift_end_s), "spread 2");
+  EXPECT_EQ(stage_at(st, layers[2].spread_end_s), "relax 3");
+  EXPECT_EQ(stage_at(st, st.end_s()), "analyse");
+
+  ASSERT_EQ(setup.bodies.size(), 4u);  // bed (walls and frame), piston, tool, plate
+  ASSERT_EQ(setup.bodies[3].name, "plate");
+  const auto& bed = setup.resolved.bed;
+  const PosedBodies posed(setup.bodies, bed.width_m);
+  const auto& tool = setup.bodies[2].motion;
+  const auto& plate = setup.bodies[3].motion;
+  const auto& piston = setup.bodies[1].motion;
+  const motion::BodyState start = tool.at(st.lift_end_s);
+  const auto piston_top = [&](double t) { return highest_z(posed.at(t)[1]); };
+  EXPECT_EQ(setup.analysis.window.substrate_z, setup.plate_levels_m.back());
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const LayerStages& l = layers[k];
+    SCOPED_TRACE("layer " + std::to_string(k + 1));
+    const double level = -thickness * static_cast<double>(k);
+    EXPECT_NEAR(setup.plate_levels_m[k], level, 1e-15);
+    EXPECT_NEAR(l.spread_end_s - l.lift_end_s, spread, 1e-12);
+    // The plate stands still at its level from the lift to the relax's end.
+    for (const double t :
+         {l.lift_start_s, l.lift_end_s, 0.5 * (l.lift_end_s + l.spread_end_s), l.relax_end_s}) {
+      EXPECT_NEAR(plate.at(t).position.z, level, 1e-15) << t;
+      EXPECT_EQ(plate.at(t).velocity.z, 0.0) << t;
+    }
+    // The tool is back at its start, its lowest point at the gap, when the dose is lifted, and
+    // oscillates only while it spreads.
+    EXPECT_NEAR(tool.at(l.lift_end_s).position.x, start.position.x, 1e-12);
+    EXPECT_NEAR(tool.at(l.lift_end_s).position.z, start.position.z, 1e-12);
+    EXPECT_NEAR(lowest_z(posed.at(l.lift_end_s)[2]), bed.gap_m, 1e-12);
+    EXPECT_NEAR(tool.at(l.spread_end_s).position.x, *setup.resolved.stages.tool_stop_x_m, 1e-12);
+    EXPECT_NE(tool.at(l.lift_end_s + 3e-4).velocity.y, 0.0);
+    EXPECT_EQ(tool.at(l.relax_end_s).velocity.y, 0.0);
+    // The first lift stops two doses short of the gap, each later one rises by a dose.
+    EXPECT_NEAR(piston_top(l.lift_end_s), bed.gap_m - dose * static_cast<double>(2 - k), 1e-12);
+    EXPECT_EQ(piston.at(l.lift_end_s).velocity.z, 0.0);
+    if (k == 0) continue;
+    // Between layers: the plate goes down by the thickness while the tool, a millimetre up,
+    // goes back over the bed, the piston still.
+    const double from = layers[k - 1].relax_end_s, to = l.lift_start_s;
+    const double middle = 0.5 * (from + to);
+    EXPECT_NEAR(plate.at(middle).position.z, level + 0.5 * thickness, 1e-12);
+    EXPECT_LT(plate.at(middle).velocity.z, 0.0);
+    EXPECT_NEAR(tool.at(middle).position.z, start.position.z + clearance, 1e-12);
+    EXPECT_LT(tool.at(middle).velocity.x, 0.0);
+    EXPECT_EQ(tool.at(middle).velocity.y, 0.0);
+    EXPECT_NEAR(piston_top(middle), piston_top(from), 1e-15);
+    // The dose's lift: peak acceleration 2 g, but at least 5 ms (a 60 um dose would take 3.9).
+    EXPECT_NEAR(l.lift_end_s - to, 5e-3, 1e-12);
+  }
+}
+
+TEST(SpreadingSetup, MultiLayerSetUpsThatCannotWorkNameTheirKeys) {
+  // The mini's 1,000 particles stand at most 163 um tall in the reservoir: less than the two
+  // default doses (133 um each) the first lift holds back.
+  const std::string short_of_powder = setup_error_of({"spreading.layers=3"});
+  EXPECT_NE(short_of_powder.find("spreading.dose_um"), std::string::npos) << short_of_powder;
+  EXPECT_NE(short_of_powder.find("powder.particles = 1000"), std::string::npos) << short_of_powder;
+  EXPECT_EQ(setup_error_of({"spreading.layers=3", "powder.particles=4000"}), "");
+  const std::string driven = setup_error_of({"spreading.layers=2", "powder.particles=4000",
+                                             "kinematics.actuator.controller_rate_hz=8000"});
+  EXPECT_NE(driven.find("spreading.layers = 2 must be 1"), std::string::npos) << driven;
+  EXPECT_NE(error_of({"spreading.layers=0"}).find("spreading.layers"), std::string::npos);
+  EXPECT_NE(error_of({"spreading.dose_um=-5"}).find("spreading.dose_um"), std::string::npos);
+  // One layer: the bed stays one body and the resolved scenario has no layer keys.
+  const SpreadingSetup single = build_spreading_setup(read_mini());
+  EXPECT_EQ(single.bodies.size(), 3u);
+  EXPECT_FALSE(single.resolved.stages.dose_m.has_value());
 }
 
 }  // namespace

@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 
 // Keys of the resolved scenario that act only from the spread stage on (or not on the state).
 const std::map<std::string, std::vector<std::string>> spread_only_keys{
-    {"spreading", {"traverse_velocity_mm_s", "relax_s", "tool_stop_x_mm"}},
+    {"spreading",
+     {"traverse_velocity_mm_s", "relax_s", "tool_stop_x_mm", "layer_thickness_um",
+      "return_velocity_mm_s"}},
     {"simulation", {"max_particle_speed_m_s"}},
 };
 const char* const spread_only_sections[] = {"kinematics", "analysis", "output"};

@@ -20,6 +20,7 @@
 #include "io/thermo_log.hpp"
 #include "io/vtk_writer.hpp"
 #include "process/actuator_trace.hpp"
+#include "process/layer_stack.hpp"
 #include "process/posed_bodies.hpp"
 #include "process/preparation.hpp"
 #include "process/run_scenario.hpp"
@@ -77,7 +78,7 @@ class SpreadingRun {
         bodies_(sim_.meshes(), setup_.resolved.bed.width_m),
         driven_tool_(driven_tool(sim_.meshes())),
         stop_before_s_(preparing ? std::optional<double>(setup_.stages.lift_end_s) : std::nullopt),
-        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.relax_end_s,
+        total_steps_(steps_for(preparing ? setup_.stages.lift_end_s : setup_.stages.end_s(),
                                sim_.time_step())),
         key_{preparing ? preparation_key(setup_.resolved) : scenario_key(setup_.resolved),
              folder_.file("scenario.toml").string()} {
@@ -141,6 +142,7 @@ class SpreadingRun {
     auto last_checkpoint = session_start;
     const double checkpoint_every = 60.0 * setup_.resolved.output.checkpoint_every_min;
     std::string stage = stage_at(setup_.stages, sim_.time());
+    record_finished_layers();
     for (std::int64_t s = first + 1; s <= total_steps_; ++s) {
       if (stop_before_s_ && sim_.time() + sim_.time_step() >= *stop_before_s_) break;
       sim_.step();
@@ -150,6 +152,7 @@ class SpreadingRun {
       if (const std::string now = stage_at(setup_.stages, sim_.time()); now != stage) {
         log(now + " begins at t = " + format_number(sim_.time()) + " s");
         stage = now;
+        record_finished_layers();
       }
       if (s % thermo_every_ == 0 || s == total_steps_) thermo_->write(sim_, stage);
       if (s % guard_every_steps == 0 || s == total_steps_) {
@@ -200,6 +203,7 @@ class SpreadingRun {
     const nlohmann::json layer_numbers = io::layer_metrics(quality, setup_.analysis);
     for (const auto& [key, value] : layer_numbers.items()) metrics[key] = value;
     metrics["particles_above_layer"] = sim_.particles().size() - layer.size();
+    add_layer_stack(metrics, layer, quality);
     add_process_metrics(metrics);
     add_actuator_metrics(metrics);
     io::write_layer_report(folder_.path(), quality, setup_.analysis,
@@ -218,6 +222,46 @@ class SpreadingRun {
   static constexpr const char* actuator_file = "actuator.csv";
 
   fs::path checkpoint_file() const { return io::checkpoint_in(folder_.path()); }
+
+  std::size_t layer_count() const { return setup_.plate_levels_m.size(); }
+  fs::path layer_file(std::size_t k) const {
+    return folder_.file("layer_" + std::to_string(k + 1) + ".json");
+  }
+
+  // A multi-layer run judges each layer but the last when its relax ends (the last with the run's
+  // own analysis): the stack's numbers go into layer_<k>.json, which a restart finds there.
+  void record_finished_layers() {
+    const std::vector<LayerStages> layers = every_layer(setup_.stages);
+    for (std::size_t k = 0; k + 1 < layers.size(); ++k) {
+      if (sim_.time() < layers[k].relax_end_s || fs::exists(layer_file(k))) continue;
+      analysis::LayerAnalysisSettings settings = setup_.analysis;
+      settings.window.substrate_z = setup_.plate_levels_m[k];
+      const auto spheres = layer_spheres(sim_.particles(), setup_.simulation.domain,
+                                         *setup_.resolved.analysis.layer_top_m);
+      const auto quality = analysis::analyse_layer(spheres, settings);
+      const nlohmann::json row =
+          stack_row(static_cast<int>(k + 1), sim_.time(), spheres, quality, settings);
+      io::write_json_file(layer_file(k), row);
+      log("layer " + std::to_string(k + 1) + " of " + std::to_string(layers.size()) +
+          ": packing fraction " + format_number(row["packing_fraction_mean"].get<double>()) +
+          " over the stack, " + format_number(row["solid_um"].get<double>()) + " um of solid");
+    }
+  }
+
+  // layers.csv and metrics["layers"]: every layer's row, the last from the run's own analysis.
+  void add_layer_stack(nlohmann::json& m, const std::vector<analysis::Sphere>& spheres,
+                       const analysis::LayerQuality& quality) const {
+    if (layer_count() < 2) return;
+    std::vector<nlohmann::json> rows;
+    for (std::size_t k = 0; k + 1 < layer_count(); ++k)
+      rows.push_back(nlohmann::json::parse(std::ifstream(layer_file(k))));
+    rows.push_back(
+        stack_row(static_cast<int>(layer_count()), sim_.time(), spheres, quality, setup_.analysis));
+    rows = with_deposits(std::move(rows), setup_.resolved.bed.gap_m,
+                         *setup_.resolved.stages.layer_thickness_m);
+    write_layers_csv(folder_.file("layers.csv"), rows);
+    m["layers"] = rows;
+  }
 
   // Only a spreading run has one: a preparation ends before the oscillation starts.
   void start_actuator_trace(std::optional<double> resume_time_s) {
@@ -310,7 +354,7 @@ class SpreadingRun {
     m["particles_initial"] = sc.powder.particles;
     m["particles_removed"] = sim_.counters().particles_removed;
     m["kinematics"] = to_string(sc.kinematics.type);
-    m["stage_end_times_s"] = {{"settle", st.settle_end_s},
+    m["stage_end_times_s"] = {{"settle", st.settle_end_s()},
                               {"lift", st.lift_end_s},
                               {"spread", st.spread_end_s},
                               {"relax", st.relax_end_s}};

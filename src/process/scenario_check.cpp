@@ -11,7 +11,7 @@ ScenarioCheck check_scenario(ConfigDocument& document) {
   if (is_spreading_scenario(document)) {
     const SpreadingScenario resolved =
         resolve_spreading_scenario(read_spreading_scenario(document));
-    const double end = stage_times(resolved).relax_end_s;
+    const double end = stage_times(resolved).end_s();
     return {"spreading", resolved.name, static_cast<std::size_t>(resolved.powder.particles),
             steps_for(end, *resolved.numerics.time_step_s), end};
   }

@@ -241,6 +241,10 @@ StageSpec read_stages(const ConfigSection& s) {
   if (const auto x = s.optional_number("tool_stop_x_mm")) st.tool_stop_x_m = *x * mm;
   if (st.tool_start_x_m && st.tool_stop_x_m && *st.tool_stop_x_m <= *st.tool_start_x_m)
     s.fail("tool_stop_x_mm", "must lie ahead of tool_start_x_mm (the tool moves in +x)");
+  st.layers = static_cast<int>(s.integer("layers", st.layers, 1, 1000));
+  st.layer_thickness_m = optional_positive(s, "layer_thickness_um", um);
+  st.dose_m = optional_positive(s, "dose_um", um);
+  st.return_velocity_m_s = positive(s, "return_velocity_mm_s", st.return_velocity_m_s, mm);
   return st;
 }
 
@@ -499,6 +503,12 @@ toml::table scenario_table(const SpreadingScenario& sc) {
   insert_optional(spreading, "lift_s", sc.stages.lift_s, 1.0);
   insert_optional(spreading, "tool_start_x_mm", sc.stages.tool_start_x_m, mm);
   insert_optional(spreading, "tool_stop_x_mm", sc.stages.tool_stop_x_m, mm);
+  if (sc.stages.layers > 1) {
+    spreading.insert("layers", sc.stages.layers);
+    insert_optional(spreading, "layer_thickness_um", sc.stages.layer_thickness_m, um);
+    insert_optional(spreading, "dose_um", sc.stages.dose_m, um);
+    spreading.insert("return_velocity_mm_s", in_unit(sc.stages.return_velocity_m_s, mm));
+  }
   const auto& n = sc.numerics;
   toml::table simulation{{"gravity_m_s2", to_array(n.gravity)},
                          {"allow_unstable_time_step", n.allow_unstable_time_step},

@@ -109,6 +109,13 @@ struct StageSpec {
   std::optional<double> settle_s, lift_s;
   double relax_s = 5e-3;
   std::optional<double> tool_start_x_m, tool_stop_x_m;  // the tool's reference point
+  // Multi-layer spreading: after each layer's relax the plate lowers by layer_thickness_m, the
+  // tool returns to its start above the powder at return_velocity_m_s (peak), and the piston
+  // lifts the next dose by dose_m; the first lift stops (layers - 1) doses short of the gap.
+  int layers = 1;
+  std::optional<double> layer_thickness_m;  // default: the gap
+  std::optional<double> dose_m;  // default: twice the layer's volume over the reservoir's area
+  double return_velocity_m_s = 0.2;
 };
 
 struct AnalysisSpec {

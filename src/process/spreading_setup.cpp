@@ -22,6 +22,35 @@ constexpr double pi = std::numbers::pi;
 // the piles measured (0.35 in the demo), so the tool does not start inside the powder.
 constexpr double loosest_pile_packing = 0.25;
 
+// Between layers the tool returns this far above its spreading height, clear of the layer it
+// laid and of what is left on the piston (both reach about the gap).
+constexpr double return_clearance_m = 1e-3;
+
+// The lift's duration for a rise: peak acceleration pi^2 rise / (2 T^2) of 2 g, which the
+// pile's cohesion (about 100 times its weight) holds on the piston; at least 5 ms.
+double lift_duration(double rise_m, const Vec3& gravity) {
+  const double g = std::max(norm(gravity), 1e-9);
+  return std::max(5e-3, std::sqrt(pi * pi * rise_m / (4.0 * g)));
+}
+
+// The tool's return between layers: up by the clearance, back along the bed, down again, each
+// with the velocity profile of a smooth traverse peaking at the return velocity.
+struct ReturnPath {
+  double rise_s = 0.0, back_s = 0.0;
+  double duration() const { return 2.0 * rise_s + back_s; }
+};
+
+ReturnPath return_path(const StageSpec& s) {
+  const double travel = *s.tool_stop_x_m - *s.tool_start_x_m;
+  return {0.5 * pi * return_clearance_m / s.return_velocity_m_s,
+          0.5 * pi * travel / s.return_velocity_m_s};
+}
+
+// How far short of its end height the first lift stops: the later layers' doses.
+double doses_held_back(const StageSpec& s) {
+  return s.layers > 1 ? (s.layers - 1) * *s.dose_m : 0.0;
+}
+
 // Uniform in [0, 1) from the 53 high bits: the same numbers with every standard library.
 double unit_uniform(std::mt19937_64& bits) {
   return static_cast<double>(bits() >> 11) * 0x1.0p-53;
@@ -167,7 +196,7 @@ void require_analysis_grid(double cell_m, const char* key, const SpreadingScenar
 // Everything the run will need to hold or count, checked before it starts: the step and frame
 // counts and the analysis grids (errors naming the key).
 void require_feasible_run(const SpreadingScenario& sc) {
-  const std::int64_t steps = steps_for(stage_times(sc).relax_end_s, *sc.numerics.time_step_s);
+  const std::int64_t steps = steps_for(stage_times(sc).end_s(), *sc.numerics.time_step_s);
   if (sc.output.frames_every_s)
     steps_between_frames(*sc.output.frames_every_s, *sc.numerics.time_step_s, steps);
   if (sc.analysis.voxel_m > sc.analysis.bin_m)
@@ -194,6 +223,32 @@ void check_vertical_clearance(const Resolution& r) {
                 " would press it into the powder on the piston, which it clears by " +
                 um(clearance) + ": start the terms past the piston, kinematics.start_x_mm >= " +
                 format_number(past_piston * 1e3) + " (or lower geometry.piston_end_height_um)");
+}
+
+// Multi-layer defaults and what they must leave: the first lift stops the later layers' doses
+// short, so the reservoir's powder must stand taller than they are, even at its loosest.
+void resolve_layers(Resolution& r) {
+  SpreadingScenario& sc = r.sc;
+  StageSpec& st = sc.stages;
+  if (st.layers == 1) return;
+  if (sc.kinematics.actuator)
+    throw Error("kinematics.actuator drives the tool over one layer: spreading.layers = " +
+                std::to_string(st.layers) + " must be 1 with it");
+  const BedSpec& bed = sc.bed;
+  if (!st.layer_thickness_m) st.layer_thickness_m = bed.gap_m;
+  if (!st.dose_m)
+    st.dose_m = 2.0 * *st.layer_thickness_m * bed.bed_length_m / bed.reservoir_length_m;
+  const double tallest_column =
+      r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  if (doses_held_back(st) >= tallest_column)
+    throw Error("spreading.layers = " + std::to_string(st.layers) +
+                " with spreading.dose_um = " + format_number(*st.dose_m * 1e6) + " holds " +
+                format_number(doses_held_back(st) * 1e6) +
+                " um of the reservoir back for the later layers, but powder.particles = " +
+                std::to_string(sc.powder.particles) + " stand at most " +
+                format_number(tallest_column * 1e6) +
+                " um tall in it (at packing 0.25): the first layer would get no powder; raise "
+                "powder.particles or lower spreading.dose_um");
 }
 
 Resolution resolve(const SpreadingScenario& scenario) {
@@ -226,22 +281,23 @@ Resolution resolve(const SpreadingScenario& scenario) {
   if (!sc.bed.piston_end_height_m) sc.bed.piston_end_height_m = bed.gap_m;
   if (!sc.analysis.layer_top_m) sc.analysis.layer_top_m = 2.0 * bed.gap_m;
   const double piston_end = *sc.bed.piston_end_height_m;
+  resolve_layers(r);
+  const double held_back = doses_held_back(sc.stages);
 
   // Stage schedule: the top layer's fall and 5 ms to come to rest (cohesion and e = 0.4 damp
-  // fast), then a lift whose peak acceleration pi^2 lift / (2 T^2) is 2 g, which the pile's
-  // cohesion (about 100 times its weight) holds on the piston.
+  // fast), then the lift.
   const double g_safe = std::max(g, 1e-9);
   if (!sc.stages.settle_s) sc.stages.settle_s = std::sqrt(2.0 * depth / g_safe) + 5e-3;
   if (!sc.stages.lift_s)
-    sc.stages.lift_s = std::max(5e-3, std::sqrt(pi * pi * (depth + piston_end) / (4.0 * g_safe)));
+    sc.stages.lift_s = lift_duration(depth + piston_end - held_back, sc.numerics.gravity);
 
   // The tool: its lowest point at the gap, starting behind the pile (estimated at its loosest).
   // Beyond the width by the largest transverse amplitude (the width itself), two particles and
   // the skin: the same bodies for every kinematic.
   r.margin = bed.width_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
   r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
-  r.pile_top =
-      piston_end + r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
+  r.pile_top = piston_end - held_back +
+               r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
   if (r.pile_top <= bed.gap_m)
     throw Error("geometry.gap_um = " + format_number(bed.gap_m * 1e6) +
                 " puts the tool's lowest point above the lifted pile (its top about " +
@@ -281,22 +337,46 @@ Resolution resolve(const SpreadingScenario& scenario) {
 StageTimes stage_times(const SpreadingScenario& resolved) {
   const StageSpec& s = resolved.stages;
   StageTimes st;
-  st.settle_end_s = *s.settle_s;
-  st.lift_end_s = st.settle_end_s + *s.lift_s;
+  st.lift_start_s = *s.settle_s;
+  st.lift_end_s = st.lift_start_s + *s.lift_s;
   st.spread_end_s =
       st.lift_end_s + (*s.tool_stop_x_m - *s.tool_start_x_m) / s.traverse_velocity_m_s;
   st.relax_end_s = st.spread_end_s + s.relax_s;
   const auto start_x = resolved.kinematics.start_x_m;
-  st.kinematics_start_s =
-      st.lift_end_s + (start_x ? (*start_x - *s.tool_start_x_m) / s.traverse_velocity_m_s : 0.0);
+  const double kinematics_delay =
+      start_x ? (*start_x - *s.tool_start_x_m) / s.traverse_velocity_m_s : 0.0;
+  st.kinematics_start_s = st.lift_end_s + kinematics_delay;
+  for (int layer = 2; layer <= s.layers; ++layer) {
+    LayerStages l;
+    l.lift_start_s = st.end_s() + return_path(s).duration();
+    l.lift_end_s = l.lift_start_s + lift_duration(*s.dose_m, resolved.numerics.gravity);
+    l.spread_end_s = l.lift_end_s + (st.spread_end_s - st.lift_end_s);
+    l.relax_end_s = l.spread_end_s + s.relax_s;
+    l.kinematics_start_s = l.lift_end_s + kinematics_delay;
+    st.later_layers.push_back(l);
+  }
   return st;
 }
 
+std::vector<LayerStages> every_layer(const StageTimes& st) {
+  std::vector<LayerStages> layers{st};
+  layers.insert(layers.end(), st.later_layers.begin(), st.later_layers.end());
+  return layers;
+}
+
 std::string stage_at(const StageTimes& s, double t) {
-  if (t < s.settle_end_s) return "settle";
+  if (t < s.settle_end_s()) return "settle";
   if (t < s.lift_end_s) return "lift";
   if (t < s.spread_end_s) return "spread";
   if (t < s.relax_end_s) return "relax";
+  for (std::size_t k = 0; k < s.later_layers.size(); ++k) {
+    const LayerStages& l = s.later_layers[k];
+    const std::string layer = " " + std::to_string(k + 2);
+    if (t < l.lift_start_s) return "return" + layer;
+    if (t < l.lift_end_s) return "lift" + layer;
+    if (t < l.spread_end_s) return "spread" + layer;
+    if (t < l.relax_end_s) return "relax" + layer;
+  }
   return "analyse";
 }
 
@@ -338,6 +418,18 @@ void add_motion_term(motion::BodyMotion& tool, const MotionTerm& k,
   }
 }
 
+// The tool's return after a layer that ended at `from_s`: up by the clearance, back to its start,
+// down again, ending when the next layer's lift begins.
+void add_return(motion::BodyMotion& tool, const StageSpec& s, double from_s) {
+  const ReturnPath path = return_path(s);
+  const double travel = *s.tool_stop_x_m - *s.tool_start_x_m;
+  const double up_end = from_s + path.rise_s, back_end = up_end + path.back_s;
+  tool.translations.push_back(motion::SmoothTraverse{{0, 0, return_clearance_m}, from_s, up_end});
+  tool.translations.push_back(motion::SmoothTraverse{{-travel, 0, 0}, up_end, back_end});
+  tool.translations.push_back(
+      motion::SmoothTraverse{{0, 0, -return_clearance_m}, back_end, back_end + path.rise_s});
+}
+
 // The window cut at the oscillation's last zero before its end, so that a vibrating plate
 // carries the layer it was spread on back to its own height for the analysis.
 motion::ActiveWindow at_rest_by_the_end(const MotionTerm& k, const motion::ActiveWindow& window) {
@@ -370,7 +462,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   setup.particles =
       fill_reservoir(r.diameters, r.grid, bed, sc.material.density_kg_m3, sc.powder.seed);
   const double piston_end = *sc.bed.piston_end_height_m;
-  const double lift = depth + piston_end;
+  const double first_lift = depth + piston_end - doses_held_back(sc.stages);
   const double margin = r.margin;
   const double query_radius = d_max;
   const ToolExtent& extent = r.extent;
@@ -378,14 +470,19 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double pile_top = r.pile_top;
   const StageTimes& st = setup.stages = stage_times(sc);
 
+  const std::vector<LayerStages> layers = every_layer(st);
   motion::BodyMotion tool_motion;
   tool_motion.origin = {*sc.stages.tool_start_x_m, 0.0, bed.gap_m - extent.lowest_z};
-  tool_motion.translations.push_back(
-      motion::Traverse{{sc.stages.traverse_velocity_m_s, 0, 0}, st.lift_end_s, st.spread_end_s});
-  const motion::ActiveWindow kinematic{st.kinematics_start_s, st.spread_end_s};
-  if (!sc.kinematics.actuator) add_motion_term(tool_motion, sc.kinematics, kinematic);
-  for (const auto& term : sc.kinematics.terms)
-    if (term.body == MovedBody::tool) add_motion_term(tool_motion, term, kinematic);
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const LayerStages& l = layers[k];
+    if (k > 0) add_return(tool_motion, sc.stages, layers[k - 1].relax_end_s);
+    tool_motion.translations.push_back(
+        motion::Traverse{{sc.stages.traverse_velocity_m_s, 0, 0}, l.lift_end_s, l.spread_end_s});
+    const motion::ActiveWindow kinematic{l.kinematics_start_s, l.spread_end_s};
+    if (!sc.kinematics.actuator) add_motion_term(tool_motion, sc.kinematics, kinematic);
+    for (const auto& term : sc.kinematics.terms)
+      if (term.body == MovedBody::tool) add_motion_term(tool_motion, term, kinematic);
+  }
 
   // The bed: substrate, reservoir walls and the frame behind the reservoir, one rigid body.
   // The substrate is a block's top with a face at its far end: powder falling off the end meets
@@ -394,9 +491,14 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   const double floor_z = -depth - 2.0 * d_max;
   const double frame_begin = std::min(*sc.stages.tool_start_x_m, -bed.reservoir_length_m) -
                              0.5 * sc.tool.diameter_m - 1e-3;
-  geometry::TriangleMesh frame = substrate(bed, y0, wide);
-  frame.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0},
+  geometry::TriangleMesh plate = substrate(bed, y0, wide);
+  plate.append(geometry::make_rectangle({bed.bed_length_m, y0, floor_z}, {0, wide, 0},
                                         {0, 0, -floor_z}));  // far end
+  // A single layer's bed is one body; with several, the plate (substrate and far end) lowers
+  // alone between layers and the piston's front face walls the step down to it.
+  const bool separate_plate = layers.size() > 1;
+  geometry::TriangleMesh frame;
+  if (!separate_plate) frame = std::move(plate);
   frame.append(geometry::make_rectangle({0, y0, floor_z}, {0, 0, bed.edge_height_m - floor_z},
                                         {0, wide, 0}));  // front wall
   frame.append(geometry::make_rectangle({-bed.reservoir_length_m, y0, floor_z}, {0, wide, 0},
@@ -407,9 +509,19 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
                                         {0, wide, 0}));  // frame
   frame.name = "bed";
   setup.bodies.push_back(static_body("bed", std::move(frame), query_radius, sc));
-  for (const auto& term : sc.kinematics.terms)
-    if (term.body == MovedBody::plate)
-      add_motion_term(setup.bodies.back().motion, term, at_rest_by_the_end(term, kinematic));
+  motion::BodyMotion plate_motion;
+  const double lowering = layers.size() > 1 ? *sc.stages.layer_thickness_m : 0.0;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const LayerStages& l = layers[k];
+    if (k > 0)
+      plate_motion.translations.push_back(
+          motion::SmoothTraverse{{0, 0, -lowering}, layers[k - 1].relax_end_s, l.lift_start_s});
+    const motion::ActiveWindow kinematic{l.kinematics_start_s, l.spread_end_s};
+    for (const auto& term : sc.kinematics.terms)
+      if (term.body == MovedBody::plate)
+        add_motion_term(plate_motion, term, at_rest_by_the_end(term, kinematic));
+    setup.plate_levels_m.push_back(k == 0 ? 0.0 : -lowering * static_cast<double>(k));
+  }
 
   // The piston is a solid block: its top lifts the powder and, once above the substrate, its
   // front face is the step of one gap down onto the bed (the bed is a layer below the supply).
@@ -427,8 +539,11 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
                                              {0, wide, 0}));  // back, -x
   block_mesh.name = "piston";
   dem::MeshWall piston = static_body("piston", std::move(block_mesh), query_radius, sc);
-  piston.motion.translations.push_back(
-      motion::SmoothTraverse{{0, 0, lift}, st.settle_end_s, st.lift_end_s});
+  for (std::size_t k = 0; k < layers.size(); ++k)
+    piston.motion.translations.push_back(
+        motion::SmoothTraverse{{0, 0, k == 0 ? first_lift : *sc.stages.dose_m},
+                               layers[k].lift_start_s,
+                               layers[k].lift_end_s});
   setup.bodies.push_back(std::move(piston));
   setup.bodies.push_back({"tool", tool, tool_motion, sc.tool.friction,
                           sc.tool.surface_energy_factor, body_contact(sc, sc.tool.material)});
@@ -436,11 +551,19 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
     setup.actuator = actuator_drive(sc, st.kinematics_start_s, st.spread_end_s);
     setup.bodies.back().driven = driven_axis(*setup.actuator);
   }
+  if (separate_plate) {
+    plate.name = "plate";
+    setup.bodies.push_back(static_body("plate", std::move(plate), query_radius, sc));
+    setup.bodies.back().motion = std::move(plate_motion);
+  } else {
+    setup.bodies.front().motion = std::move(plate_motion);
+  }
 
   // The world: open in x and z, periodic across the width; powder leaving the bed's end or
   // falling below the substrate's level is removed.
   dem::SimulationSettings& sim = setup.simulation;
-  sim.domain.min = {frame_begin, 0.0, floor_z - d_max};
+  const double plate_lowest = setup.plate_levels_m.back();
+  sim.domain.min = {frame_begin, 0.0, std::min(floor_z, plate_lowest - 2.0 * d_max) - d_max};
   sim.domain.max = {bed.bed_length_m + 4.0 * d_max, bed.width_m,
                     std::max(pile_top, piston_end) + 2e-3};
   sim.domain.periodic = {false, true, false};
@@ -453,8 +576,9 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
   constexpr double huge = dem::Bounds::huge;
   sim.keep_regions = {
       dem::Bounds{{-huge, -huge, floor_z}, {0.0, huge, huge}},  // reservoir, frame
-      dem::Bounds{{0.0, -huge, -d_max - vertical_amplitude(sc.kinematics, MovedBody::plate)},
-                  {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
+      dem::Bounds{
+          {0.0, -huge, plate_lowest - d_max - vertical_amplitude(sc.kinematics, MovedBody::plate)},
+          {bed.bed_length_m + 2.0 * d_max, huge, huge}}};  // over the bed
   const double needed = dem::shortest_periodic_length(sim.material, sim.neighbours, 0.5 * d_max);
   if (bed.width_m < needed)
     throw Error("geometry.width_mm (" + format_number(bed.width_m * 1e3) +
@@ -466,7 +590,7 @@ SpreadingSetup build_spreading_setup(const SpreadingScenario& scenario) {
               sc.analysis.window_start_m + sc.analysis.window_length_m,
               0.0,
               bed.width_m,
-              0.0,
+              plate_lowest,
               bed.width_m};
   a.packing = {sc.analysis.bin_m, sc.analysis.voxel_m};
   a.pixel_m = sc.analysis.pixel_m;
