@@ -14,9 +14,9 @@
 
 #include "cli_fixture.hpp"
 #include "core/error.hpp"
+#include "core/standard_normal.hpp"
 #include "powder/self_similarity.hpp"
 #include "powder/size_distribution.hpp"
-#include "powder/standard_normal.hpp"
 
 namespace {
 
@@ -41,11 +41,12 @@ std::string error_of(auto&& call) {
 }
 
 TEST(PowderNormal, QuantileHasDoublePrecisionAndInvertsTheCdf) {
-  EXPECT_NEAR(powder::standard_normal_quantile(0.1), -kZ90, 1e-15);
-  EXPECT_NEAR(powder::standard_normal_quantile(0.9), kZ90, 1e-15);
-  EXPECT_EQ(powder::standard_normal_quantile(0.5), 0.0);
+  EXPECT_NEAR(spreadsim::standard_normal_quantile(0.1), -kZ90, 1e-15);
+  EXPECT_NEAR(spreadsim::standard_normal_quantile(0.9), kZ90, 1e-15);
+  EXPECT_EQ(spreadsim::standard_normal_quantile(0.5), 0.0);
   for (double p : {1e-12, 1e-6, 0.01, 0.3, 0.7, 0.99, 1 - 1e-9})
-    EXPECT_NEAR(powder::standard_normal_cdf(powder::standard_normal_quantile(p)) / p, 1.0, 1e-12)
+    EXPECT_NEAR(spreadsim::standard_normal_cdf(spreadsim::standard_normal_quantile(p)) / p, 1.0,
+                1e-12)
         << p;
 }
 

@@ -123,6 +123,29 @@ TEST(SpreadingScenario, ResolvedScenarioReadsBackToItself) {
   EXPECT_NE(first.find("tool_start_x_mm"), std::string::npos);
 }
 
+// The powder's surface energies scattered from particle to particle: read, resolved and read
+// back; a body's material has no such table, and a factor range must be a range.
+TEST(SpreadingScenario, SurfaceEnergyScatterIsThePowdersAndReadsBack) {
+  const std::string scatter =
+      "material.surface_energy_scatter={distribution='normal', cv=0.3, seed=4}";
+  const SpreadingSetup setup = build_spreading_setup(read_mini({scatter}));
+  const dem::SurfaceEnergyScatter& s = setup.resolved.material.surface_energy_scatter;
+  EXPECT_EQ(s.distribution, dem::ScatterDistribution::normal);
+  EXPECT_EQ(s.cv, 0.3);
+  EXPECT_EQ(s.seed, 4u);
+  EXPECT_EQ(setup.simulation.material.surface_energy_scatter.cv, 0.3);
+  EXPECT_NE(resolved_text_reading_back_to_itself(setup).find("[material.surface_energy_scatter]"),
+            std::string::npos);
+  EXPECT_NE(error_of({"materials.coating.surface_energy_scatter={distribution='normal'}"})
+                .find("materials.coating.surface_energy_scatter.distribution': unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of({"material.surface_energy_scatter={distribution='normal', max_factor=0.005}"})
+                .find("material.surface_energy_scatter.max_factor"),
+            std::string::npos);
+  EXPECT_NE(error_of({"material.surface_energy_scatter.cv=0.2"}).find("distribution"),
+            std::string::npos);
+}
+
 TEST(SpreadingSetup, FillGridHoldsEveryParticleInTheReservoirWithoutOverlap) {
   const SpreadingSetup setup = build_spreading_setup(read_mini());
   const auto& p = setup.particles;

@@ -1,4 +1,4 @@
-add_library(spreadsim_core error.cpp config.cpp key_log.cpp progress.cpp csv_table.cpp data_dir.cpp idle_cores.cpp source_commit.cpp stop_signals.cpp)
+add_library(spreadsim_core error.cpp config.cpp key_log.cpp progress.cpp csv_table.cpp data_dir.cpp idle_cores.cpp source_commit.cpp standard_normal.cpp stop_signals.cpp)
 target_include_directories(spreadsim_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(spreadsim_core PUBLIC tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS})  # dladdr: data_dir.cpp
 add_custom_target(spreadsim_source_commit

@@ -19,8 +19,10 @@ AnyContactLaw with_rolling(RollingModel rolling) {
 template <template <typename, typename, typename> class Law, typename Tangential>
 AnyContactLaw with_adhesion(const Material& m) {
   const bool adhesive = m.surface_energy_j_m2 > 0.0 && m.hamaker_j > 0.0;
-  return adhesive ? with_rolling<Law, Tangential, DmtAdhesion>(m.rolling_model)
-                  : with_rolling<Law, Tangential, NoAdhesion>(m.rolling_model);
+  if (!adhesive) return with_rolling<Law, Tangential, NoAdhesion>(m.rolling_model);
+  return m.surface_energy_scatter.enabled()
+             ? with_rolling<Law, Tangential, ScatteredDmtAdhesion>(m.rolling_model)
+             : with_rolling<Law, Tangential, DmtAdhesion>(m.rolling_model);
 }
 
 template <template <typename, typename, typename> class Law>

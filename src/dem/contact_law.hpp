@@ -12,7 +12,9 @@ namespace spreadsim::dem {
 template <template <typename, typename, typename> class Law, typename Tangential>
 using EveryRollingAndAdhesion = std::variant<
     Law<Tangential, CoulombRolling, DmtAdhesion>, Law<Tangential, ViscousRolling, DmtAdhesion>,
-    Law<Tangential, NoRolling, DmtAdhesion>, Law<Tangential, CoulombRolling, NoAdhesion>,
+    Law<Tangential, NoRolling, DmtAdhesion>, Law<Tangential, CoulombRolling, ScatteredDmtAdhesion>,
+    Law<Tangential, ViscousRolling, ScatteredDmtAdhesion>,
+    Law<Tangential, NoRolling, ScatteredDmtAdhesion>, Law<Tangential, CoulombRolling, NoAdhesion>,
     Law<Tangential, ViscousRolling, NoAdhesion>, Law<Tangential, NoRolling, NoAdhesion>>;
 
 template <typename... Variants>

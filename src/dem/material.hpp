@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dem/kernels/contact_parameters.hpp"
+#include "dem/surface_energy_scatter.hpp"
 
 namespace spreadsim::dem {
 
@@ -36,6 +37,7 @@ struct Material {
   // Speed below which viscous rolling resistance grows linearly with the rolling velocity.
   double rolling_reference_speed_m_s = 1e-3;
   double surface_energy_j_m2 = 0.64e-3;
+  SurfaceEnergyScatter surface_energy_scatter;  // from particle to particle; none by default
   double hamaker_j = 40e-20;
   double adhesion_cutoff_relative = 0.01;  // g_cut = value * R*
   double adhesion_cutoff_m = 0.0;          // > 0: absolute cut-off instead of the relative one

@@ -27,12 +27,14 @@ class PairBatch {
     Vec3 offset;  // centre of j (its periodic image) minus centre of i
     double radius_i, radius_j, effective_radius, root_effective_mass;
     ContactMotion motion;
-    ContactHistory history;  // zero unless the pair touched at the last step
+    ContactHistory history;              // zero unless the pair touched at the last step
+    double surface_energy_factor = 1.0;  // kept only `with_surface_energy` (scattered adhesion)
   };
 
   std::uint32_t size() const { return count_; }
   bool full() const { return count_ == capacity; }
   void clear() { count_ = 0; }
+  template <bool with_surface_energy = false>
   void add(const Pair& pair, const Input& in);
 
   // Runs the law on every slot; afterwards each slot holds its result and its new history. With
@@ -68,9 +70,11 @@ class PairBatch {
   alignas(64) double radius_i_[capacity], radius_j_[capacity];
   alignas(64) double effective_radius_[capacity], root_effective_mass_[capacity];
   alignas(64) double gap_[capacity];
+  alignas(64) double surface_energy_factor_[capacity];
 };
 
-inline void PairBatch::add(const Pair& pair, const Input& in) {
+template <bool with_surface_energy>
+void PairBatch::add(const Pair& pair, const Input& in) {
   const std::uint32_t c = count_++;
   pairs_[c] = pair;
   offset_.set(c, in.offset);
@@ -84,6 +88,7 @@ inline void PairBatch::add(const Pair& pair, const Input& in) {
   angular_velocity_j_.set(c, in.motion.angular_velocity_j);
   tangential_.set(c, in.history.tangential_spring);
   rolling_.set(c, in.history.rolling_spring);
+  if constexpr (with_surface_energy) surface_energy_factor_[c] = in.surface_energy_factor;
 }
 
 // Far apart, at rest, no history: the law gives zero and every step stays finite.
@@ -102,6 +107,8 @@ inline std::uint32_t PairBatch::pad_to_lane_group() {
 template <typename Law, bool onto_a_surface>
 void PairBatch::evaluate(const ContactParameters& params, double dt) {
   const std::uint32_t padded = pad_to_lane_group();
+  if constexpr (Law::scattered_adhesion)
+    for (std::uint32_t c = count_; c < padded; ++c) surface_energy_factor_[c] = 1.0;
   const ContactParameters p = params;  // a local copy, so that its loads leave the loop
   // Only GCC builds are vectorised; clang builds (the fuzzers) are not timed.
 #if !defined(__clang__)
@@ -111,6 +118,8 @@ void PairBatch::evaluate(const ContactParameters& params, double dt) {
     ContactGeometry geometry = sphere_pair_geometry(offset_.at(c), radius_i_[c], radius_j_[c],
                                                     effective_radius_[c], root_effective_mass_[c]);
     if constexpr (onto_a_surface) geometry.lever_j = 0.0;
+    if constexpr (Law::scattered_adhesion)
+      geometry.surface_energy_factor = surface_energy_factor_[c];
     const ContactMotion motion{velocity_i_.at(c), velocity_j_.at(c), angular_velocity_i_.at(c),
                                angular_velocity_j_.at(c)};
     ContactHistory history{tangential_.at(c), rolling_.at(c)};

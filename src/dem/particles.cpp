@@ -32,6 +32,7 @@ void ParticleStore::permute(std::span<const std::uint32_t> order) {
   apply_permutation(angular_velocity, order);
   apply_permutation(force, order);
   apply_permutation(torque, order);
+  if (!surface_energy_root.empty()) apply_permutation(surface_energy_root, order);
 }
 
 double ParticleStore::kinetic_energy() const {

@@ -19,6 +19,9 @@ struct ParticleStore {
   std::vector<Vec3> angular_velocity;
   std::vector<Vec3> force;
   std::vector<Vec3> torque;
+  // sqrt of each particle's surface-energy factor (dem/surface_energy_scatter.hpp); empty when
+  // every factor is 1. The engine fills it from the ids.
+  std::vector<double> surface_energy_root;
 
   std::size_t size() const { return id.size(); }
   void add(std::int64_t particle_id, const Vec3& where, double particle_radius, double density,

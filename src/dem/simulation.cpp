@@ -14,6 +14,20 @@
 
 namespace spreadsim::dem {
 
+namespace {
+
+// A pair's surface energy over the law's (dem/surface_energy_scatter.hpp): 1 unless the law
+// scatters it.
+template <typename Law>
+double pair_surface_energy_factor(const double* roots, std::uint32_t i, std::uint32_t j) {
+  if constexpr (Law::scattered_adhesion)
+    return roots[i] * roots[j];
+  else
+    return 1.0;
+}
+
+}  // namespace
+
 NeighbourSettings with_reach_of(const Material& material, NeighbourSettings settings) {
   const bool adhesive = std::visit([](auto law) { return decltype(law)::has_adhesion; },
                                    choose_contact_law(material));
@@ -37,6 +51,7 @@ Simulation::Simulation(SimulationSettings settings, ParticleStore particles,
       law_(choose_contact_law(settings_.material)),
       pair_parameters_(derive_contact_parameters(settings_.material)) {
   if (particles_.size() == 0) throw Error("the simulation has no particles");
+  assign_surface_energies();
   const double stable = stable_time_step();
   time_step_ = settings_.time_step > 0.0 ? settings_.time_step : stable;
   const std::string excess = time_step_excess(settings_.material, time_step_, stable);
@@ -237,14 +252,16 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
     for (std::uint32_t c = 0; c < count; ++c) {
       const ClosePair& pair = close[near[c]];
       const std::uint32_t i = pair.i, j = pair.j;
-      batch.add({near[c], i, j},
-                {offset[c],
-                 a.radius[i],
-                 a.radius[j],
-                 pair.effective_radius,
-                 pair.root_effective_mass,
-                 {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
-                 a.touching[pair.index] ? a.history[near[c]] : ContactHistory{}});
+      batch.add<Law::scattered_adhesion>(
+          {near[c], i, j},
+          {offset[c],
+           a.radius[i],
+           a.radius[j],
+           pair.effective_radius,
+           pair.root_effective_mass,
+           {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
+           a.touching[pair.index] ? a.history[near[c]] : ContactHistory{},
+           pair_surface_energy_factor<Law>(a.surface_energy_root, i, j)});
       if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
     }
   }
@@ -263,7 +280,8 @@ Simulation::PairLoopArrays Simulation::pair_loop_arrays(int range) {
           &nl.image_shift(0),
           nl.touching.data(),
           close_pairs_.per_range[range].data(),
-          close_pairs_.history[range].data()};
+          close_pairs_.history[range].data(),
+          p.surface_energy_root.empty() ? nullptr : p.surface_energy_root.data()};
 }
 
 // Runs the law on a full batch and hands its loads out. This range owns the forces of its rows;
@@ -331,13 +349,15 @@ void Simulation::wall_forces(int range, long begin, long end) {
         wall_touching_[w][i] = 0;
         continue;
       }
-      batch.add({i, i, i}, {-height * wall.normal,
-                            p.radius[i],
-                            0.0,
-                            p.radius[i],
-                            std::sqrt(p.mass[i]),
-                            {p.velocity[i], wall.velocity, p.angular_velocity[i], {}},
-                            wall_touching_[w][i] ? wall_history_[w][i] : ContactHistory{}});
+      batch.add<Law::scattered_adhesion>(
+          {i, i, i}, {-height * wall.normal,
+                      p.radius[i],
+                      0.0,
+                      p.radius[i],
+                      std::sqrt(p.mass[i]),
+                      {p.velocity[i], wall.velocity, p.angular_velocity[i], {}},
+                      wall_touching_[w][i] ? wall_history_[w][i] : ContactHistory{},
+                      wall_surface_energy_factor<Law>(i)});
       if (batch.full()) apply_wall_batch<Law>(batch, w);
     }
     if (batch.size() > 0) apply_wall_batch<Law>(batch, w);
@@ -470,18 +490,20 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
     if (hit->centre_distance <= 0.0) {
       const double gap = hit->centre_distance - p.radius[i];
       ContactResult r;
-      wall_contact<Law>(
-          i, {normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap, 0.0}, motion,
-          boundary, params, r);
+      wall_contact<Law>(i,
+                        {normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap,
+                         0.0, wall_surface_energy_factor<Law>(i)},
+                        motion, boundary, params, r);
       load.force -= r.force_i;
       load.torque -= cross(lever, r.force_i);
       continue;
     }
     on_the_body.lever[batch.size()] = lever;
-    batch.add(
+    batch.add<Law::scattered_adhesion>(
         {i, i, i},
         {hit->centre_distance * normal, p.radius[i], 0.0, p.radius[i], std::sqrt(p.mass[i]), motion,
-         wall_touching_[boundary][i] ? wall_history_[boundary][i] : ContactHistory{}});
+         wall_touching_[boundary][i] ? wall_history_[boundary][i] : ContactHistory{},
+         wall_surface_energy_factor<Law>(i)});
     if (batch.full()) apply_wall_batch<Law>(batch, boundary, &on_the_body);
   }
   if (batch.size() > 0) apply_wall_batch<Law>(batch, boundary, &on_the_body);
@@ -706,6 +728,14 @@ void transfer_particles(Archive& archive, Store& p) {
 }
 }  // namespace
 
+// From the ids: the same factors whatever order the particles are in, and after a restore.
+void Simulation::assign_surface_energies() {
+  const SurfaceEnergyScatter& scatter = settings_.material.surface_energy_scatter;
+  particles_.surface_energy_root.clear();
+  if (scatter.enabled())
+    particles_.surface_energy_root = surface_energy_roots(scatter, particles_.id);
+}
+
 void Simulation::save_state(BinaryWriter& out) const {
   out.value(state_format);
   out.value(time_step_);
@@ -741,6 +771,7 @@ void Simulation::restore_state(BinaryReader& in) {
   in.value(steps_);
   in.value(removed_);
   transfer_particles(in, p);
+  assign_surface_energies();
   const std::size_t n = p.size();
   for (const std::size_t size : {p.radius.size(), p.mass.size(), p.inverse_mass.size(),
                                  p.inverse_inertia.size(), p.position.size(), p.velocity.size(),

@@ -109,6 +109,15 @@ class Simulation {
   std::int64_t close_pair_refreshes_near_moved() const { return close_pair_refreshes_near_moved_; }
 
  private:
+  void assign_surface_energies();  // each particle's, from its id, when the material scatters them
+  // A wall contact's surface energy over the law's: sqrt(f_i) when the law scatters it, else 1.
+  template <typename Law>
+  double wall_surface_energy_factor(std::size_t i) const {
+    if constexpr (Law::scattered_adhesion)
+      return particles_.surface_energy_root[i];
+    else
+      return 1.0;
+  }
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();
@@ -154,8 +163,9 @@ class Simulation {
     Vec3* torque;
     const Vec3* image_shift;
     std::uint8_t* touching;
-    const ClosePair* close;   // the range's close pairs
-    ContactHistory* history;  // and their history
+    const ClosePair* close;             // the range's close pairs
+    ContactHistory* history;            // and their history
+    const double* surface_energy_root;  // null when every particle's surface energy is the law's
   };
   PairLoopArrays pair_loop_arrays(int range);
   // Takes the arrays by value, so that they stay in registers here too.

@@ -110,7 +110,8 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
                 "[spreading]\n[tool]\nmaterial = '<name>'\n[substrate]\nmaterial = '<name>'\n" +
                     std::string(kMaterialsProbe),
                 "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path()), kTermsProbe,
-                "[spreading]\n[geometry]\nedge_height_um = 20\nedge_length_mm = 1\n"});
+                "[spreading]\n[geometry]\nedge_height_um = 20\nedge_length_mm = 1\n",
+                "[spreading]\n[material.surface_energy_scatter]\ndistribution = 'lognormal'\n"});
   const std::string explicit_probe =
       "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
       "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +
@@ -120,7 +121,8 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
       reads_of([](ConfigDocument& d) { process::read_explicit_scenario(d); },
                {explicit_probe,
                 explicit_probe + "\n[material]\nnormal_model = 'hertz'\nyoungs_modulus_pa = 1e9",
-                explicit_probe + "\nmaterial = '<name>'\n" + kMaterialsProbe});
+                explicit_probe + "\nmaterial = '<name>'\n" + kMaterialsProbe,
+                explicit_probe + "\n[material.surface_energy_scatter]\ndistribution = 'normal'"});
   reads["study"] =
       reads_of([](ConfigDocument& d) { study::read_study(d); },
                {"name = 'probe'\nbase = " + literal(scenarios / "study_demo/base.toml") +

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "powder/standard_normal.hpp"
+#include "core/standard_normal.hpp"
 
 namespace spreadsim::powder {
 namespace {

@@ -89,7 +89,7 @@ ExplicitScenario read_explicit_scenario(ConfigDocument& document) {
   require(sc.duration_s > 0.0, sim, "duration_s", "must be positive");
   sc.simulation.gravity = sim.vec3("gravity_m_s2", {0.0, 0.0, -9.81});
   sc.simulation.allow_unstable_time_step = sim.boolean("allow_unstable_time_step", false);
-  sc.simulation.material = read_material(root.section("material"));
+  sc.simulation.material = read_powder_material(root.section("material"));
 
   const ConfigSection particles = root.section("particles");
   sc.particles_file = particles.existing_file("file");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -71,6 +72,7 @@ std::string read_final_state_csv(const ConfigSection& output, const std::string&
 
 dem::Material read_material(const ConfigSection& s, const dem::Material& defaults) {
   dem::Material m = defaults;
+  m.surface_energy_scatter = {};
   m.normal_model = dem::normal_model_from_string(
       s.choice("normal_model", dem::to_string(defaults.normal_model), {"linear", "hertz"}));
   const dem::TangentialModel matching =
@@ -119,6 +121,25 @@ dem::Material read_material(const ConfigSection& s, const dem::Material& default
   return m;
 }
 
+dem::Material read_powder_material(const ConfigSection& s) {
+  dem::Material m = read_material(s);
+  if (!s.has("surface_energy_scatter")) return m;
+  const ConfigSection t = s.section("surface_energy_scatter");
+  dem::SurfaceEnergyScatter& scatter = m.surface_energy_scatter;
+  scatter.distribution = dem::scatter_distribution_from_string(
+      t.required_choice("distribution", {"lognormal", "normal", "none"}));
+  scatter.cv = t.number("cv", scatter.cv);
+  require(scatter.cv >= 0.0, t, "cv", "must not be negative");
+  scatter.min_factor = t.number("min_factor", scatter.min_factor);
+  require(scatter.min_factor > 0.0, t, "min_factor",
+          "must be positive (a surface energy of zero or less is no adhesion, not a draw)");
+  scatter.max_factor = t.number("max_factor", scatter.max_factor);
+  require(scatter.max_factor > scatter.min_factor, t, "max_factor", "must exceed min_factor");
+  scatter.seed = static_cast<std::uint64_t>(
+      t.integer("seed", static_cast<long>(scatter.seed), 0, std::numeric_limits<long>::max()));
+  return m;
+}
+
 toml::table material_table(const dem::Material& m) {
   toml::table table{{"normal_model", dem::to_string(m.normal_model)},
                     {"tangential_model", dem::to_string(m.tangential_model)},
@@ -136,6 +157,13 @@ toml::table material_table(const dem::Material& m) {
                     {"adhesion_cutoff_m", m.adhesion_cutoff_m},
                     {"tension_cutoff", m.tension_cutoff}};
   if (dem::uses_youngs_modulus(m)) table.insert("youngs_modulus_pa", m.youngs_modulus_pa);
+  if (const dem::SurfaceEnergyScatter& s = m.surface_energy_scatter; s.enabled())
+    table.insert("surface_energy_scatter",
+                 toml::table{{"distribution", dem::to_string(s.distribution)},
+                             {"cv", s.cv},
+                             {"min_factor", s.min_factor},
+                             {"max_factor", s.max_factor},
+                             {"seed", static_cast<std::int64_t>(s.seed)}});
   return table;
 }
 

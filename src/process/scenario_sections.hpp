@@ -56,7 +56,10 @@ std::string read_final_state_csv(const ConfigSection& output, const std::string&
 
 // [material]: the contact law's parameters, defaults from the reference study (or `defaults`:
 // a body's material defaults to the powder's).
+// Surface energies scatter from particle to particle only in the powder's (read_powder_material).
 dem::Material read_material(const ConfigSection& section, const dem::Material& defaults = {});
+// The powder's [material], with its [material.surface_energy_scatter].
+dem::Material read_powder_material(const ConfigSection& section);
 toml::table material_table(const dem::Material& material);
 
 }  // namespace spreadsim::process

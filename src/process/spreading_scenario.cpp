@@ -378,7 +378,7 @@ SpreadingScenario read_spreading_scenario(ConfigDocument& document) {
   SpreadingScenario sc;
   sc.source = document.source_name();
   sc.name = std::filesystem::path(document.source_name()).stem().string();
-  sc.material = read_material(root.section("material"));
+  sc.material = read_powder_material(root.section("material"));
   sc.body_materials = read_body_materials(root, sc.material);
   sc.powder = read_powder(root.section("powder"));
   sc.bed =

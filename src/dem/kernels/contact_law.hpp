@@ -25,6 +25,8 @@ template <NormalRole Normal, DampingRole Damping, TangentialRole Tangential, Rol
 struct ContactLaw {
   using normal_role = Normal;
   static constexpr bool has_adhesion = Adhesion::enabled;
+  // Whether each contact brings its own surface energy (ContactGeometry::surface_energy_factor).
+  static constexpr bool scattered_adhesion = Adhesion::scattered;
 
   // Furthest gap at which the law still acts.
   SPREADSIM_KERNEL static double reach(double effective_radius, const ContactParameters& p) {

@@ -191,26 +191,44 @@ struct NoRolling {
 // g0 = sqrt(A / (24 pi gamma)) makes the two branches meet (Meier et al. 2019, Powder Technol.).
 struct DmtAdhesion {
   static constexpr bool enabled = true;
+  static constexpr bool scattered = false;
   SPREADSIM_KERNEL static double force(const ContactState& s, const ContactParameters& p) {
     return force(s.gap, s.effective_radius, p);
   }
   SPREADSIM_KERNEL static double force(double gap, double effective_radius,
                                        const ContactParameters& p) {
+    return force(gap, effective_radius, 1.0, p);
+  }
+  // With the contact's own surface energy f gamma: the saturated force scales with f, the
+  // saturation gap is g0 / sqrt(f) (gap sqrt(f) <= g0), the tail does not depend on gamma. With
+  // f = 1 the factor folds away.
+  SPREADSIM_KERNEL static double force(double gap, double effective_radius, double f,
+                                       const ContactParameters& p) {
     // No surface energy, no adhesion: a factor rather than a branch (the same for every contact
     // of a kind, so the compiler hoists it; a branch would stop AVX2 vectorisation).
     const double on = p.surface_energy > 0.0 ? 1.0 : 0.0;
     const bool acts = gap <= p.adhesion_cutoff(effective_radius);
-    const bool saturated = gap <= p.saturation_gap;
+    const bool saturated = gap * std::sqrt(f) <= p.saturation_gap;
     const double free_gap = saturated ? 1.0 : gap;  // keeps the unused branch finite
     const double van_der_waals = p.hamaker * effective_radius / (6.0 * free_gap * free_gap);
-    const double f =
-        saturated ? 4.0 * std::numbers::pi * p.surface_energy * effective_radius : van_der_waals;
-    return (acts ? f : 0.0) * on;
+    const double f_sat = 4.0 * std::numbers::pi * p.surface_energy * f * effective_radius;
+    return (acts ? (saturated ? f_sat : van_der_waals) : 0.0) * on;
+  }
+};
+
+// DMT adhesion with each contact's surface energy (ContactState::surface_energy_factor, from
+// dem/surface_energy_scatter.hpp).
+struct ScatteredDmtAdhesion {
+  static constexpr bool enabled = true;
+  static constexpr bool scattered = true;
+  SPREADSIM_KERNEL static double force(const ContactState& s, const ContactParameters& p) {
+    return DmtAdhesion::force(s.gap, s.effective_radius, s.surface_energy_factor, p);
   }
 };
 
 struct NoAdhesion {
   static constexpr bool enabled = false;
+  static constexpr bool scattered = false;
   SPREADSIM_KERNEL static double force(const ContactState&, const ContactParameters&) {
     return 0.0;
   }
@@ -242,6 +260,7 @@ template <typename T>
 concept AdhesionRole = requires(const ContactState& s, const ContactParameters& p) {
   { T::force(s, p) } -> std::same_as<double>;
   { T::enabled } -> std::convertible_to<bool>;
+  { T::scattered } -> std::convertible_to<bool>;
 };
 
 }  // namespace spreadsim::dem

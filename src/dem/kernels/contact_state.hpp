@@ -27,6 +27,7 @@ struct ContactState {
   double approach_speed;       // v_n = v_c . n, positive when approaching
   Vec3 spin_difference;        // w_i - w_j
   double dt;                   // the time step, for the history springs
+  double surface_energy_factor;  // ContactGeometry's
 
   // a = sqrt(R* overlap) of Hertz theory; zero when apart.
   SPREADSIM_KERNEL double contact_radius() const {
@@ -56,7 +57,8 @@ SPREADSIM_KERNEL ContactState contact_state(const ContactGeometry& g, const Cont
           contact_velocity,
           dot(contact_velocity, n),
           m.angular_velocity_i - m.angular_velocity_j,
-          dt};
+          dt,
+          g.surface_energy_factor};
 }
 
 }  // namespace spreadsim::dem

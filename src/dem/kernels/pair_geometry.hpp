@@ -16,6 +16,9 @@ struct ContactGeometry {
   double root_effective_mass;  // sqrt(m*), m* the effective mass
   double lever_i;              // distance from the centre of i to the contact point
   double lever_j;              // the same for j (unused for walls)
+  // This contact's surface energy over the law's: sqrt(f_i f_j), or sqrt(f_i) on a wall; read
+  // only by ScatteredDmtAdhesion.
+  double surface_energy_factor = 1.0;
 };
 
 // R* = R_i R_j / (R_i + R_j) and sqrt(m*), m* = m_i m_j / (m_i + m_j): a pair's constants.

@@ -1,4 +1,4 @@
-#include "powder/standard_normal.hpp"
+#include "core/standard_normal.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 
-namespace spreadsim::powder {
+namespace spreadsim {
 namespace {
 
 // Acklam's rational approximation of the normal quantile (relative error 1.15e-9; P. J. Acklam,
@@ -57,4 +57,4 @@ double standard_normal_quantile(double p) {
   return halley_refine(acklam_lower_half(p), p);
 }
 
-}  // namespace spreadsim::powder
+}  // namespace spreadsim
