@@ -80,25 +80,24 @@ toml::table resolved(const std::string& text) {
 
 TEST(KeyReference, DefaultsAreTheValuesTheReaderApplies) {
   // Spreading scenarios with nothing but their tool's shape (or the actuator's drive, or a
-  // second layer), resolved: every default the reference shows as a value is the value the
-  // scenario then holds.
-  const toml::table roller = resolved("[spreading]"),
-                    blade = resolved("[spreading]\n[tool]\ntype = 'blade'"),
-                    layered = resolved("[spreading]\nlayers = 2"),
-                    driven = resolved(
-                        "[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\n"
-                        "amplitude_mm = 0.087\nfrequency_hz = 477\n[kinematics.actuator]\n");
+  // second layer and scattered surface energies), resolved: every default the reference shows as
+  // a value is the value the scenario then holds.
+  const std::vector<toml::table> probes{
+      resolved("[spreading]"), resolved("[spreading]\n[tool]\ntype = 'blade'"),
+      resolved("[spreading]\n[kinematics]\ntype = 'transverse_oscillation'\n"
+               "amplitude_mm = 0.087\nfrequency_hz = 477\n[kinematics.actuator]\n"),
+      resolved("[spreading]\nlayers = 2\n[material.surface_energy_scatter]\n"
+               "distribution = 'lognormal'")};
   int compared = 0;
   for (const KeyEntry& e : reference().entries) {
     if (e.document != "scenario" || e.read.fallback.empty() || e.shown_default != e.read.fallback)
       continue;
     if (e.read.key.find("[]") != std::string::npos) continue;  // a table of an array: none here
-    const toml::node* held = roller.at_path(e.read.key).node();
-    if (!held) held = blade.at_path(e.read.key).node();
-    if (!held) held = driven.at_path(e.read.key).node();
-    // The second layer's probe holds its own layer count, not the default.
+    // The last probe holds its own layer count, not the default.
     const bool layer_count = e.read.key == "spreading.layers";
-    if (!held && !layer_count) held = layered.at_path(e.read.key).node();
+    const toml::node* held = nullptr;
+    for (std::size_t k = 0; k < probes.size() && !held; ++k)
+      if (!(layer_count && k + 1 == probes.size())) held = probes[k].at_path(e.read.key).node();
     if (!held) {
       EXPECT_TRUE(e.read.key == "tool.stl_unit_m" || layer_count)
           << e.read.key << ": not in the resolved scenarios";
