@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "geometry/closest_point.hpp"
 #include "geometry/mesh_index.hpp"
+#include "geometry/rough_roller.hpp"
 #include "geometry/shapes.hpp"
 #include "geometry/stl.hpp"
 #include "scratch_folder.hpp"
@@ -83,6 +84,62 @@ TEST(Roller, SegmentedRollerStaysWithinItsSagittaOfTheCylinder) {
     EXPECT_LE(hit->distance, cylinder_gap + sagitta + 1e-12);
   }
   EXPECT_NEAR(sagitta, 1.58e-6, 0.01e-6);
+}
+
+// The radius' deviation of each vertex of a rough roller, and where along the axis it lies.
+struct Deviations {
+  std::vector<double> radius_minus_nominal, y;
+};
+Deviations deviations_of(const TriangleMesh& roller, double nominal) {
+  Deviations d;
+  for (const Vec3& v : roller.vertices) {
+    d.radius_minus_nominal.push_back(std::hypot(v.x, v.z) - nominal);
+    d.y.push_back(v.y);
+  }
+  return d;
+}
+
+// The study's roughness (Ra 2.7 um) at an assumed correlation length of 250 um: the vertices'
+// mean absolute deviation is Ra, its autocorrelation one correlation length around the roller
+// is 1/e; the field repeats with the period along the axis; the faces point outwards; the same
+// seed gives the same surface and another another.
+TEST(Roller, RoughRollerHasItsRaCorrelationAndPeriod) {
+  const double d = 10e-3, ra = 2.7e-6, l = 250e-6, period = 1e-3;
+  const Roughness roughness{ra, l, 1};
+  const TriangleMesh roller = make_rough_roller(d, 125, -0.5e-3, 1.5e-3, period, roughness);
+  EXPECT_EQ(roller.size(), rough_roller_triangles(d, 125, -0.5e-3, 1.5e-3, period, l));
+  const Deviations dev = deviations_of(roller, 0.5 * d);
+  double mean_abs = 0.0;
+  for (const double h : dev.radius_minus_nominal) mean_abs += std::abs(h);
+  mean_abs /= static_cast<double>(dev.radius_minus_nominal.size());
+  EXPECT_NEAR(mean_abs, ra, 0.05 * ra);
+  // Around the roller: 503 vertices a quarter of l apart, so l is 4 vertices; the field's
+  // correlation there is exp(-1) within the scatter of a finite sample.
+  const std::size_t around = 503;
+  ASSERT_EQ(roller.vertices.size() % around, 0u);
+  double c0 = 0.0, c4 = 0.0;
+  for (std::size_t v = 0; v < dev.radius_minus_nominal.size(); ++v) {
+    const std::size_t row = v / around, next = row * around + (v % around + 4) % around;
+    c0 += dev.radius_minus_nominal[v] * dev.radius_minus_nominal[v];
+    c4 += dev.radius_minus_nominal[v] * dev.radius_minus_nominal[next];
+  }
+  EXPECT_NEAR(c4 / c0, std::exp(-1.0), 0.1);
+  // A row one period further along the axis has the same radii.
+  const std::size_t rows_per_period = 16;  // 1 mm / 62.5 um
+  for (std::size_t v = around; v + rows_per_period * around < roller.vertices.size() - around;
+       v += 37) {
+    ASSERT_NEAR(dev.y[v + rows_per_period * around] - dev.y[v], period, 1e-12);
+    ASSERT_EQ(dev.radius_minus_nominal[v + rows_per_period * around], dev.radius_minus_nominal[v]);
+  }
+  for (std::size_t t = 0; t < roller.size(); ++t) {
+    const Vec3 centroid =
+        (1.0 / 3) * (roller.corner(t, 0) + roller.corner(t, 1) + roller.corner(t, 2));
+    ASSERT_GT(dot(roller.normal(t), Vec3{centroid.x, 0, centroid.z}), 0.0) << "triangle " << t;
+  }
+  EXPECT_EQ(make_rough_roller(d, 125, -0.5e-3, 1.5e-3, period, roughness).vertices,
+            roller.vertices);
+  EXPECT_NE(make_rough_roller(d, 125, -0.5e-3, 1.5e-3, period, {ra, l, 2}).vertices,
+            roller.vertices);
 }
 
 // A step up by h at x = 0 (a raised plate edge): floor z = 0 for x < 0, riser facing -x, top

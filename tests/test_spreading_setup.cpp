@@ -462,6 +462,33 @@ TEST(SpreadingSetup, ARollerWithRunOutTurnsItsCentreAboutTheAxisAndItsGapWithIt)
             std::string::npos);  // the analytic cylinder has none
 }
 
+// tool.roughness_ra_um: the roller's highest asperity below it sets the gap; the resolved
+// scenario keeps the roughness; a correlation length is required, and one too short for the mesh
+// is refused naming its key.
+TEST(SpreadingSetup, ARoughRollerStandsOnItsLowestAsperityAtTheGap) {
+  const std::vector<std::string> rough{"tool.roughness_ra_um=2.7",
+                                       "tool.roughness_correlation_um=250"};
+  const SpreadingSetup setup = build_spreading_setup(read_mini(rough));
+  const auto& bed = setup.resolved.bed;
+  const PosedBodies posed(setup.bodies, bed.width_m);
+  const geometry::TriangleMesh roller = posed.at(0.0)[2];
+  EXPECT_GT(roller.size(), 250u * 4);
+  EXPECT_NEAR(lowest_z(roller), bed.gap_m, 1e-12);
+  // The axis stands higher than a smooth roller's by the asperity under it: above the nominal
+  // radius (1.4 um for this seed), less than the field's largest deviation (under 4 sigma, 5 Ra).
+  const double axis_rise = setup.bodies[2].motion.at(0.0).position.z -
+                           build_spreading_setup(read_mini()).bodies[2].motion.at(0.0).position.z;
+  EXPECT_GT(axis_rise, 0.0);
+  EXPECT_LT(axis_rise, 5 * 2.7e-6);
+  EXPECT_NE(resolved_text_reading_back_to_itself(setup).find("roughness_correlation_um = 250"),
+            std::string::npos);
+  EXPECT_NE(error_of({"tool.roughness_ra_um=2.7"}).find("tool.roughness_correlation_um"),
+            std::string::npos);
+  EXPECT_NE(setup_error_of({"tool.roughness_ra_um=2.7", "tool.roughness_correlation_um=10"})
+                .find("tool.roughness_correlation_um = 10 needs"),
+            std::string::npos);
+}
+
 TEST(SpreadingSetup, ARaisedPlateEdgeStandsAboveTheBedAndStepsDownBeforeTheWindow) {
   const SpreadingSetup setup = build_spreading_setup(
       read_mini({"geometry.edge_height_um=20", "geometry.edge_length_mm=0.1"}));

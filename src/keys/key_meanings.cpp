@@ -129,6 +129,17 @@ const std::vector<KeyMeaning>& key_meanings() {
        "roller: where its centre lies at the start, from straight below the axis (0: the gap is "
        "the smallest clearance, 180: the largest), turning towards +x",
        "0 (held with runout_um)"},
+      {"scenario", "tool.roughness_ra_um",
+       "roller: a rough surface of this Ra, the radius displaced at every vertex by a random field "
+       "of Gaussian autocorrelation, periodic across the width; its highest asperity below sets "
+       "the gap",
+       "0: smooth (the resolved scenario holds it when set)"},
+      {"scenario", "tool.roughness_correlation_um",
+       "rough roller: the field's correlation length l (autocorrelation exp(-r^2 / l^2)); the "
+       "mesh has a vertex every l / 4",
+       "required with roughness_ra_um"},
+      {"scenario", "tool.roughness_seed", "rough roller: seed of the field",
+       "1 (held with roughness_ra_um)"},
       {"scenario", "tool.thickness_mm", "blade thickness along the spreading direction"},
       {"scenario", "tool.height_mm", "blade height"},
       {"scenario", "tool.stl_file",

@@ -111,7 +111,8 @@ std::map<std::string, std::vector<KeyRead>> reads_by_document() {
                     std::string(kMaterialsProbe),
                 "[spreading]\n[tool]\ntype = 'stl'\nstl_file = " + literal(stl.path()), kTermsProbe,
                 "[spreading]\n[geometry]\nedge_height_um = 20\nedge_length_mm = 1\n",
-                "[spreading]\n[material.surface_energy_scatter]\ndistribution = 'lognormal'\n"});
+                "[spreading]\n[material.surface_energy_scatter]\ndistribution = 'lognormal'\n",
+                "[spreading]\n[tool]\nroughness_ra_um = 2.7\nroughness_correlation_um = 250\n"});
   const std::string explicit_probe =
       "[domain]\nmin_m = [0, 0, 0]\nmax_m = [0.96e-3, 0.48e-3, 1.2e-3]\n"
       "[simulation]\nduration_s = 1e-3\n[particles]\nfile = " +

@@ -109,6 +109,14 @@ ToolSpec read_tool(const ConfigSection& s, const dem::Material& material,
     require(t.runout_m >= 0.0 && t.runout_m < 0.1 * t.diameter_m, s, "runout_um",
             "must lie from 0 to a tenth of the diameter");
     t.runout_phase_rad = s.number("runout_phase_deg", 0.0) * degree;
+    t.roughness.ra_m = s.number("roughness_ra_um", 0.0) * um;
+    require(t.roughness.ra_m >= 0.0 && t.roughness.ra_m < 0.01 * t.diameter_m, s, "roughness_ra_um",
+            "must lie from 0 to a hundredth of the diameter");
+    if (t.roughness.ra_m > 0.0) {
+      t.roughness.correlation_m = required_positive(s, "roughness_correlation_um", um);
+      t.roughness.seed = static_cast<std::uint64_t>(
+          s.integer("roughness_seed", 1, 0, std::numeric_limits<long>::max()));
+    }
   }
   if (t.shape == ToolShape::blade) {
     t.blade_thickness_m = positive(s, "thickness_mm", t.blade_thickness_m, mm);
@@ -471,6 +479,11 @@ toml::table tool_table(const ToolSpec& t) {
   if (t.runout_m > 0.0) {
     out.insert("runout_um", in_unit(t.runout_m, um));
     out.insert("runout_phase_deg", in_unit(t.runout_phase_rad, degree));
+  }
+  if (t.roughness.ra_m > 0.0) {
+    out.insert("roughness_ra_um", in_unit(t.roughness.ra_m, um));
+    out.insert("roughness_correlation_um", in_unit(t.roughness.correlation_m, um));
+    out.insert("roughness_seed", static_cast<std::int64_t>(t.roughness.seed));
   }
   if (t.shape == ToolShape::blade) {
     out.insert("thickness_mm", in_unit(t.blade_thickness_m, mm));

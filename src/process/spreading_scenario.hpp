@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "dem/material.hpp"
+#include "geometry/rough_roller.hpp"
 #include "powder/size_distribution.hpp"
 #include "process/body_materials.hpp"
 
@@ -56,6 +57,8 @@ struct ToolSpec {
   // Roller: its centre lies runout_m from the axis it turns about, runout_phase_rad from straight
   // below it (0: the gap is the smallest clearance over a turn, at the start).
   double runout_m = 0.0, runout_phase_rad = 0.0;
+  // Roller: a rough surface (geometry/rough_roller.hpp) when roughness.ra_m > 0.
+  geometry::Roughness roughness;
   double blade_thickness_m = 1e-3, blade_height_m = 5e-3;
   std::filesystem::path stl_file;
   double stl_unit_m = 1e-3;  // STL coordinates are millimetres unless told

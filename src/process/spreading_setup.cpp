@@ -119,7 +119,26 @@ geometry::TriangleMesh eccentric(geometry::TriangleMesh roller, double runout, d
   return roller;
 }
 
-ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
+// Beyond this a rough roller's mesh takes about a gigabyte to index (docs/guide/kinematics.md).
+constexpr std::size_t most_rough_roller_triangles = 2'000'000;
+
+// The rough roller for the periodic width `period`, or an error naming the key that makes its
+// mesh too fine.
+geometry::TriangleMesh rough_roller(const ToolSpec& t, double y_begin, double y_end,
+                                    double period) {
+  const std::size_t triangles = geometry::rough_roller_triangles(
+      t.diameter_m, t.segments, y_begin, y_end, period, t.roughness.correlation_m);
+  if (triangles > most_rough_roller_triangles)
+    throw Error(
+        "tool.roughness_correlation_um = " + format_number(t.roughness.correlation_m * 1e6) +
+        " needs " + std::to_string(triangles) + " triangles on the roller (a vertex every " +
+        format_number(0.25 * t.roughness.correlation_m * 1e6) + " um over " +
+        format_number((y_end - y_begin) * 1e3) + " mm), more than " +
+        std::to_string(most_rough_roller_triangles) + ": raise it or narrow geometry.width_mm");
+  return geometry::make_rough_roller(t.diameter_m, t.segments, y_begin, y_end, period, t.roughness);
+}
+
+ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end, double period) {
   switch (t.shape) {
     case ToolShape::cylinder:
       return geometry::Cylinder{0.5 * t.diameter_m};
@@ -128,8 +147,10 @@ ToolGeometry tool_geometry(const ToolSpec& t, double y_begin, double y_end) {
     case ToolShape::stl:
       return geometry::read_stl(t.stl_file, t.stl_unit_m);
     default:
-      return eccentric(geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end), t.runout_m,
-                       t.runout_phase_rad);
+      return eccentric(t.roughness.ra_m > 0.0
+                           ? rough_roller(t, y_begin, y_end, period)
+                           : geometry::make_roller(t.diameter_m, t.segments, y_begin, y_end),
+                       t.runout_m, t.runout_phase_rad);
   }
 }
 
@@ -295,7 +316,7 @@ Resolution resolve(const SpreadingScenario& scenario) {
   // Beyond the width by the largest transverse amplitude (the width itself), two particles and
   // the skin: the same bodies for every kinematic.
   r.margin = bed.width_m + 2.0 * d_max + *sc.numerics.neighbour_skin_m;
-  r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin);
+  r.tool = tool_geometry(sc.tool, -r.margin, bed.width_m + r.margin, bed.width_m);
   r.pile_top = piston_end - held_back +
                r.solid_volume / (loosest_pile_packing * bed.reservoir_length_m * bed.width_m);
   if (r.pile_top <= bed.gap_m)
