@@ -211,8 +211,10 @@ struct DmtAdhesion {
     const bool saturated = gap * std::sqrt(f) <= p.saturation_gap;
     const double free_gap = saturated ? 1.0 : gap;  // keeps the unused branch finite
     const double van_der_waals = p.hamaker * effective_radius / (6.0 * free_gap * free_gap);
-    const double f_sat = 4.0 * std::numbers::pi * p.surface_energy * f * effective_radius;
-    return (acts ? (saturated ? f_sat : van_der_waals) : 0.0) * on;
+    const double force = saturated
+                             ? 4.0 * std::numbers::pi * p.surface_energy * f * effective_radius
+                             : van_der_waals;
+    return (acts ? force : 0.0) * on;
   }
 };
 
