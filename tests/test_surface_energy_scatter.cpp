@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <vector>
 
 #include "core/binary_archive.hpp"
+#include "geometry/mesh_index.hpp"
+#include "geometry/shapes.hpp"
 #include "test_support.hpp"
 
 namespace spreadsim::dem {
@@ -107,24 +110,39 @@ TEST(SurfaceEnergyScatter, APairSettlesAtTheDmtOverlapOfItsOwnSurfaceEnergy) {
 }
 
 // Under a ceiling of the powder's material the particle's contact has gamma sqrt(f_1): it hangs
-// below the critical gravity 4 pi gamma sqrt(f_1) R / m and falls above it.
+// below the critical gravity 4 pi gamma sqrt(f_1) R / m and falls above it, under a plane wall
+// and under a body's mesh alike (their contacts fill batches of their own).
 TEST(SurfaceEnergyScatter, AParticleHangsUnderACeilingByTheRootOfItsFactor) {
   const Material m = scattered_material(1.0);
   const double f = surface_energy_factor(m.surface_energy_scatter, 1);
   ASSERT_LT(std::sqrt(f), 0.9);  // 0.74: the ceiling holds less than the mean particle
   const double critical = 4 * std::numbers::pi * std::sqrt(f) * m.surface_energy_j_m2 * radius /
                           test::sphere_mass(radius);
-  const auto drop_after = [&](double gravity) {
-    constexpr double ceiling = 900e-6;
+  constexpr double ceiling = 900e-6;
+  const auto drop_after = [&](double gravity, bool mesh) {
     ParticleStore p;
     p.add(1, {500e-6, 500e-6, ceiling - radius}, radius, 4430.0);
-    const PlaneWall top{{0, 0, ceiling}, {0, 0, -1}, {}, m.friction, 1.0};
-    Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -gravity}), std::move(p), {top});
+    std::vector<PlaneWall> planes;
+    std::vector<MeshWall> bodies;
+    if (mesh)
+      bodies.push_back(
+          {"ceiling",
+           std::make_shared<geometry::MeshIndex>(
+               geometry::make_rectangle({0, 0, ceiling}, {0, 1e-3, 0}, {1e-3, 0, 0}), 4 * radius),
+           {},
+           m.friction,
+           1.0});
+    else
+      planes.push_back({{0, 0, ceiling}, {0, 0, -1}, {}, m.friction, 1.0});
+    Simulation sim(test::box_settings(m, 1e-3, false, {0, 0, -gravity}), std::move(p),
+                   std::move(planes), std::move(bodies));
     sim.run(static_cast<std::int64_t>(2e-3 / sim.time_step()));
     return ceiling - radius - sim.particles().position[0].z;
   };
-  EXPECT_LT(std::abs(drop_after(0.95 * critical)), 1e-6);
-  EXPECT_GT(drop_after(1.05 * critical), 10e-6);
+  for (const bool mesh : {false, true}) {
+    EXPECT_LT(std::abs(drop_after(0.95 * critical, mesh)), 1e-6) << "mesh " << mesh;
+    EXPECT_GT(drop_after(1.05 * critical, mesh), 10e-6) << "mesh " << mesh;
+  }
 }
 
 std::string state_of(const Simulation& sim) {
