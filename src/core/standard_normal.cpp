@@ -57,4 +57,8 @@ double standard_normal_quantile(double p) {
   return halley_refine(acklam_lower_half(p), p);
 }
 
+double open_unit_interval(std::uint64_t bits) {
+  return (static_cast<double>(bits >> 12) + 0.5) * 0x1p-52;
+}
+
 }  // namespace spreadsim

@@ -16,14 +16,19 @@ namespace spreadsim::dem {
 
 namespace {
 
-// A pair's surface energy over the law's (dem/surface_energy_scatter.hpp): 1 unless the law
-// scatters it.
+// A contact's surface energy over the law's (dem/surface_energy_scatter.hpp), from the roots of
+// the particles' factors: sqrt(f_i f_j) for a pair, sqrt(f_i) on a wall; 1 unless the law
+// scatters it (`roots` is then null).
 template <typename Law>
-double pair_surface_energy_factor(const double* roots, std::uint32_t i, std::uint32_t j) {
+double surface_energy_factor(const double* roots, std::uint32_t i) {
   if constexpr (Law::scattered_adhesion)
-    return roots[i] * roots[j];
+    return roots[i];
   else
     return 1.0;
+}
+template <typename Law>
+double surface_energy_factor(const double* roots, std::uint32_t i, std::uint32_t j) {
+  return surface_energy_factor<Law>(roots, i) * surface_energy_factor<Law>(roots, j);
 }
 
 }  // namespace
@@ -261,7 +266,7 @@ void Simulation::pair_forces(int range, std::uint32_t row_begin, std::uint32_t r
            pair.root_effective_mass,
            {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
            a.touching[pair.index] ? a.history[near[c]] : ContactHistory{},
-           pair_surface_energy_factor<Law>(a.surface_energy_root, i, j)});
+           surface_energy_factor<Law>(a.surface_energy_root, i, j)});
       if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
     }
   }
@@ -357,7 +362,7 @@ void Simulation::wall_forces(int range, long begin, long end) {
                       std::sqrt(p.mass[i]),
                       {p.velocity[i], wall.velocity, p.angular_velocity[i], {}},
                       wall_touching_[w][i] ? wall_history_[w][i] : ContactHistory{},
-                      wall_surface_energy_factor<Law>(i)});
+                      surface_energy_factor<Law>(p.surface_energy_root.data(), i)});
       if (batch.full()) apply_wall_batch<Law>(batch, w);
     }
     if (batch.size() > 0) apply_wall_batch<Law>(batch, w);
@@ -492,7 +497,7 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
       ContactResult r;
       wall_contact<Law>(i,
                         {normal, gap, p.radius[i], std::sqrt(p.mass[i]), p.radius[i] + 0.5 * gap,
-                         0.0, wall_surface_energy_factor<Law>(i)},
+                         0.0, surface_energy_factor<Law>(p.surface_energy_root.data(), i)},
                         motion, boundary, params, r);
       load.force -= r.force_i;
       load.torque -= cross(lever, r.force_i);
@@ -503,7 +508,7 @@ void Simulation::body_forces(std::size_t m, const Shape& shape, const motion::Bo
         {i, i, i},
         {hit->centre_distance * normal, p.radius[i], 0.0, p.radius[i], std::sqrt(p.mass[i]), motion,
          wall_touching_[boundary][i] ? wall_history_[boundary][i] : ContactHistory{},
-         wall_surface_energy_factor<Law>(i)});
+         surface_energy_factor<Law>(p.surface_energy_root.data(), i)});
     if (batch.full()) apply_wall_batch<Law>(batch, boundary, &on_the_body);
   }
   if (batch.size() > 0) apply_wall_batch<Law>(batch, boundary, &on_the_body);

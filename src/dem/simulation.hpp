@@ -110,14 +110,6 @@ class Simulation {
 
  private:
   void assign_surface_energies();  // each particle's, from its id, when the material scatters them
-  // A wall contact's surface energy over the law's: sqrt(f_i) when the law scatters it, else 1.
-  template <typename Law>
-  double wall_surface_energy_factor(std::size_t i) const {
-    if constexpr (Law::scattered_adhesion)
-      return particles_.surface_energy_root[i];
-    else
-      return 1.0;
-  }
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   void rebuild_neighbours();

@@ -17,11 +17,6 @@ std::uint64_t mixed(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// In (0, 1), from the 53 high bits: the quantile never sees 0 or 1.
-double open_unit(std::uint64_t bits) {
-  return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
-}
-
 }  // namespace
 
 const char* to_string(ScatterDistribution distribution) {
@@ -45,7 +40,7 @@ ScatterDistribution scatter_distribution_from_string(const std::string& name) {
 double surface_energy_factor(const SurfaceEnergyScatter& s, std::int64_t particle_id) {
   if (!s.enabled()) return 1.0;
   const std::uint64_t key = mixed(s.seed) ^ static_cast<std::uint64_t>(particle_id);
-  const double z = standard_normal_quantile(open_unit(mixed(key + 0x9e3779b97f4a7c15ull)));
+  const double z = standard_normal_quantile(open_unit_interval(mixed(key + 0x9e3779b97f4a7c15ull)));
   double f = 1.0 + s.cv * z;
   if (s.distribution == ScatterDistribution::lognormal) {
     // ln f ~ N(-sigma^2 / 2, sigma^2) has mean 1 and coefficient of variation cv.

@@ -64,8 +64,7 @@ std::vector<double> smoothed(const std::vector<double>& field, int columns, int 
 std::vector<double> deviation_field(const Grid& g, double diameter, const Roughness& r) {
   std::mt19937_64 bits(r.seed ^ 0x7a11'5eed'0000'0003ull);
   std::vector<double> noise(static_cast<std::size_t>(g.around) * g.field_rows);
-  for (double& x : noise)
-    x = standard_normal_quantile((static_cast<double>(bits() >> 11) + 0.5) * 0x1.0p-53);
+  for (double& x : noise) x = standard_normal_quantile(open_unit_interval(bits()));
   const double arc = pi * diameter / g.around;
   std::vector<double> h =
       smoothed(smoothed(noise, g.around, g.field_rows, true, arc, r.correlation_m), g.around,

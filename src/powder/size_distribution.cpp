@@ -84,11 +84,6 @@ void check_points(std::span<const PercentilePoint> points) {
   }
 }
 
-// Uniform in (0, 1), never 0 or 1: the top 52 bits plus one half, exact in a double.
-double open_unit_interval(std::uint64_t bits) {
-  return (static_cast<double>(bits >> 12) + 0.5) * 0x1p-52;
-}
-
 }  // namespace
 
 std::string basis_name(PercentileBasis basis) {
