@@ -36,13 +36,14 @@ double lift_duration(double rise_m, const Vec3& gravity) {
 // The tool's return between layers: up by the clearance, back along the bed, down again, each
 // with the velocity profile of a smooth traverse peaking at the return velocity.
 struct ReturnPath {
+  double travel_m = 0.0;  // from the tool's stop back to its start
   double rise_s = 0.0, back_s = 0.0;
   double duration() const { return 2.0 * rise_s + back_s; }
 };
 
 ReturnPath return_path(const StageSpec& s) {
   const double travel = *s.tool_stop_x_m - *s.tool_start_x_m;
-  return {0.5 * pi * return_clearance_m / s.return_velocity_m_s,
+  return {travel, 0.5 * pi * return_clearance_m / s.return_velocity_m_s,
           0.5 * pi * travel / s.return_velocity_m_s};
 }
 
@@ -443,10 +444,9 @@ void add_motion_term(motion::BodyMotion& tool, const MotionTerm& k,
 // down again, ending when the next layer's lift begins.
 void add_return(motion::BodyMotion& tool, const StageSpec& s, double from_s) {
   const ReturnPath path = return_path(s);
-  const double travel = *s.tool_stop_x_m - *s.tool_start_x_m;
   const double up_end = from_s + path.rise_s, back_end = up_end + path.back_s;
   tool.translations.push_back(motion::SmoothTraverse{{0, 0, return_clearance_m}, from_s, up_end});
-  tool.translations.push_back(motion::SmoothTraverse{{-travel, 0, 0}, up_end, back_end});
+  tool.translations.push_back(motion::SmoothTraverse{{-path.travel_m, 0, 0}, up_end, back_end});
   tool.translations.push_back(
       motion::SmoothTraverse{{0, 0, -return_clearance_m}, back_end, back_end + path.rise_s});
 }
