@@ -48,7 +48,7 @@ std::string unverified_note(const fs::path& checkpoint) {
 }
 
 // The particles of the layer: centres at most `layer_top` above the substrate.
-std::vector<analysis::Sphere> layer_spheres(const dem::ParticleStore& p, const dem::Domain& domain,
+std::vector<analysis::Sphere> spheres_up_to(const dem::ParticleStore& p, const dem::Domain& domain,
                                             double layer_top) {
   std::vector<analysis::Sphere> spheres;
   spheres.reserve(p.size());
@@ -196,8 +196,7 @@ class SpreadingRun {
   nlohmann::json finish() {
     if (frames_) frames_->finish();
     io::write_particle_csv(folder_.file(setup_.resolved.output.final_state_csv), sim_.particles());
-    const auto layer = layer_spheres(sim_.particles(), setup_.simulation.domain,
-                                     *setup_.resolved.analysis.layer_top_m);
+    const auto layer = layer_spheres();
     const auto quality = analysis::analyse_layer(layer, setup_.analysis);
     nlohmann::json metrics = state_metrics(sim_);
     const nlohmann::json layer_numbers = io::layer_metrics(quality, setup_.analysis);
@@ -223,6 +222,11 @@ class SpreadingRun {
 
   fs::path checkpoint_file() const { return io::checkpoint_in(folder_.path()); }
 
+  // The particles of the layer (or the stack) as they are now.
+  std::vector<analysis::Sphere> layer_spheres() const {
+    return spheres_up_to(sim_.particles(), setup_.simulation.domain,
+                         *setup_.resolved.analysis.layer_top_m);
+  }
   std::size_t layer_count() const { return setup_.plate_levels_m.size(); }
   fs::path layer_file(std::size_t k) const {
     return folder_.file("layer_" + std::to_string(k + 1) + ".json");
@@ -236,8 +240,7 @@ class SpreadingRun {
       if (sim_.time() < layers[k].relax_end_s || fs::exists(layer_file(k))) continue;
       analysis::LayerAnalysisSettings settings = setup_.analysis;
       settings.window.substrate_z = setup_.plate_levels_m[k];
-      const auto spheres = layer_spheres(sim_.particles(), setup_.simulation.domain,
-                                         *setup_.resolved.analysis.layer_top_m);
+      const auto spheres = layer_spheres();
       const auto quality = analysis::analyse_layer(spheres, settings);
       const nlohmann::json row =
           stack_row(static_cast<int>(k + 1), sim_.time(), spheres, quality, settings);
