@@ -2,7 +2,7 @@
 # Fails unless every batched contact law in the binary runs its loop on packed doubles with the
 # whole law inlined: a role the compiler stopped inlining, or a branch in a role, silently turns
 # PairBatch::evaluate back into scalar code at half the speed (that happened once, as
-# simulation.cpp grew). Packed square roots (sqrtpd) appear only in the vectorised loop.
+# the force loop grew). Packed square roots (sqrtpd) appear only in the vectorised loop.
 # Usage: check_vectorised.sh BINARY
 set -euo pipefail
 objdump -d -C --no-show-raw-insn "$1" | awk '

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "actuator/feedforward_drive.hpp"
 #include "actuator/sine_fit.hpp"
@@ -190,16 +191,44 @@ TEST(DrivenAxis, RestoredStateContinuesTheSameRun) {
   EXPECT_EQ(second.meshes()[0].motion.driven_offset.z, first.meshes()[0].motion.driven_offset.z);
 }
 
-// A state of format 2 (before driven axes) is that of format 3 without the axes' array: it
-// restores where no axis has started, and is refused where one has.
+// The state of `sim` (one particle, one body) in an older format: 3 holds one thread range in
+// place of the rows' work, 2 is 3 without the driven axes' states.
+std::string in_older_format(const dem::Simulation& sim, std::uint64_t format) {
+  std::string state = state_of(sim);
+  const std::size_t word = sizeof(std::uint64_t);
+  const std::size_t axes = word + sizeof(dem::DrivenAxisState);
+  const std::size_t loads = word + sizeof(dem::BodyLoad);
+  const std::size_t boundaries = word + word + sizeof(dem::ContactHistory) + word + 1;
+  const std::size_t row_costs = word + sizeof(double);
+  const std::size_t at = state.size() - axes - loads - boundaries - row_costs;
+  std::ostringstream ranges(std::ios::binary);
+  BinaryWriter writer(ranges);
+  writer.array(std::vector<std::uint32_t>{0, 1});
+  state.replace(at, row_costs, ranges.str());
+  if (format == 2) state.resize(state.size() - axes);
+  state.replace(0, word, reinterpret_cast<const char*>(&format), word);
+  return state;
+}
+
+// A state of format 3 (the thread ranges saved) continues the run as one of format 4 does.
+TEST(DrivenAxis, StateOfFormat3ContinuesTheRun) {
+  dem::Simulation first = resting_on_a_plate(true);
+  first.run(500);
+  const std::string saved = in_older_format(first, 3);
+  first.run(500);
+  dem::Simulation second = resting_on_a_plate(true);
+  restore(second, saved);
+  second.run(500);
+  EXPECT_EQ(second.driven_states()[0].displacement_m, first.driven_states()[0].displacement_m);
+  EXPECT_EQ(second.particles().position[0].z, first.particles().position[0].z);
+}
+
+// A state of format 2 (before driven axes) restores where no axis has started, and is refused
+// where one has.
 TEST(DrivenAxis, StateWithoutAxesRestoresOnlyBeforeAnAxisStarts) {
   dem::Simulation plain = resting_on_a_plate(false);
   plain.run(300);
-  std::string state = state_of(plain);
-  const std::size_t axes_bytes = sizeof(std::uint64_t) + sizeof(dem::DrivenAxisState);
-  state.resize(state.size() - axes_bytes);
-  const std::uint64_t format_2 = 2;
-  state.replace(0, sizeof format_2, reinterpret_cast<const char*>(&format_2), sizeof format_2);
+  const std::string state = in_older_format(plain, 2);
   dem::Simulation again = resting_on_a_plate(false);
   restore(again, state);
   again.run(300);

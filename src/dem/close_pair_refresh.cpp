@@ -4,13 +4,13 @@
 #include <cmath>
 #include <utility>
 
-#include "dem/simulation.hpp"
+#include "dem/cpu_force_loop.hpp"
 #include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 
-ClosePair Simulation::close_pair(std::uint32_t k) const {
-  const auto& p = particles_;
+ClosePair CpuForceLoop::close_pair(std::uint32_t k) const {
+  const auto& p = world_.particles;
   const auto& nl = neighbours_;
   const std::uint32_t i = nl.owner[k], j = nl.partner[k];
   return {k,
@@ -24,8 +24,8 @@ ClosePair Simulation::close_pair(std::uint32_t k) const {
 // This range's part of the close pairs, from its rows of the neighbour list, with their history.
 // A pair left out is beyond reach until the set is next made, so it is not touching. The range's
 // old set is of the same rows (a rebuild, which may move the ranges, empties the sets first).
-void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
-  const auto& p = particles_;
+void CpuForceLoop::refresh_close_pairs(int range, std::uint32_t row_begin, std::uint32_t row_end) {
+  const auto& p = world_.particles;
   auto& nl = neighbours_;
   return_history(range, nl);
   std::vector<ClosePair>& close = close_pairs_.per_range[range];
@@ -52,8 +52,8 @@ void Simulation::refresh_close_pairs(int range, std::uint32_t row_begin, std::ui
 }
 
 // The moved particles whose rows are in [row_begin, row_end).
-std::span<const std::uint32_t> Simulation::moved_in_rows(std::uint32_t row_begin,
-                                                         std::uint32_t row_end) const {
+std::span<const std::uint32_t> CpuForceLoop::moved_in_rows(std::uint32_t row_begin,
+                                                           std::uint32_t row_end) const {
   const auto& moved = close_pairs_.moved;
   const auto first = std::lower_bound(moved.begin(), moved.end(), row_begin);
   return {first, std::lower_bound(first, moved.end(), row_end)};
@@ -61,8 +61,8 @@ std::span<const std::uint32_t> Simulation::moved_in_rows(std::uint32_t row_begin
 
 // The listed pairs of the range's rows with a particle that moved, ascending: the moved owners'
 // rows and the pairs where a moved particle is the partner.
-std::vector<std::uint32_t> Simulation::pairs_of_moved_particles(std::uint32_t row_begin,
-                                                                std::uint32_t row_end) const {
+std::vector<std::uint32_t> CpuForceLoop::pairs_of_moved_particles(std::uint32_t row_begin,
+                                                                  std::uint32_t row_end) const {
   const auto& nl = neighbours_;
   const std::uint32_t first_pair = nl.row_start[row_begin], end_pair = nl.row_start[row_end];
   std::vector<std::uint32_t> pairs;
@@ -78,9 +78,10 @@ std::vector<std::uint32_t> Simulation::pairs_of_moved_particles(std::uint32_t ro
 
 // Whether listed pair k must stay in the set: its particles' references, as they are once the
 // moved particles take their positions now, lie within the reach bound plus the margin.
-bool Simulation::references_within_margin(std::uint32_t k) const {
+bool CpuForceLoop::references_within_margin(std::uint32_t k) const {
   const auto reference = [&](std::uint32_t i) -> const Vec3& {
-    return close_pairs_.is_moved[i] ? particles_.position[i] : close_pairs_.position_at_refresh[i];
+    return close_pairs_.is_moved[i] ? world_.particles.position[i]
+                                    : close_pairs_.position_at_refresh[i];
   };
   const auto& nl = neighbours_;
   return within_reach(k, reference(nl.owner[k]), reference(nl.partner[k]), close_pairs_.margin);
@@ -90,8 +91,8 @@ bool Simulation::references_within_margin(std::uint32_t k) const {
 // in the set and now must be go in, in list order; the rest stays as it is, with its history. A
 // pair that has left the margin stays too (the force loop's reach test skips it) until the set is
 // made from the whole list again: so only the entries after the first new pair move.
-void Simulation::refresh_close_pairs_near_moved(int range, std::uint32_t row_begin,
-                                                std::uint32_t row_end) {
+void CpuForceLoop::refresh_close_pairs_near_moved(int range, std::uint32_t row_begin,
+                                                  std::uint32_t row_end) {
   std::vector<ClosePair>& close = close_pairs_.per_range[range];
   std::vector<ContactHistory>& history = close_pairs_.history[range];
   std::vector<std::uint32_t> entering;
@@ -109,15 +110,15 @@ void Simulation::refresh_close_pairs_near_moved(int range, std::uint32_t row_beg
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   double farthest = close_pairs_.farthest_from_build[range];
   for (const std::uint32_t i : moved_in_rows(row_begin, row_end))
-    farthest = std::max(farthest, norm(particles_.position[i] - built[i]));
+    farthest = std::max(farthest, norm(world_.particles.position[i] - built[i]));
   close_pairs_.farthest_from_build[range] = farthest;
 }
 
 // Merges the ascending pairs `entering` (none in the set) into a set, from the back: an entry
 // moves only if a new pair comes before it. A pair outside the set was not touching.
-void Simulation::insert_close_pairs(const std::vector<std::uint32_t>& entering,
-                                    std::vector<ClosePair>& close,
-                                    std::vector<ContactHistory>& history) const {
+void CpuForceLoop::insert_close_pairs(const std::vector<std::uint32_t>& entering,
+                                      std::vector<ClosePair>& close,
+                                      std::vector<ContactHistory>& history) const {
   std::size_t from = close.size(), to = close.size() + entering.size(), left = entering.size();
   close.resize(to);
   history.resize(to);
@@ -138,32 +139,32 @@ void Simulation::insert_close_pairs(const std::vector<std::uint32_t>& entering,
 // Before the forces: which particles moved, and the index of their pairs (once per list). When
 // most have moved (powder carried as a whole, as by the piston), the sets are made from the whole
 // list instead, which costs less than looking at most pairs from both sides.
-void Simulation::find_moved_particles() {
+void CpuForceLoop::find_moved_particles() {
   auto& sets = close_pairs_;
   const auto at_most =
-      static_cast<std::size_t>(kMostParticlesMoved * static_cast<double>(particles_.size()));
-  auto moved = particles_beyond(kMovedShareOfLimit, sets, particles_.position, at_most);
+      static_cast<std::size_t>(kMostParticlesMoved * static_cast<double>(world_.particles.size()));
+  auto moved = particles_beyond(kMovedShareOfLimit, sets, world_.particles.position, at_most);
   if (!moved) {
     sets.stale = true;
     return;
   }
   sets.moved = std::move(*moved);
-  if (!sets.partners.built()) sets.partners.build(neighbours_.partner, particles_.size());
-  sets.is_moved.resize(particles_.size());
+  if (!sets.partners.built()) sets.partners.build(neighbours_.partner, world_.particles.size());
+  sets.is_moved.resize(world_.particles.size());
   for (const std::uint32_t i : sets.moved) sets.is_moved[i] = 1;
 }
 
 // After the forces, once every range has read the references as they were.
-void Simulation::take_references_of_moved_particles() {
+void CpuForceLoop::take_references_of_moved_particles() {
   auto& sets = close_pairs_;
   for (const std::uint32_t i : sets.moved) {
-    sets.position_at_refresh[i] = particles_.position[i];
+    sets.position_at_refresh[i] = world_.particles.position[i];
     sets.is_moved[i] = 0;
   }
   sets.moved.clear();
 }
 
-void Simulation::return_history(int range, NeighbourList& list) const {
+void CpuForceLoop::return_history(int range, NeighbourList& list) const {
   const std::vector<ClosePair>& close = close_pairs_.per_range[range];
   const std::vector<ContactHistory>& history = close_pairs_.history[range];
   for (std::size_t s = 0; s < close.size(); ++s)
@@ -171,9 +172,9 @@ void Simulation::return_history(int range, NeighbourList& list) const {
 }
 
 // Each range's pairs are its own rows' pairs, so the ranges return theirs side by side.
-void Simulation::return_history(NeighbourList& list) const {
+void CpuForceLoop::return_history(NeighbourList& list) const {
   const int ranges = static_cast<int>(close_pairs_.per_range.size());
-#pragma omp parallel for schedule(static, 1) if (worth_threading(particles_.size()))
+#pragma omp parallel for schedule(static, 1) if (worth_threading(world_.particles.size()))
   for (int range = 0; range < ranges; ++range) return_history(range, list);
 }
 

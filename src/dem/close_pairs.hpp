@@ -13,7 +13,7 @@
 // its pairs' contact history too, in its own order: the force loop then reads and writes the
 // history as one dense stream, not at the pairs' places among all the listed pairs, whose gaps it
 // had to ask for ahead. The list gets the history back before it is
-// rebuilt, before the set is made again, and in a checkpoint (see Simulation::return_history).
+// rebuilt, before the set is made again, and in a checkpoint (see CpuForceLoop::return_history).
 //
 // Between rebuilds a set is made again only near the particles that moved: each particle keeps
 // the position it had when its pairs were last looked at (its reference), and a pair is left out
@@ -36,14 +36,13 @@ namespace spreadsim::dem {
 // The margin as a share of the neighbour skin: a pile keeps its set for long, while a falling
 // particle (moving about a skin between rebuilds) has it made again several times per rebuild.
 // A tenth, not a quarter: on the pile the set holds a fifth fewer pairs and is made again a few
-// times more often, which costs far less than the filter saves (in-process: pile +5.5 % at 1
-// thread and +5 % at 2, pack +3.6 %; a twentieth: pile +6.6 %, pack +2 %).
+// times more often, which costs far less than the filter saves (bench/README.md, "Close pairs").
 inline constexpr double kClosePairMarginOfSkin = 0.1;
 
 // Pair `index` of the neighbour list: owner i, partner j and the partner's periodic image, with
 // the pair's constants R* and sqrt(m*), worked out when the set is made. On the force loop's
-// lanes their two divisions and a square root cost more than reading them here (4 % of a step
-// on the pile: the law's lanes are bound by divisions and square roots).
+// lanes their two divisions and a square root cost more than reading them here (the law's lanes
+// are bound by divisions and square roots).
 struct ClosePair {
   std::uint32_t index, i, j;
   std::uint8_t image;

@@ -1,6 +1,6 @@
 #pragma once
 // Velocity Verlet for one particle: the half kicks and the drift as stateless functions of plain
-// values, the same on every backend (the CPU backend threads them in Simulation::kick_and_drift).
+// values, the same on every backend (the CPU backend threads them in CpuForceLoop::kick_and_drift).
 #include "core/kernel.hpp"
 #include "core/vec3.hpp"
 
