@@ -1,10 +1,9 @@
 // Conservation laws: energy for elastic frictionless gases, linear momentum for any law in a
 // periodic box, angular momentum (orbital plus spin) for frictional adhesive clusters; each with
-// the linear law and with Hertz-Mindlin.
+// the linear law and with Hertz-Mindlin, on every backend (backend_cases.hpp).
 #include <gtest/gtest.h>
 
-#include <string>
-
+#include "backend_cases.hpp"
 #include "test_support.hpp"
 
 namespace spreadsim::dem {
@@ -14,10 +13,12 @@ constexpr double size = 0.4e-3;
 
 // The law under test: the reference study's linear law, or Hertz-Mindlin with E = 1 MPa (its
 // default step close to the linear one, so that the same steps see as many collisions).
-class Conservation : public ::testing::TestWithParam<NormalModel> {
+template <typename Case>
+class Conservation : public ::testing::Test {
  protected:
-  Material with_law(Material m) const {
-    if (GetParam() == NormalModel::hertz) {
+  using Simulation = BasicSimulation<typename Case::Backend>;
+  static Material with_law(Material m) {
+    if (Case::model == NormalModel::hertz) {
       m.normal_model = NormalModel::hertz;
       m.tangential_model = TangentialModel::mindlin;
       m.youngs_modulus_pa = 1e6;
@@ -25,10 +26,12 @@ class Conservation : public ::testing::TestWithParam<NormalModel> {
     return m;
   }
 };
+TYPED_TEST_SUITE(Conservation, test::BackendsWithLaws, test::BackendNames);
 
-TEST_P(Conservation, ElasticFrictionlessGasConservesEnergy) {
-  const Material m = with_law(test::plain_material(1.0));
-  Simulation sim(test::box_settings(m, size, true), test::random_gas(150, size, 7, 0.2), {});
+TYPED_TEST(Conservation, ElasticFrictionlessGasConservesEnergy) {
+  const Material m = TestFixture::with_law(test::plain_material(1.0));
+  typename TestFixture::Simulation sim(test::box_settings(m, size, true),
+                                       test::random_gas(150, size, 7, 0.2), {});
   const double e0 = sim.particles().kinetic_energy() + sim.elastic_energy();
   double worst = 0.0;
   std::size_t contacts_seen = 0;
@@ -43,9 +46,10 @@ TEST_P(Conservation, ElasticFrictionlessGasConservesEnergy) {
   EXPECT_NEAR(sim.particles().rotational_energy(), 0.0, 1e-30);  // frictionless: no spin
 }
 
-TEST_P(Conservation, DissipativeCohesiveGasConservesLinearMomentum) {
-  const Material m = with_law(Material{});  // friction, rolling, adhesion, e = 0.4
-  Simulation sim(test::box_settings(m, size, true), test::random_gas(150, size, 11, 0.2), {});
+TYPED_TEST(Conservation, DissipativeCohesiveGasConservesLinearMomentum) {
+  const Material m = TestFixture::with_law(Material{});  // friction, rolling, adhesion, e = 0.4
+  typename TestFixture::Simulation sim(test::box_settings(m, size, true),
+                                       test::random_gas(150, size, 11, 0.2), {});
   const Vec3 p0 = sim.particles().linear_momentum();
   const double e0 = sim.particles().kinetic_energy();
   sim.run(4000);
@@ -65,12 +69,12 @@ Vec3 angular_momentum(const ParticleStore& p) {
   return total;
 }
 
-TEST_P(Conservation, FrictionalClusterConservesAngularMomentum) {
-  Material m = with_law(Material{});
+TYPED_TEST(Conservation, FrictionalClusterConservesAngularMomentum) {
+  Material m = TestFixture::with_law(Material{});
   m.friction = 0.5;
   // An open box, no walls, no gravity: nothing exerts an external torque.
-  Simulation sim(test::box_settings(m, size, false), test::random_gas(120, size, 3, 0.2, 100e-6),
-                 {});
+  typename TestFixture::Simulation sim(test::box_settings(m, size, false),
+                                       test::random_gas(120, size, 3, 0.2, 100e-6), {});
   const Vec3 l0 = angular_momentum(sim.particles());
   sim.run(4000);
   const Vec3 l1 = angular_momentum(sim.particles());
@@ -80,10 +84,6 @@ TEST_P(Conservation, FrictionalClusterConservesAngularMomentum) {
   EXPECT_NEAR(l1.y, l0.y, 1e-10 * scale);
   EXPECT_NEAR(l1.z, l0.z, 1e-10 * scale);
 }
-
-INSTANTIATE_TEST_SUITE_P(Law, Conservation,
-                         ::testing::Values(NormalModel::linear, NormalModel::hertz),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
 
 }  // namespace
 }  // namespace spreadsim::dem
