@@ -253,8 +253,6 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   }
 
   row_start.assign(n + 1, 0);
-  partner.clear();
-  image.clear();
   const auto stencil = forward_stencil(axes_by_stride_);
   // The bound (widened by far more than its rounding) turns away most candidates before the exact
   // reach is computed: the same list, built faster.
@@ -308,7 +306,8 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     }
   };
   // Each thread searches an even share of the rows; the shares are joined in row order, so the
-  // list is the same whatever the number of threads.
+  // list is the same whatever the number of threads. Each thread then puts its share in place,
+  // with its pairs' fresh flags and history: the list's largest arrays are written side by side.
   const int team = worth_threading(n) ? omp_get_max_threads() : 1;
   std::vector<BuildScratch::Rows>& shares = scratch_.shares;
   shares.resize(static_cast<std::size_t>(team));
@@ -317,22 +316,31 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
     rows.image.clear();
   }
   const auto rows_of = [&](int t) { return share_of_rows(static_cast<std::uint32_t>(n), t, team); };
+  std::vector<std::uint32_t> share_start(static_cast<std::size_t>(team) + 1, 0);
 #pragma omp parallel num_threads(team)
   {
     const int t = omp_get_thread_num();
     const auto [first, last] = rows_of(t);
-    search_rows(first, last, shares[static_cast<std::size_t>(t)]);
-  }
-  for (int t = 0; t < team; ++t) {
-    const auto offset = static_cast<std::uint32_t>(partner.size());
-    const auto [first, last] = rows_of(t);
-    for (std::uint32_t i = first; i < last; ++i) row_start[i + 1] = offset + row_end[i];
     const BuildScratch::Rows& rows = shares[static_cast<std::size_t>(t)];
-    partner.insert(partner.end(), rows.partner.begin(), rows.partner.end());
-    image.insert(image.end(), rows.image.begin(), rows.image.end());
+    search_rows(first, last, shares[static_cast<std::size_t>(t)]);
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t k = 0; k < shares.size(); ++k)
+        share_start[k + 1] = share_start[k] + static_cast<std::uint32_t>(shares[k].partner.size());
+      const std::size_t pairs = share_start.back();
+      partner.resize(pairs);
+      image.resize(pairs);
+      touching.resize(pairs);
+      history.resize(pairs);
+    }
+    const std::uint32_t offset = share_start[static_cast<std::size_t>(t)];
+    for (std::uint32_t i = first; i < last; ++i) row_start[i + 1] = offset + row_end[i];
+    std::copy(rows.partner.begin(), rows.partner.end(), partner.begin() + offset);
+    std::copy(rows.image.begin(), rows.image.end(), image.begin() + offset);
+    std::fill_n(touching.begin() + offset, rows.partner.size(), std::uint8_t{0});
+    std::fill_n(history.begin() + offset, rows.partner.size(), ContactHistory{});
   }
-  touching.assign(partner.size(), 0);
-  history.assign(partner.size(), ContactHistory{});
   put_back(carried);
   position_at_build_ = particles.position;
   refresh_owners();
