@@ -30,6 +30,7 @@
 
 #include "core/vec3.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/threading.hpp"
 
 namespace spreadsim::dem {
 
@@ -66,9 +67,10 @@ class PartnerIndex {
 
 struct ClosePairs {
   double margin = std::numeric_limits<double>::infinity();  // infinite: every listed pair
-  std::vector<std::vector<ClosePair>> per_range;            // each range's, in ascending pair index
+  // Each range's, in ascending pair index.
+  std::vector<OwnCacheLines<std::vector<ClosePair>>> per_range;
   // Beside each entry of per_range: its pair's history, live while the list marks it touching.
-  std::vector<std::vector<ContactHistory>> history;
+  std::vector<OwnCacheLines<std::vector<ContactHistory>>> history;
   std::vector<Vec3> position_at_refresh;  // each particle's reference
   // Per range: the farthest any of its particles lay from its position at the neighbour build
   // when the set was made.

@@ -53,11 +53,15 @@ void CpuForceLoop::rebuild() {
   if (removing) world_.removed += static_cast<std::int64_t>(world_.particles.size() - keep.size());
   const auto order = neighbours_.build(world_.particles, world_.settings.domain,
                                        world_.settings.neighbours, removing ? &keep : nullptr);
-  if (!order.empty() || removing)  // removing every particle leaves the order empty
-    for (std::size_t w = 0; w < world_.wall_history.size(); ++w) {
-      apply_permutation(world_.wall_history[w], order);
-      apply_permutation(world_.wall_touching[w], order);
+  if (!order.empty() || removing) {  // removing every particle leaves the order empty
+    // One boundary's arrays per thread at a time: each is a copy through the whole store.
+    const auto boundaries = static_cast<std::int64_t>(world_.wall_history.size());
+#pragma omp parallel for schedule(dynamic, 1) if (worth_threading(world_.particles.size()))
+    for (std::int64_t b = 0; b < boundaries; ++b) {
+      apply_permutation(world_.wall_history[static_cast<std::size_t>(b)], order);
+      apply_permutation(world_.wall_touching[static_cast<std::size_t>(b)], order);
     }
+  }
   balance_ranges();  // weighs the body contacts of the rows as they now are
   close_pairs_.stale = true;
 }
@@ -570,9 +574,14 @@ void CpuForceLoop::compute_forces(bool close_step) {
     close_pairs_.position_at_refresh.resize(n);
   }
   if (refresh_near_moved) ++close_pair_refreshes_near_moved_;
-  range_mesh_loads_.assign(ranges, std::vector<BodyLoad>(world_.meshes.size()));
-  boundary_candidates_.resize(
-      ranges, std::vector<BodyCandidates>(world_.walls.size() + world_.meshes.size()));
+  // Each range stores every body's load at every step: sized when the ranges change, not made
+  // again each step.
+  const auto range_count = static_cast<std::size_t>(ranges);
+  if (range_mesh_loads_.size() != range_count)
+    range_mesh_loads_.assign(range_count, std::vector<BodyLoad>(world_.meshes.size()));
+  if (boundary_candidates_.size() != range_count)
+    boundary_candidates_.resize(
+        range_count, std::vector<BodyCandidates>(world_.walls.size() + world_.meshes.size()));
   std::visit(
       [&](auto law) {
         using Law = decltype(law);

@@ -16,6 +16,7 @@
 #include "dem/kernels/verlet.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/pair_batch.hpp"
+#include "dem/threading.hpp"
 #include "dem/velocity_verlet.hpp"
 #include "dem/world.hpp"
 
@@ -184,16 +185,16 @@ class CpuForceLoop {
   // Where each thread's part of the pass after the barrier begins (see plan_closing_pass).
   std::vector<std::uint32_t> closing_bounds_;
   ClosePairs close_pairs_;
-  std::vector<std::vector<BodyLoad>> range_mesh_loads_;
+  std::vector<OwnCacheLines<std::vector<BodyLoad>>> range_mesh_loads_;
   std::vector<double> body_levers_;  // rotation_lever of each body
-  std::vector<std::vector<BodyCandidates>>
-      boundary_candidates_;  // per range, per plane wall then body
+  // Per range, per plane wall then body.
+  std::vector<OwnCacheLines<std::vector<BodyCandidates>>> boundary_candidates_;
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;
     Vec3 force, torque;
   };
-  std::vector<std::vector<DeferredLoad>> deferred_loads_;
+  std::vector<OwnCacheLines<std::vector<DeferredLoad>>> deferred_loads_;
   std::int64_t close_pair_refreshes_ = 0;
   std::int64_t close_pair_refreshes_near_moved_ = 0;
 };

@@ -24,7 +24,7 @@ struct Instability {
   double speed_m_s = 0.0;
 };
 
-struct World {
+struct alignas(64) World {
   // Checks the particles, bodies and time step (an error names the user's step and the stable
   // one) and fills in what follows from them: the neighbour reach of the material's law, the
   // particles' surface energies, each boundary's contact constants and an empty history.
