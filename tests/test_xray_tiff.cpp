@@ -181,6 +181,23 @@ TEST_F(XrayTiff, AClaimedPageSizeAllocatesNothingTheFileDoesNotHold) {
   EXPECT_LT(peak_resident_kib() - before_kib, 100'000) << "the claimed pixels were allocated";
 }
 
+// A page of 20 x 20 pixels whose header claims tiles of 4096 x 4096 (32 MiB each at 16 bits).
+void write_page_with_huge_tiles(const fs::path& file) {
+  TIFF* t = open_grey_page(file, 20, 20, 16);
+  ASSERT_NE(t, nullptr);
+  TIFFSetField(t, TIFFTAG_TILEWIDTH, 4096);
+  TIFFSetField(t, TIFFTAG_TILELENGTH, 4096);
+  std::vector<std::uint16_t> tile(std::size_t{4096} * 4096, 7);
+  ASSERT_GE(TIFFWriteTile(t, tile.data(), 0, 0, 0, 0), 0);
+  TIFFClose(t);
+}
+
+TEST_F(XrayTiff, ClaimedTilesFarLargerThanTheirPageAreRefusedBeforeTheyAreAllocated) {
+  write_page_with_huge_tiles(dir_ / "tiles.tif");
+  expect_error_naming([&] { read_tiff(dir_ / "tiles.tif"); }, dir_ / "tiles.tif",
+                      "page 1: tiles of 4096 x 4096 pixels (33554432 bytes) for a page of 20 x 20");
+}
+
 // ImageJ writes no TIFF unit but "unit=micron" in its description, the resolution in pixels per
 // micron.
 void write_imagej_page(const fs::path& file, float pixels_per_unit, const char* unit_line) {

@@ -149,11 +149,29 @@ void read_strips(TiffFile& tif, const PageLayout& layout, Image& image, const st
   }
 }
 
+// A header can claim tiles of gigabytes for a page of a few pixels; a tile buffer is allocated
+// before any tile is read, so a tile may not hold more than the page rounded up to 16 pixels a
+// side (tiles come in multiples of 16), or than a megapixel (a tile size writers use for any
+// page).
+constexpr std::uint64_t max_tile_pixels_beyond_page = std::uint64_t{1} << 20;
+
+std::uint64_t rounded_to_16(std::uint32_t pixels) {
+  return (std::uint64_t{pixels} + 15) / 16 * 16;
+}
+
 void read_tiles(TiffFile& tif, const PageLayout& layout, Image& image, const std::string& page) {
   std::uint32_t tile_width = 0, tile_height = 0;
   TIFFGetField(tif.get(), TIFFTAG_TILEWIDTH, &tile_width);
   TIFFGetField(tif.get(), TIFFTAG_TILELENGTH, &tile_height);
-  std::vector<unsigned char> tile(static_cast<std::size_t>(TIFFTileSize64(tif.get())));
+  const std::uint64_t tile_bytes = TIFFTileSize64(tif.get());
+  const std::uint64_t most_pixels = std::max(
+      rounded_to_16(layout.width) * rounded_to_16(layout.height), max_tile_pixels_beyond_page);
+  if (tile_bytes > most_pixels * layout.sample_bytes)
+    tif.fail(page + ": tiles of " + std::to_string(tile_width) + " x " +
+             std::to_string(tile_height) + " pixels (" + std::to_string(tile_bytes) +
+             " bytes) for a page of " + std::to_string(layout.width) + " x " +
+             std::to_string(layout.height) + " (corrupt file?)");
+  std::vector<unsigned char> tile(static_cast<std::size_t>(tile_bytes));
   if (tile_width == 0 || tile.size() < std::size_t{tile_width} * tile_height * layout.sample_bytes)
     tif.fail(page + ": inconsistent tile size");
   for (std::uint32_t y = 0; y < layout.height; y += tile_height)
