@@ -4,11 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <string>
 
 #include "core/error.hpp"
-#include "core/format.hpp"
 #include "dem/threading.hpp"
 #include "dem/work_split.hpp"
 

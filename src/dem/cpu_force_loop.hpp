@@ -67,8 +67,8 @@ class CpuForceLoop {
   bool within_reach(std::size_t k, const Vec3& at_i, const Vec3& at_j, double extra) const;
   std::vector<std::uint8_t> pairs_within_reach() const;  // within_reach(k, 0) of every pair
   std::vector<double> estimated_row_costs(const std::vector<std::uint8_t>& within) const;
-  // Splits the rows over this run's threads by their estimated work (see work_split.hpp): the
-  // estimate of the list just built, or of a restored one.
+  // Estimates each row's work for the list just built and splits the rows over this run's
+  // threads by it (see work_split.hpp); a restore splits by the saved estimate.
   void balance_ranges();
   void split_ranges();  // by row_costs_
   void plan_closing_pass(const std::vector<std::uint8_t>& within);
