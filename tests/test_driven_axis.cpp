@@ -191,8 +191,8 @@ TEST(DrivenAxis, RestoredStateContinuesTheSameRun) {
   EXPECT_EQ(second.meshes()[0].motion.driven_offset.z, first.meshes()[0].motion.driven_offset.z);
 }
 
-// The state of `sim` (one particle, one body) in an older format: 3 holds one thread range in
-// place of the rows' work, 2 is 3 without the driven axes' states.
+// The state of `sim` (one particle, one body) in an older format: 4 is 5 without the drift frame,
+// 3 holds one thread range in place of the rows' work, 2 is 3 without the driven axes' states.
 std::string in_older_format(const dem::Simulation& sim, std::uint64_t format) {
   std::string state = state_of(sim);
   const std::size_t word = sizeof(std::uint64_t);
@@ -200,27 +200,40 @@ std::string in_older_format(const dem::Simulation& sim, std::uint64_t format) {
   const std::size_t loads = word + sizeof(dem::BodyLoad);
   const std::size_t boundaries = word + word + sizeof(dem::ContactHistory) + word + 1;
   const std::size_t row_costs = word + sizeof(double);
-  const std::size_t at = state.size() - axes - loads - boundaries - row_costs;
-  std::ostringstream ranges(std::ios::binary);
-  BinaryWriter writer(ranges);
-  writer.array(std::vector<std::uint32_t>{0, 1});
-  state.replace(at, row_costs, ranges.str());
+  const std::size_t frame = sizeof(Vec3) + sizeof(std::int64_t);
+  const std::size_t frame_at = state.size() - axes - loads - boundaries - frame;
+  state.erase(frame_at, frame);
+  if (format <= 3) {
+    std::ostringstream ranges(std::ios::binary);
+    BinaryWriter writer(ranges);
+    writer.array(std::vector<std::uint32_t>{0, 1});
+    state.replace(frame_at - row_costs, row_costs, ranges.str());
+  }
   if (format == 2) state.resize(state.size() - axes);
   state.replace(0, word, reinterpret_cast<const char*>(&format), word);
   return state;
 }
 
-// A state of format 3 (the thread ranges saved) continues the run as one of format 4 does.
-TEST(DrivenAxis, StateOfFormat3ContinuesTheRun) {
+// A state of format 3 (the thread ranges saved) or 4 (the rows' work, no drift frame) continues
+// the run as one of format 5 does, where the frame was at rest.
+void expect_state_of_format_continues_the_run(std::uint64_t format) {
   dem::Simulation first = resting_on_a_plate(true);
   first.run(500);
-  const std::string saved = in_older_format(first, 3);
+  const std::string saved = in_older_format(first, format);
   first.run(500);
   dem::Simulation second = resting_on_a_plate(true);
   restore(second, saved);
   second.run(500);
   EXPECT_EQ(second.driven_states()[0].displacement_m, first.driven_states()[0].displacement_m);
   EXPECT_EQ(second.particles().position[0].z, first.particles().position[0].z);
+}
+
+TEST(DrivenAxis, StateOfFormat3ContinuesTheRun) {
+  expect_state_of_format_continues_the_run(3);
+}
+
+TEST(DrivenAxis, StateOfFormat4ContinuesTheRun) {
+  expect_state_of_format_continues_the_run(4);
 }
 
 // A state of format 2 (before driven axes) restores where no axis has started, and is refused

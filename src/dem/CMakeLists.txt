@@ -1,2 +1,2 @@
-add_library(spreadsim_dem particles.cpp world.cpp simulation_settings.cpp velocity_verlet.cpp cpu_force_loop.cpp driven_axis.cpp material.cpp contact_law.cpp neighbour_list.cpp simulation.cpp close_pairs.cpp close_pair_refresh.cpp body_surface.cpp body_candidates.cpp work_split.cpp surface_energy_scatter.cpp)
+add_library(spreadsim_dem particles.cpp world.cpp simulation_settings.cpp velocity_verlet.cpp cpu_force_loop.cpp driven_axis.cpp material.cpp contact_law.cpp neighbour_list.cpp simulation.cpp state_format.cpp close_pairs.cpp close_pair_refresh.cpp drift_frame.cpp body_surface.cpp body_candidates.cpp work_split.cpp surface_energy_scatter.cpp)
 target_link_libraries(spreadsim_dem PUBLIC spreadsim_core spreadsim_geometry spreadsim_motion OpenMP::OpenMP_CXX)

@@ -1,12 +1,14 @@
 #pragma once
 // Which particles can touch a rigid body before the list is next redone: those whose centre, where
-// it was at the last neighbour build, lay within reach + skin of the surface where the body was
-// when the list was made. A particle moves at most skin/2 from its build position before the
-// neighbour list is rebuilt, and the body list is redone whenever the body could have moved skin/2
-// (its translation plus its turn times the surface's distance from the axis), so no other particle
-// can come within reach. Bed, reservoir and piston are each near a small part of the powder; the
-// body loop visits these particles only. Plane walls keep the same lists (a plane moves like a
-// body without a turn), so a floor no longer looks at every particle of a deep bed at every step.
+// it was at the last neighbour build carried along by the drift frame (dem/drift_frame.hpp) to
+// when the list is made, lay within reach + skin of the surface where the body was then. A
+// particle moves at most skin/2 from its build position in that frame before the neighbour list is
+// rebuilt, and the body list is redone whenever the body could have moved skin/2 relative to the
+// frame (its translation less the frame's plus its turn times the surface's distance from the
+// axis), so no other particle can come within reach. Bed, reservoir and piston are each near a
+// small part of the powder; the body loop visits these particles only. Plane walls keep the same
+// lists (a plane moves like a body without a turn), so a floor no longer looks at every particle of
+// a deep bed at every step.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -20,24 +22,27 @@ namespace spreadsim::dem {
 // (through the body's reference point). Infinite where the answer is not bounded.
 double rotation_lever(const BodySurface& surface, const Vec3& axis);
 
-// An upper bound of how far any point of the surface moved between two states of its body.
+// An upper bound of how far any point of the surface moved between two states of its body,
+// relative to a frame that moved by `frame_moved` meanwhile (dem/drift_frame.hpp).
 inline double surface_displacement(const motion::BodyState& from, const motion::BodyState& to,
-                                   double lever) {
+                                   double lever, const Vec3& frame_moved) {
   const double turn = std::abs(to.angle - from.angle);
-  return norm(to.position - from.position) + (turn > 0.0 ? turn * lever : 0.0);
+  return norm(to.position - from.position - frame_moved) + (turn > 0.0 ? turn * lever : 0.0);
 }
 
 // One range's candidates for one body: ascending indices within the range's rows.
 struct BodyCandidates {
   std::vector<std::uint32_t> particles;
   motion::BodyState state;            // where the body was when they were found
+  Vec3 frame_shift;                   // and the drift frame's shift since the build then
   std::int64_t neighbour_build = -1;  // the list build whose positions they were found from
   long begin = 0, end = 0;            // the particle range they cover
 
   bool still_valid(std::int64_t build, long range_begin, long range_end,
-                   const motion::BodyState& now, double lever, double skin) const {
+                   const motion::BodyState& now, const Vec3& shift, double lever,
+                   double skin) const {
     return build == neighbour_build && range_begin == begin && range_end == end &&
-           surface_displacement(state, now, lever) <= 0.5 * skin;
+           surface_displacement(state, now, lever, shift - frame_shift) <= 0.5 * skin;
   }
 };
 

@@ -41,12 +41,14 @@ void CpuForceLoop::refresh_close_pairs(int range, std::uint32_t row_begin, std::
     history.push_back(nl.history[k]);
   }
   // The positions the drift measures from, and how far the farthest lies from its build position
-  // (see squared_drift_needing_a_test).
+  // (see squared_drift_needing_a_test), both in the drift frame.
   const std::vector<Vec3>& built = nl.positions_at_build();
+  const Vec3 shift = frame_.shift();
   double farthest = 0.0;  // squared
   for (std::uint32_t i = row_begin; i < row_end; ++i) {
-    close_pairs_.position_at_refresh[i] = p.position[i];
-    farthest = std::max(farthest, norm_squared(p.position[i] - built[i]));
+    const Vec3 reference = p.position[i] - shift;
+    close_pairs_.position_at_refresh[i] = reference;
+    farthest = std::max(farthest, norm_squared(reference - built[i]));
   }
   close_pairs_.farthest_from_build[range] = std::sqrt(farthest);
 }
@@ -77,10 +79,11 @@ std::vector<std::uint32_t> CpuForceLoop::pairs_of_moved_particles(std::uint32_t 
 }
 
 // Whether listed pair k must stay in the set: its particles' references, as they are once the
-// moved particles take their positions now, lie within the reach bound plus the margin.
-bool CpuForceLoop::references_within_margin(std::uint32_t k) const {
-  const auto reference = [&](std::uint32_t i) -> const Vec3& {
-    return close_pairs_.is_moved[i] ? world_.particles.position[i]
+// moved particles take their positions now (in the drift frame), lie within the reach bound plus
+// the margin.
+bool CpuForceLoop::references_within_margin(std::uint32_t k, const Vec3& shift) const {
+  const auto reference = [&](std::uint32_t i) {
+    return close_pairs_.is_moved[i] ? world_.particles.position[i] - shift
                                     : close_pairs_.position_at_refresh[i];
   };
   const auto& nl = neighbours_;
@@ -96,13 +99,14 @@ void CpuForceLoop::refresh_close_pairs_near_moved(int range, std::uint32_t row_b
   std::vector<ClosePair>& close = close_pairs_.per_range[range];
   std::vector<ContactHistory>& history = close_pairs_.history[range];
   std::vector<std::uint32_t> entering;
+  const Vec3 shift = frame_.shift();
   auto in_set = close.begin();
   for (const std::uint32_t k : pairs_of_moved_particles(row_begin, row_end)) {
     in_set = std::lower_bound(
         in_set, close.end(), k,
         [](const ClosePair& pair, std::uint32_t index) { return pair.index < index; });
     const bool listed = in_set != close.end() && in_set->index == k;
-    if (!listed && references_within_margin(k)) entering.push_back(k);
+    if (!listed && references_within_margin(k, shift)) entering.push_back(k);
   }
   insert_close_pairs(entering, close, history);
   // The moved particles' references become their positions now: the farthest a reference of the
@@ -110,7 +114,7 @@ void CpuForceLoop::refresh_close_pairs_near_moved(int range, std::uint32_t row_b
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   double farthest = close_pairs_.farthest_from_build[range];
   for (const std::uint32_t i : moved_in_rows(row_begin, row_end))
-    farthest = std::max(farthest, norm(world_.particles.position[i] - built[i]));
+    farthest = std::max(farthest, norm(world_.particles.position[i] - shift - built[i]));
   close_pairs_.farthest_from_build[range] = farthest;
 }
 
@@ -143,7 +147,8 @@ void CpuForceLoop::find_moved_particles() {
   auto& sets = close_pairs_;
   const auto at_most =
       static_cast<std::size_t>(kMostParticlesMoved * static_cast<double>(world_.particles.size()));
-  auto moved = particles_beyond(kMovedShareOfLimit, sets, world_.particles.position, at_most);
+  auto moved = particles_beyond(kMovedShareOfLimit, sets, world_.particles.position, frame_.shift(),
+                                at_most);
   if (!moved) {
     sets.stale = true;
     return;
@@ -157,8 +162,9 @@ void CpuForceLoop::find_moved_particles() {
 // After the forces, once every range has read the references as they were.
 void CpuForceLoop::take_references_of_moved_particles() {
   auto& sets = close_pairs_;
+  const Vec3 shift = frame_.shift();
   for (const std::uint32_t i : sets.moved) {
-    sets.position_at_refresh[i] = world_.particles.position[i];
+    sets.position_at_refresh[i] = world_.particles.position[i] - shift;
     sets.is_moved[i] = 0;
   }
   sets.moved.clear();

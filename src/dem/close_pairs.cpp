@@ -13,11 +13,11 @@ void PartnerIndex::build(const std::vector<std::uint32_t>& partner, std::size_t 
 
 std::optional<std::vector<std::uint32_t>> particles_beyond(double share, const ClosePairs& sets,
                                                            const std::vector<Vec3>& position,
-                                                           std::size_t at_most) {
+                                                           const Vec3& shift, std::size_t at_most) {
   const double limit = share * share * sets.limit_squared();
   std::vector<std::uint32_t> moved;
   for (std::uint32_t i = 0; i < position.size(); ++i)
-    if (norm_squared(position[i] - sets.position_at_refresh[i]) > limit) {
+    if (norm_squared(position[i] - shift - sets.position_at_refresh[i]) > limit) {
       if (moved.size() == at_most) return std::nullopt;
       moved.push_back(i);
     }

@@ -71,7 +71,8 @@ struct ClosePairs {
   std::vector<OwnCacheLines<std::vector<ClosePair>>> per_range;
   // Beside each entry of per_range: its pair's history, live while the list marks it touching.
   std::vector<OwnCacheLines<std::vector<ContactHistory>>> history;
-  std::vector<Vec3> position_at_refresh;  // each particle's reference
+  // Each particle's reference: its position then less the drift frame's shift then.
+  std::vector<Vec3> position_at_refresh;
   // Per range: the farthest any of its particles lay from its position at the neighbour build
   // when the set was made.
   std::vector<double> farthest_from_build;
@@ -106,10 +107,11 @@ inline constexpr double kMovedShareOfLimit = 0.5;
 // Beyond this share of the particles moved, a set is made from the whole list.
 inline constexpr double kMostParticlesMoved = 0.25;
 
-// The particles that have moved further than `share` of the set's limit from their references,
-// ascending; none when more than `at_most` have (the search stops there).
+// The particles that have moved further than `share` of the set's limit from their references
+// (positions less the drift frame's `shift`, dem/drift_frame.hpp), ascending; none when more than
+// `at_most` have (the search stops there).
 std::optional<std::vector<std::uint32_t>> particles_beyond(double share, const ClosePairs& sets,
                                                            const std::vector<Vec3>& position,
-                                                           std::size_t at_most);
+                                                           const Vec3& shift, std::size_t at_most);
 
 }  // namespace spreadsim::dem

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/state_format.hpp"
 #include "dem/threading.hpp"
 #include "dem/work_split.hpp"
 
@@ -62,6 +63,11 @@ void CpuForceLoop::rebuild() {
   }
   balance_ranges();  // weighs the body contacts of the rows as they now are
   close_pairs_.stale = true;
+  frame_ = {world_.settings.drift_frame
+                ? common_drift_per_step(world_.particles.velocity, world_.settings.domain.periodic,
+                                        world_.time_step)
+                : Vec3{},
+            0};
 }
 
 Moved CpuForceLoop::kick_and_drift(int kicks) {
@@ -69,6 +75,8 @@ Moved CpuForceLoop::kick_and_drift(int kicks) {
   const Kick kick = half_kick();
   Vec3* const position = world_.particles.position.data();
   const double dt = world_.time_step;
+  ++frame_.steps;  // the positions of the step's end
+  const Vec3 shift = frame_.shift();
   // The thresholds in locals too: a position store could alias the members they come from.
   const Vec3* const built = neighbours_.positions_at_build().data();
   const Vec3* const refreshed = close_pairs_.position_at_refresh.data();
@@ -92,7 +100,7 @@ Moved CpuForceLoop::kick_and_drift(int kicks) {
       const Vec3 x = drifted(position[i], kick(i, times), dt);
       position[i] = x;
       if (!check_margin) return;
-      const double moved = norm_squared(x - refreshed[i]);
+      const double moved = norm_squared(x - shift - refreshed[i]);
       margin |= moved > margin_limit;
       suspect |= moved > needs_a_test_beyond;
     };
@@ -104,7 +112,7 @@ Moved CpuForceLoop::kick_and_drift(int kicks) {
     beyond_margin |= margin;
     if (suspect)
       for (long i = begin; i < end; ++i)
-        beyond_skin |= norm_squared(position[i] - built[i]) > skin_limit;
+        beyond_skin |= norm_squared(position[i] - shift - built[i]) > skin_limit;
   }
   return {beyond_skin != 0, beyond_margin != 0};
 }
@@ -346,8 +354,9 @@ const BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const S
 }
 
 // The range's candidates for a boundary (dem/body_candidates.hpp), found again when the neighbour
-// list was rebuilt, the range's rows changed or the boundary moved half the skin since they were
-// found. `near(built, margin)` says whether a particle built there may come within `margin` of it.
+// list was rebuilt, the range's rows changed or the boundary moved half the skin relative to the
+// drift frame since they were found. `near(at, margin)` says whether a particle whose build
+// position the frame has carried to `at` may come within `margin` of it.
 template <typename Law, typename Near>
 const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t boundary,
                                                     const motion::BodyState& now, double lever,
@@ -355,18 +364,20 @@ const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t bound
   const auto& p = world_.particles;
   BodyCandidates& c = boundary_candidates_[range][boundary];
   const double skin = world_.settings.neighbours.skin;
-  if (c.still_valid(neighbours_.builds(), begin, end, now, lever, skin)) return c;
+  const Vec3 shift = frame_.shift();
+  if (c.still_valid(neighbours_.builds(), begin, end, now, shift, lever, skin)) return c;
   const ContactParameters& params = world_.wall_parameters[boundary];
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   c.particles.clear();
   for (long i = begin; i < end; ++i) {
     const double margin = p.radius[i] + Law::reach(p.radius[i], params) + skin;
-    if (!world_.settings.candidate_lists || near(built[i], margin))
+    if (!world_.settings.candidate_lists || near(built[i] + shift, margin))
       c.particles.push_back(static_cast<std::uint32_t>(i));
     else
       world_.wall_touching[boundary][i] = 0;
   }
   c.state = now;
+  c.frame_shift = shift;
   c.neighbour_build = neighbours_.builds();
   c.begin = begin;
   c.end = end;
@@ -630,9 +641,11 @@ void CpuForceLoop::save(BinaryWriter& out) const {
   return_history(list);
   list.save(out);
   out.array(row_costs_);
+  out.value(frame_.per_step);
+  out.value(frame_.steps);
 }
 
-void CpuForceLoop::restore(BinaryReader& in, bool with_ranges) {
+void CpuForceLoop::restore(BinaryReader& in, std::uint64_t format) {
   const std::size_t n = world_.particles.size();
   neighbours_.load(in);
   close_pairs_.clear_sets();  // of the list before, with its history
@@ -640,9 +653,14 @@ void CpuForceLoop::restore(BinaryReader& in, bool with_ranges) {
   neighbours_.refresh_owners();
   row_costs_.clear();
   saved_range_bounds_.clear();
-  if (!with_ranges) {
+  frame_ = {};  // at rest until the next build, as the run that saved a format before 5 was
+  if (format > kStateFormatWithRanges) {
     in.array(row_costs_);
     if (row_costs_.size() != n) throw Error(in.source() + ": inconsistent row costs");
+    if (format > kStateFormatWithoutFrame) {
+      frame_.per_step = in.value<Vec3>();
+      frame_.steps = in.value<std::int64_t>();
+    }
     return;
   }
   in.array(saved_range_bounds_);

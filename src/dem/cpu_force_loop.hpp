@@ -13,6 +13,7 @@
 #include "dem/body_candidates.hpp"
 #include "dem/close_pairs.hpp"
 #include "dem/contact_law.hpp"
+#include "dem/drift_frame.hpp"
 #include "dem/kernels/verlet.hpp"
 #include "dem/neighbour_list.hpp"
 #include "dem/pair_batch.hpp"
@@ -37,12 +38,13 @@ class CpuForceLoop {
   // closing half kick of the step from the thread that added its deferred loads.
   void compute_forces(bool close_step = false);
 
-  // The loop's part of a checkpoint: the neighbour list with the pairs' contact history, and the
-  // rows' estimated work (nothing that depends on the thread count).
+  // The loop's part of a checkpoint: the neighbour list with the pairs' contact history, the
+  // rows' estimated work and the drift frame (nothing that depends on the thread count).
   void save(BinaryWriter& out) const;
-  // Reads what save wrote (format 4), or a list and the thread ranges (`with_ranges`: formats 2
-  // and 3); then, once the world is restored, resume() splits the rows.
-  void restore(BinaryReader& in, bool with_ranges);
+  // Reads what save wrote in checkpoint format `format` (from 5 on with the drift frame, from 4 on
+  // with the rows' work; before, the thread ranges); then, once the world is restored, resume()
+  // splits the rows.
+  void restore(BinaryReader& in, std::uint64_t format);
   void resume();
 
   const NeighbourList& neighbours() const { return neighbours_; }
@@ -79,7 +81,7 @@ class CpuForceLoop {
                                                std::uint32_t row_end) const;
   std::vector<std::uint32_t> pairs_of_moved_particles(std::uint32_t row_begin,
                                                       std::uint32_t row_end) const;
-  bool references_within_margin(std::uint32_t k) const;
+  bool references_within_margin(std::uint32_t k, const Vec3& shift) const;
   void refresh_close_pairs_near_moved(int range, std::uint32_t row_begin, std::uint32_t row_end);
   void insert_close_pairs(const std::vector<std::uint32_t>& entering, std::vector<ClosePair>& close,
                           std::vector<ContactHistory>& history) const;
@@ -174,6 +176,8 @@ class CpuForceLoop {
   World& world_;
   AnyContactLaw law_;
   NeighbourList neighbours_;
+  // The frame the drift since the build is measured in, chosen at each build (drift_frame.hpp).
+  DriftFrame frame_;
   // Each row's estimated force work at the last rebuild (see work_split.hpp), kept with the list
   // in a checkpoint: a restart on as many threads splits the rows, and so sums, as the run did.
   std::vector<double> row_costs_;

@@ -11,6 +11,7 @@
 #include "core/binary_archive.hpp"
 #include "dem/cpu_force_loop.hpp"
 #include "dem/simulation_settings.hpp"
+#include "dem/state_format.hpp"
 #include "dem/world.hpp"
 
 namespace spreadsim::dem {
@@ -20,14 +21,6 @@ struct StepCounters {
   std::int64_t neighbour_builds = 0;
   std::int64_t particles_removed = 0;
 };
-
-// Formats of the checkpoint state: 4 holds the rows' estimated work in place of the thread
-// ranges of 3, which added the driven axes' states to 2.
-inline constexpr std::uint64_t kStateFormat = 4;
-inline constexpr std::uint64_t kStateFormatWithRanges = 3;
-inline constexpr std::uint64_t kStateFormatWithoutAxes = 2;
-// Throws unless a checkpoint's `format` is one this spreadsim reads.
-void check_state_format(const BinaryReader& in, std::uint64_t format);
 
 template <ForceBackend Backend>
 class BasicSimulation {
@@ -82,7 +75,7 @@ class BasicSimulation {
     const auto format = in.value<std::uint64_t>();
     check_state_format(in, format);
     world_->restore_particles(in);
-    backend_.restore(in, format <= kStateFormatWithRanges);
+    backend_.restore(in, format);
     world_->restore_boundaries(in, format != kStateFormatWithoutAxes);
     backend_.resume();
   }

@@ -26,6 +26,10 @@ struct SimulationSettings {
   // The force loop looks only at the pairs that can come within reach soon (dem/close_pairs.hpp).
   // Off, it looks at every listed pair at every step: the same results, for comparison.
   bool close_pair_sets = true;
+  // The drift since the neighbour build is measured in a frame moving with most of the powder
+  // (dem/drift_frame.hpp). Off, at rest: more rebuilds, the same contacts (not the same bits:
+  // lists built at other steps sum the forces in another order).
+  bool drift_frame = true;
 };
 
 // The neighbour settings with the pair reach of the material's contact law filled in.
