@@ -33,6 +33,18 @@ std::vector<std::string> workload_names() {
   return names;
 }
 
+// Per body: the particles its candidate lists hold and those touching it, after the last step.
+void print_boundary_contacts(const dem::Simulation& sim) {
+  const dem::World& world = sim.world();
+  for (std::size_t m = 0; m < world.meshes.size(); ++m) {
+    const std::size_t boundary = world.walls.size() + m;
+    const auto& touching = world.wall_touching[boundary];
+    std::printf("body_%s: %zu candidates, %zu touching\n", world.meshes[m].name.c_str(),
+                sim.candidate_count(boundary),
+                static_cast<std::size_t>(std::count(touching.begin(), touching.end(), 1)));
+  }
+}
+
 // Times `steps` after `warmup` untimed ones (as the peers' inputs do) and prints the figures.
 void time_and_report(dem::Simulation& sim, const BenchArguments& args, long steps,
                      const std::string& source) {
@@ -63,6 +75,7 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
   std::printf("neighbour_pairs: %zu\n", sim.neighbours().pair_count());
   std::printf("close_pairs: %zu\n", sim.close_pair_count());
   std::printf("touching_pairs: %zu\n", sim.touching_pairs());
+  print_boundary_contacts(sim);
   std::printf("wall_time_s: %.3f\n", seconds);
   std::printf("kinetic_energy_j: %.6e\n", sim.particles().kinetic_energy());
   std::printf("rotational_energy_j: %.6e\n", sim.particles().rotational_energy());
