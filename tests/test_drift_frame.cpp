@@ -100,14 +100,10 @@ Simulation lifting(bool drift_frame, bool into_a_tool) {
 Lift lift(bool drift_frame, bool into_a_tool) {
   Simulation sim = lifting(drift_frame, into_a_tool);
   sim.run(kLiftSteps);
-  const auto contacts = [&](std::size_t wall) {
-    const auto& touching = sim.world().wall_touching[wall];
-    return static_cast<std::size_t>(std::count(touching.begin(), touching.end(), 1));
-  };
   return {sim.particles(),
           sim.touching_pairs(),
-          contacts(0),
-          contacts(1),
+          sim.world().touching(0),
+          sim.world().touching(1),
           sim.counters().neighbour_builds,
           sim.close_pair_refreshes(),
           sim.close_pair_refreshes_near_moved()};

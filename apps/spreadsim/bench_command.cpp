@@ -38,10 +38,8 @@ void print_boundary_contacts(const dem::Simulation& sim) {
   const dem::World& world = sim.world();
   for (std::size_t m = 0; m < world.meshes.size(); ++m) {
     const std::size_t boundary = world.walls.size() + m;
-    const auto& touching = world.wall_touching[boundary];
     std::printf("body_%s: %zu candidates, %zu touching\n", world.meshes[m].name.c_str(),
-                sim.candidate_count(boundary),
-                static_cast<std::size_t>(std::count(touching.begin(), touching.end(), 1)));
+                sim.candidate_count(boundary), world.touching(boundary));
   }
 }
 

@@ -51,6 +51,11 @@ double World::stable_time_step() const {
   return default_time_step(settings.material, particles.smallest_mass());
 }
 
+std::size_t World::touching(std::size_t boundary) const {
+  const std::vector<std::uint8_t>& flags = wall_touching[boundary];
+  return static_cast<std::size_t>(std::count(flags.begin(), flags.end(), std::uint8_t{1}));
+}
+
 std::vector<std::uint32_t> World::particles_to_keep() const {
   const auto& regions = settings.keep_regions;
   std::vector<std::uint32_t> keep;

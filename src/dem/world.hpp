@@ -48,6 +48,8 @@ struct alignas(64) World {
   std::int64_t removed = 0;
 
   double stable_time_step() const;
+  // How many particles touch boundary `boundary` (plane walls, then bodies) at present.
+  std::size_t touching(std::size_t boundary) const;
   // Indices of the particles inside the keep regions (empty when there are none: keep all).
   std::vector<std::uint32_t> particles_to_keep() const;
   // Each particle's surface-energy factor from its id, when the material scatters them: the same
