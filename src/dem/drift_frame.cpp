@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include "dem/threading.hpp"
 
@@ -29,13 +30,17 @@ Vec3 median_velocity(const std::vector<Vec3>& velocity) {
   return {median_of(std::move(x)), median_of(std::move(y)), median_of(std::move(z))};
 }
 
-double fastest_squared(const std::vector<Vec3>& velocity, const Vec3& relative_to) {
-  double fastest = 0.0;
+// The fastest particle's squared speed relative to `median` and at rest, in one pass.
+std::pair<double, double> fastest_squared(const std::vector<Vec3>& velocity, const Vec3& median) {
+  double relative = 0.0, at_rest = 0.0;
   const auto n = static_cast<std::int64_t>(velocity.size());
-#pragma omp parallel for reduction(max : fastest) if (worth_threading(velocity.size()))
-  for (std::int64_t i = 0; i < n; ++i)
-    fastest = std::max(fastest, norm_squared(velocity[static_cast<std::size_t>(i)] - relative_to));
-  return fastest;
+#pragma omp parallel for reduction(max : relative, at_rest) if (worth_threading(velocity.size()))
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3& v = velocity[static_cast<std::size_t>(i)];
+    relative = std::max(relative, norm_squared(v - median));
+    at_rest = std::max(at_rest, norm_squared(v));
+  }
+  return {relative, at_rest};
 }
 
 }  // namespace
@@ -47,8 +52,8 @@ Vec3 common_drift_per_step(const std::vector<Vec3>& velocity, const std::array<b
   if (periodic[0]) median.x = 0.0;
   if (periodic[1]) median.y = 0.0;
   if (periodic[2]) median.z = 0.0;
-  const double relative = fastest_squared(velocity, median);
-  const bool no_faster = relative <= fastest_squared(velocity, {});
+  const auto [relative, at_rest] = fastest_squared(velocity, median);
+  const bool no_faster = relative <= at_rest;
   const bool together = norm_squared(median) >= 0.25 * relative;
   return no_faster && together ? dt * median : Vec3{};
 }
