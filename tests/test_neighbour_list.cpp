@@ -38,6 +38,35 @@ GasInBox gas_along(int count, double size, int axis, int copies, std::array<bool
   return gas;
 }
 
+// The list holds each pair within reach plus skin once, through the nearest periodic image, and
+// no other; returns how many it holds.
+std::size_t expect_brute_force_list(ParticleStore& p, const Domain& box,
+                                    const NeighbourSettings& s) {
+  NeighbourList list;
+  list.build(p, box, s);
+  std::set<std::pair<std::int64_t, std::int64_t>> listed;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list.partner[k];
+      const auto key = std::minmax(p.id[i], p.id[j]);
+      EXPECT_TRUE(listed.insert(key).second) << "pair listed twice";
+      const Vec3 d = p.position[j] + list.image_shift(list.image[k]) - p.position[i];
+      EXPECT_NEAR(norm(d), norm(minimum_image(p.position[j] - p.position[i], box)), 1e-15);
+    }
+  std::size_t expected = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double reach = ri + rj + s.cutoff_relative * ri * rj / (ri + rj) + s.skin;
+      if (norm(minimum_image(p.position[j] - p.position[i], box)) < reach) {
+        ++expected;
+        EXPECT_TRUE(listed.count(std::minmax(p.id[i], p.id[j]))) << "missing pair";
+      }
+    }
+  EXPECT_EQ(listed.size(), expected);
+  return expected;
+}
+
 // The cell index lays the axis the particles span most slowest: each stretched axis in turn, so
 // that every order of the axes is tried.
 TEST(NeighbourList, MatchesBruteForceIncludingPeriodicImages) {
@@ -49,30 +78,25 @@ TEST(NeighbourList, MatchesBruteForceIncludingPeriodicImages) {
       NeighbourSettings s;
       s.skin = 4e-6;
       s.cutoff_relative = 0.01;
-      NeighbourList list;
-      list.build(p, box, s);
-      std::set<std::pair<std::int64_t, std::int64_t>> listed;
-      for (std::uint32_t i = 0; i < p.size(); ++i)
-        for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
-          const std::uint32_t j = list.partner[k];
-          const auto key = std::minmax(p.id[i], p.id[j]);
-          EXPECT_TRUE(listed.insert(key).second) << "pair listed twice";
-          const Vec3 d = p.position[j] + list.image_shift(list.image[k]) - p.position[i];
-          EXPECT_NEAR(norm(d), norm(minimum_image(p.position[j] - p.position[i], box)), 1e-15);
-        }
-      std::size_t expected = 0;
-      for (std::uint32_t i = 0; i < p.size(); ++i)
-        for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-          const double ri = p.radius[i], rj = p.radius[j];
-          const double reach = ri + rj + 0.01 * ri * rj / (ri + rj) + s.skin;
-          if (norm(minimum_image(p.position[j] - p.position[i], box)) < reach) {
-            ++expected;
-            EXPECT_TRUE(listed.count(std::minmax(p.id[i], p.id[j]))) << "missing pair";
-          }
-        }
-      EXPECT_EQ(listed.size(), expected);
-      EXPECT_GT(expected, 30u);
+      EXPECT_GT(expect_brute_force_list(p, box, s), 30u);
     }
+}
+
+// Three cells along each axis, the fewest a periodic axis may have: the cells ahead of a cell then
+// wrap, and a stencil's cells on one image follow each other in the cell index across the rows of
+// the grid, where the search takes them as one run.
+TEST(NeighbourList, MatchesBruteForceThreeCellsAcross) {
+  NeighbourSettings s;
+  s.skin = 4e-6;
+  s.cutoff_relative = 0.01;
+  const double cell = cell_size_for(18e-6, s);
+  for (const bool periodic : {false, true}) {
+    SCOPED_TRACE(periodic ? "periodic" : "walled");
+    ParticleStore p = test::random_gas(50, 3.05 * cell, 5, 0.0, 0.0);
+    const Domain box{
+        {0, 0, 0}, {3.05 * cell, 3.05 * cell, 3.05 * cell}, {periodic, periodic, false}};
+    EXPECT_GT(expect_brute_force_list(p, box, s), 20u);
+  }
 }
 
 // Rows split into contiguous thread ranges are then slabs across the longest extent, and a

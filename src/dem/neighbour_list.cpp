@@ -80,6 +80,27 @@ std::optional<std::pair<std::uint32_t, std::uint8_t>> NeighbourList::neighbour_c
   return std::pair{cell_index(at), image_code(wrap[0], wrap[1], wrap[2])};
 }
 
+// Consecutive cells of the stencil that follow each other in the cell index and are seen through
+// the same image hold their candidates side by side: one run each, tested in one pass, in the
+// order cell by cell would (so the list is the same).
+NeighbourList::ForwardRuns NeighbourList::forward_runs(
+    std::uint32_t home, const std::array<std::array<int, 3>, 13>& stencil,
+    const Domain& domain) const {
+  const std::array<int, 3> at = cell_coordinates(home);
+  ForwardRuns runs;
+  for (const auto& offset : stencil) {
+    const auto neighbour = neighbour_cell(at, offset, domain);
+    if (!neighbour) continue;
+    const auto [cell, image] = *neighbour;
+    CellRun* last = runs.count > 0 ? &runs.run[runs.count - 1] : nullptr;
+    if (last && last->image == image && last->last_cell + 1 == cell)
+      last->last_cell = cell;
+    else
+      runs.run[runs.count++] = {cell, cell, image};
+  }
+  return runs;
+}
+
 void NeighbourList::setup_grid(const Domain& domain, double cell_size,
                                const std::vector<Vec3>& positions) {
   for (int axis = 0; axis < 3; ++axis) {
@@ -279,13 +300,13 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   std::uint32_t largest_cell = 0;
   for (std::size_t c = 0; c < cell_count; ++c)
     largest_cell = std::max(largest_cell, start[c + 1] - start[c]);
-  // The candidates of cell `other` seen through periodic image `code`, in cell order; in the home
-  // cell only those after i (each pair once).
-  const auto add_near_in_cell = [&](std::uint32_t i, std::uint32_t other, std::uint8_t code,
-                                    std::uint32_t* hits, BuildScratch::Rows& rows) {
+  // The candidates in cell order from position `begin` to `end`, seen through periodic image
+  // `code`; in the home cell only those after i (each pair once).
+  const auto add_near_in = [&](std::uint32_t i, std::uint32_t begin, std::uint32_t end,
+                               std::uint8_t code, bool home, std::uint32_t* hits,
+                               BuildScratch::Rows& rows) {
     const CandidateTest test{position[i] - shifts_[code], radius[i], reach_bound, settings.skin};
-    const std::uint32_t found = near_candidates(cells, start[other], start[other + 1], test, hits);
-    const bool home = code == image_code(0, 0, 0) && other == cell[i];
+    const std::uint32_t found = near_candidates(cells, begin, end, test, hits);
     for (std::uint32_t h = 0; h < found; ++h) {
       const std::uint32_t j = members[hits[h]];
       if (!home || j > i) add_if_near(i, j, code, rows);
@@ -294,14 +315,20 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   std::vector<std::uint32_t>& row_end = scratch_.row_end;
   row_end.resize(n);
   const auto search_rows = [&](std::uint32_t first, std::uint32_t last, BuildScratch::Rows& rows) {
-    std::vector<std::uint32_t> hits(largest_cell);
+    std::vector<std::uint32_t> hits(stencil.size() * largest_cell);
+    ForwardRuns runs;
+    std::uint32_t runs_of = ~std::uint32_t{0};  // the home cell `runs` are of
     for (std::uint32_t i = first; i < last; ++i) {
       const std::uint32_t c = cell[i];
-      const std::array<int, 3> home = cell_coordinates(c);
-      add_near_in_cell(i, c, image_code(0, 0, 0), hits.data(), rows);
-      for (const auto& offset : stencil)
-        if (const auto neighbour = neighbour_cell(home, offset, domain))
-          add_near_in_cell(i, neighbour->first, neighbour->second, hits.data(), rows);
+      // Particles in cell order share their home cell with the rows before them.
+      if (c != runs_of) runs = forward_runs(c, stencil, domain);
+      runs_of = c;
+      add_near_in(i, start[c], start[c + 1], image_code(0, 0, 0), true, hits.data(), rows);
+      for (std::size_t r = 0; r < runs.count; ++r) {
+        const CellRun& run = runs.run[r];
+        add_near_in(i, start[run.first_cell], start[run.last_cell + 1], run.image, false,
+                    hits.data(), rows);
+      }
       row_end[i] = static_cast<std::uint32_t>(rows.partner.size());
     }
   };

@@ -108,6 +108,18 @@ class NeighbourList {
   std::optional<std::pair<std::uint32_t, std::uint8_t>> neighbour_cell(
       const std::array<int, 3>& home, const std::array<int, 3>& offset, const Domain& domain) const;
   std::vector<std::uint32_t> cell_of(const ParticleStore& particles, const Domain& domain) const;
+  // Cells first_cell to last_cell, consecutive in the cell index, seen through one periodic image.
+  struct CellRun {
+    std::uint32_t first_cell, last_cell;
+    std::uint8_t image;
+  };
+  struct ForwardRuns {
+    std::array<CellRun, 13> run;
+    std::size_t count = 0;
+  };
+  // The cells of `stencil` (the 13 ahead) around cell `home`, in the stencil's order, as runs.
+  ForwardRuns forward_runs(std::uint32_t home, const std::array<std::array<int, 3>, 13>& stencil,
+                           const Domain& domain) const;
 
   // What a build works in, kept from build to build so that its memory is not taken anew (and
   // faulted in) each time; not part of the list's state.
