@@ -50,6 +50,7 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
   const auto builds_before = sim.counters().neighbour_builds;
   const auto refreshes_before = sim.close_pair_refreshes();
   const auto local_refreshes_before = sim.close_pair_refreshes_near_moved();
+  const double rebuild_seconds_before = sim.rebuild_seconds();
   const auto removed_before = sim.counters().particles_removed;
   const double n = static_cast<double>(sim.particles().size());
   const double t0 = sim.time();
@@ -63,8 +64,11 @@ void time_and_report(dem::Simulation& sim, const BenchArguments& args, long step
   std::printf("particles_removed: %lld\n",
               static_cast<long long>(sim.counters().particles_removed - removed_before));
   std::printf("timed_steps: %ld\n", steps);
-  std::printf("neighbour_builds: %lld\n",
-              static_cast<long long>(sim.counters().neighbour_builds - builds_before));
+  const auto builds = sim.counters().neighbour_builds - builds_before;
+  const double rebuild_seconds = sim.rebuild_seconds() - rebuild_seconds_before;
+  std::printf("neighbour_builds: %lld\n", static_cast<long long>(builds));
+  std::printf("neighbour_build_wall_s: %.3f (%.2f ms a build)\n", rebuild_seconds,
+              builds > 0 ? 1e3 * rebuild_seconds / static_cast<double>(builds) : 0.0);
   std::printf("close_pair_refreshes: %lld\n",
               static_cast<long long>(sim.close_pair_refreshes() - refreshes_before));
   std::printf(

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -43,6 +44,7 @@ CpuForceLoop::CpuForceLoop(World& world)
 }
 
 void CpuForceLoop::rebuild() {
+  const auto start = std::chrono::steady_clock::now();
   // The list carries the history over; the sets are then of another list.
   return_history(neighbours_);
   close_pairs_.clear_sets();
@@ -68,6 +70,8 @@ void CpuForceLoop::rebuild() {
                                         world_.time_step)
                 : Vec3{},
             0};
+  rebuild_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 Moved CpuForceLoop::kick_and_drift(int kicks) {

@@ -61,6 +61,9 @@ class CpuForceLoop {
   const ClosePairs& close_pairs() const { return close_pairs_; }
   std::int64_t close_pair_refreshes() const { return close_pair_refreshes_; }
   std::int64_t close_pair_refreshes_near_moved() const { return close_pair_refreshes_near_moved_; }
+  // Wall time spent in rebuild() by this loop (the sets made from the whole list afterwards are
+  // part of the next forces).
+  double rebuild_seconds() const { return rebuild_seconds_; }
 
  private:
   template <typename Normal>
@@ -201,6 +204,7 @@ class CpuForceLoop {
   std::vector<OwnCacheLines<std::vector<DeferredLoad>>> deferred_loads_;
   std::int64_t close_pair_refreshes_ = 0;
   std::int64_t close_pair_refreshes_near_moved_ = 0;
+  double rebuild_seconds_ = 0.0;
 };
 
 static_assert(ForceBackend<CpuForceLoop>);

@@ -98,6 +98,8 @@ class BasicSimulation {
   std::int64_t close_pair_refreshes_near_moved() const {
     return backend_.close_pair_refreshes_near_moved();
   }
+  // Wall time the neighbour-list rebuilds took (not saved with the state).
+  double rebuild_seconds() const { return backend_.rebuild_seconds(); }
 
  private:
   // On the heap, so that the backend's reference to it stays valid when the Simulation moves.
