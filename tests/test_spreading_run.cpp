@@ -214,6 +214,14 @@ TEST_F(SpreadingCli, PauseAndRestartFromTheCommandLine) {
             std::string::npos);
   EXPECT_NE(run("run --restart " + (dir_ / "nothing").string()), 0);
   EXPECT_NE(stderr_text().find("no unfinished run"), std::string::npos) << stderr_text();
+  // A copy of the work folder without its suffix is named back, not taken for a finished run's.
+  std::filesystem::copy(dir_ / "cli.partial", dir_ / "copied",
+                        std::filesystem::copy_options::recursive);
+  EXPECT_EQ(run("run --restart " + (dir_ / "copied").string()), 1);
+  EXPECT_NE(stderr_text().find("rename it to " + (dir_ / "copied.partial").string()),
+            std::string::npos)
+      << stderr_text();
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "copied.partial"));
 }
 
 // A run with the tool vibrating vertically a quarter period ahead and the plate vibrating too,

@@ -81,6 +81,22 @@ void print_check(const process::ScenarioCheck& check) {
             << " steps; nothing was run\n";
 }
 
+// A work folder copied or renamed without its `.partial` is taken for the finished run's name,
+// whose work folder is then missing: say what to call it instead.
+void refuse_a_work_folder_renamed(const std::filesystem::path& given,
+                                  const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const fs::path work = out.string() + ".partial";
+  if (fs::is_directory(work) || !fs::is_regular_file(given / "checkpoint.bin") ||
+      !fs::is_regular_file(given / "scenario.toml"))
+    return;
+  throw Error(given.string() +
+              " holds an unfinished run, but a run's work folder is named after the run with "
+              ".partial: rename it to " +
+              work.string() + " and continue with --restart " + work.string() +
+              " (the finished run then goes to " + out.string() + ")");
+}
+
 void restart(const RunArguments& args) {
   if (!args.scenario.empty() || !args.overrides.empty() || !args.unset.empty())
     throw Error(
@@ -92,6 +108,7 @@ void restart(const RunArguments& args) {
     throw Error("--restart " + args.restart + " finishes into " + out.string() +
                 ", its folder when it was started; --out " + args.out +
                 " names another (move the finished folder afterwards)");
+  refuse_a_work_folder_renamed(args.restart, out);
   process::SpreadingRunOptions options;
   options.out_dir = out;
   options.progress = progress_stream(args);
