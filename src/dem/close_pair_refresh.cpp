@@ -177,6 +177,19 @@ void CpuForceLoop::return_history(int range, NeighbourList& list) const {
     if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
 }
 
+// The ranges' sets are their rows' pairs in list order, and the ranges follow each other in it.
+std::vector<NeighbourList::LiveContact> CpuForceLoop::live_contacts_of_sets() const {
+  const auto& touching = neighbours_.touching;
+  std::vector<NeighbourList::LiveContact> live;
+  for (std::size_t range = 0; range < close_pairs_.per_range.size(); ++range) {
+    const std::vector<ClosePair>& close = close_pairs_.per_range[range];
+    const std::vector<ContactHistory>& history = close_pairs_.history[range];
+    for (std::size_t s = 0; s < close.size(); ++s)
+      if (touching[close[s].index]) live.push_back({close[s].i, close[s].j, history[s]});
+  }
+  return live;
+}
+
 // Each range's pairs are its own rows' pairs, so the ranges return theirs side by side.
 void CpuForceLoop::return_history(NeighbourList& list) const {
   const int ranges = static_cast<int>(close_pairs_.per_range.size());

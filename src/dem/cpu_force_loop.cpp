@@ -45,15 +45,22 @@ CpuForceLoop::CpuForceLoop(World& world)
 
 void CpuForceLoop::rebuild() {
   const auto start = std::chrono::steady_clock::now();
-  // The list carries the history over; the sets are then of another list.
-  return_history(neighbours_);
+  // The list carries the history over, from the sets where they stand (the touching pairs are
+  // among theirs, a fraction of the list); the sets are then of another list.
+  const bool sets_stand = !close_pairs_.stale && !close_pairs_.per_range.empty();
+  std::vector<NeighbourList::LiveContact> live;
+  if (sets_stand)
+    live = live_contacts_of_sets();
+  else
+    return_history(neighbours_);
   close_pairs_.clear_sets();
   const std::vector<std::uint32_t> keep = world_.particles_to_keep();
   const bool removing =
       !world_.settings.keep_regions.empty() && keep.size() < world_.particles.size();
   if (removing) world_.removed += static_cast<std::int64_t>(world_.particles.size() - keep.size());
-  const auto order = neighbours_.build(world_.particles, world_.settings.domain,
-                                       world_.settings.neighbours, removing ? &keep : nullptr);
+  const auto order =
+      neighbours_.build(world_.particles, world_.settings.domain, world_.settings.neighbours,
+                        removing ? &keep : nullptr, sets_stand ? &live : nullptr);
   if (!order.empty() || removing) {  // removing every particle leaves the order empty
     // One boundary's arrays per thread at a time: each is a copy through the whole store.
     const auto boundaries = static_cast<std::int64_t>(world_.wall_history.size());

@@ -93,6 +93,8 @@ class CpuForceLoop {
   // list, or a copy of it for a checkpoint).
   void return_history(int range, NeighbourList& list) const;
   void return_history(NeighbourList& list) const;  // every range's
+  // The close pairs that touch, in the list's pair order, with their history.
+  std::vector<NeighbourList::LiveContact> live_contacts_of_sets() const;
   template <typename Law>
   void pair_forces(int range, std::uint32_t row_begin, std::uint32_t row_end);
   // The arrays the pair loop reads and writes, as plain pointers held in locals. The loop stores

@@ -177,7 +177,8 @@ std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles
 }
 
 std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
-    std::span<const std::uint32_t> order, std::size_t old_count) const {
+    std::span<const std::uint32_t> order, std::size_t old_count,
+    const std::vector<LiveContact>* live) const {
   constexpr std::uint32_t dropped = ~std::uint32_t{0};
   std::vector<std::uint32_t> new_index;
   if (!order.empty()) {
@@ -185,6 +186,15 @@ std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
     for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
   }
   auto renumber = [&](std::uint32_t old) { return new_index.empty() ? old : new_index[old]; };
+  if (live) {
+    std::vector<CarriedContact> carried;
+    carried.reserve(live->size());
+    for (const LiveContact& c : *live) {
+      const std::uint32_t owner = renumber(c.owner), other = renumber(c.other);
+      if (owner != dropped && other != dropped) carried.push_back({owner, other, c.history});
+    }
+    return carried;
+  }
   // Each thread collects an even share of the rows; the shares are joined in row order, so the
   // contacts come in the order one thread would find them.
   const auto rows = static_cast<std::uint32_t>(row_count());
@@ -245,13 +255,14 @@ void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
 
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
                                                 const NeighbourSettings& settings,
-                                                const std::vector<std::uint32_t>* keep) {
+                                                const std::vector<std::uint32_t>* keep,
+                                                const std::vector<LiveContact>* live) {
   for (auto& p : particles.position) p = domain.wrapped(p);
   std::vector<std::uint32_t> order;
   std::vector<CarriedContact> carried;
   if (keep) {
     order = *keep;
-    carried = touching_contacts(order, particles.size());
+    carried = touching_contacts(order, particles.size(), live);
     particles.permute(order);
   }
   const std::size_t n = particles.size();
@@ -266,7 +277,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   const bool resort =
       !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
   if (resort) order = members;
-  if (!keep) carried = touching_contacts(order, n);
+  if (!keep) carried = touching_contacts(order, n, live);
   if (resort) {
     particles.permute(order);
     apply_permutation(cell, order);

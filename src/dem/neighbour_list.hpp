@@ -67,14 +67,22 @@ class NeighbourList {
   // Whether every index the list holds is valid for n particles (a loaded list).
   bool indexes_valid_for(std::size_t n) const;
 
+  // A touching pair's particles (the pair's owner first) and its history.
+  struct LiveContact {
+    std::uint32_t owner, other;
+    ContactHistory history;
+  };
+
   // Rebuilds the list for the particles' current positions. Wraps periodic positions, re-sorts
   // particles by cell when due (returning the order applied, else empty), and carries the
   // history of touching pairs over to the new list. With `keep`, only those particles stay (in
   // that order, which is returned) and the contacts of the others are dropped; such a build does
-  // not also re-sort.
+  // not also re-sort. The touching pairs are this list's, unless `live` gives them (in the order
+  // of this list's pairs, as a scan of it would find them).
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
                                    const NeighbourSettings& settings,
-                                   const std::vector<std::uint32_t>* keep = nullptr);
+                                   const std::vector<std::uint32_t>* keep = nullptr,
+                                   const std::vector<LiveContact>* live = nullptr);
   // Recomputes `owner` from `row_start` (done by build; needed after load).
   void refresh_owners();
   // Whether the list was built for n particles, and the positions it was built for: a particle
@@ -89,14 +97,12 @@ class NeighbourList {
   void load(BinaryReader& in);
 
  private:
-  struct CarriedContact {
-    std::uint32_t owner, other;
-    ContactHistory history;
-  };
+  using CarriedContact = LiveContact;
   // Live contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
-  // particles the order leaves out are dropped.
+  // particles the order leaves out are dropped. Of this list's touching pairs, or of `live`.
   std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order,
-                                                std::size_t old_count) const;
+                                                std::size_t old_count,
+                                                const std::vector<LiveContact>* live) const;
   void put_back(const std::vector<CarriedContact>& carried);
   void setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions);
   void order_axes_by_span(const Domain& domain, const std::vector<Vec3>& positions);
