@@ -171,22 +171,18 @@ void CpuForceLoop::take_references_of_moved_particles() {
 }
 
 void CpuForceLoop::return_history(int range, NeighbourList& list) const {
-  const std::vector<ClosePair>& close = close_pairs_.per_range[range];
-  const std::vector<ContactHistory>& history = close_pairs_.history[range];
-  for (std::size_t s = 0; s < close.size(); ++s)
-    if (list.touching[close[s].index]) list.history[close[s].index] = history[s];
+  for_each_touching_close_pair(range, [&](const ClosePair& pair, const ContactHistory& history) {
+    list.history[pair.index] = history;
+  });
 }
 
 // The ranges' sets are their rows' pairs in list order, and the ranges follow each other in it.
 std::vector<NeighbourList::LiveContact> CpuForceLoop::live_contacts_of_sets() const {
-  const auto& touching = neighbours_.touching;
   std::vector<NeighbourList::LiveContact> live;
-  for (std::size_t range = 0; range < close_pairs_.per_range.size(); ++range) {
-    const std::vector<ClosePair>& close = close_pairs_.per_range[range];
-    const std::vector<ContactHistory>& history = close_pairs_.history[range];
-    for (std::size_t s = 0; s < close.size(); ++s)
-      if (touching[close[s].index]) live.push_back({close[s].i, close[s].j, history[s]});
-  }
+  for (int range = 0; range < static_cast<int>(close_pairs_.per_range.size()); ++range)
+    for_each_touching_close_pair(range, [&](const ClosePair& pair, const ContactHistory& history) {
+      live.push_back({pair.i, pair.j, history});
+    });
   return live;
 }
 

@@ -92,6 +92,15 @@ class CpuForceLoop {
   // Writes the history of the range's close pairs that touch back into `list` (the neighbour
   // list, or a copy of it for a checkpoint).
   void return_history(int range, NeighbourList& list) const;
+  // Calls f(pair, history) for each of the range's close pairs that the list marks touching, in
+  // the set's order.
+  template <typename F>
+  void for_each_touching_close_pair(int range, F f) const {
+    const std::vector<ClosePair>& close = close_pairs_.per_range[range];
+    const std::vector<ContactHistory>& history = close_pairs_.history[range];
+    for (std::size_t s = 0; s < close.size(); ++s)
+      if (neighbours_.touching[close[s].index]) f(close[s], history[s]);
+  }
   void return_history(NeighbourList& list) const;  // every range's
   // The close pairs that touch, in the list's pair order, with their history.
   std::vector<NeighbourList::LiveContact> live_contacts_of_sets() const;

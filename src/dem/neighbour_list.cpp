@@ -176,44 +176,39 @@ std::vector<std::uint32_t> NeighbourList::cell_of(const ParticleStore& particles
   return cell;
 }
 
-std::vector<NeighbourList::CarriedContact> NeighbourList::touching_contacts(
-    std::span<const std::uint32_t> order, std::size_t old_count,
-    const std::vector<LiveContact>* live) const {
-  constexpr std::uint32_t dropped = ~std::uint32_t{0};
-  std::vector<std::uint32_t> new_index;
-  if (!order.empty()) {
-    new_index.assign(old_count, dropped);
-    for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
-  }
-  auto renumber = [&](std::uint32_t old) { return new_index.empty() ? old : new_index[old]; };
-  if (live) {
-    std::vector<CarriedContact> carried;
-    carried.reserve(live->size());
-    for (const LiveContact& c : *live) {
-      const std::uint32_t owner = renumber(c.owner), other = renumber(c.other);
-      if (owner != dropped && other != dropped) carried.push_back({owner, other, c.history});
-    }
-    return carried;
-  }
+std::vector<NeighbourList::LiveContact> NeighbourList::touching_contacts() const {
   // Each thread collects an even share of the rows; the shares are joined in row order, so the
   // contacts come in the order one thread would find them.
   const auto rows = static_cast<std::uint32_t>(row_count());
   const int team = worth_threading(rows) ? omp_get_max_threads() : 1;
-  std::vector<std::vector<CarriedContact>> shares(static_cast<std::size_t>(team));
+  std::vector<std::vector<LiveContact>> shares(static_cast<std::size_t>(team));
 #pragma omp parallel num_threads(team)
   {
     const auto [first, last] = share_of_rows(rows, omp_get_thread_num(), omp_get_num_threads());
-    std::vector<CarriedContact>& mine = shares[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<LiveContact>& mine = shares[static_cast<std::size_t>(omp_get_thread_num())];
     for (std::uint32_t i = first; i < last; ++i)
-      for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p) {
-        if (!touching[p]) continue;
-        const std::uint32_t owner = renumber(i), other = renumber(partner[p]);
-        if (owner != dropped && other != dropped) mine.push_back({owner, other, history[p]});
-      }
+      for (std::uint32_t p = row_start[i]; p < row_start[i + 1]; ++p)
+        if (touching[p]) mine.push_back({i, partner[p], history[p]});
   }
-  std::vector<CarriedContact> carried;
-  for (const auto& share : shares) carried.insert(carried.end(), share.begin(), share.end());
-  return carried;
+  std::vector<LiveContact> live;
+  for (const auto& share : shares) live.insert(live.end(), share.begin(), share.end());
+  return live;
+}
+
+std::vector<NeighbourList::LiveContact> NeighbourList::renumbered(
+    std::vector<LiveContact> contacts, std::span<const std::uint32_t> order,
+    std::size_t old_count) {
+  if (order.empty()) return contacts;
+  constexpr std::uint32_t dropped = ~std::uint32_t{0};
+  std::vector<std::uint32_t> new_index(old_count, dropped);
+  for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
+  std::size_t kept = 0;
+  for (const LiveContact& c : contacts) {
+    const std::uint32_t owner = new_index[c.owner], other = new_index[c.other];
+    if (owner != dropped && other != dropped) contacts[kept++] = {owner, other, c.history};
+  }
+  contacts.resize(kept);
+  return contacts;
 }
 
 void NeighbourList::refresh_owners() {
@@ -227,7 +222,7 @@ void NeighbourList::refresh_owners() {
 
 // Each live history goes back on its pair, once the rows are built: in the row of its owner, or of
 // the other particle where the pair changed owner. A row holds a few pairs, so a scan finds it.
-void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
+void NeighbourList::put_back(const std::vector<LiveContact>& carried) {
   const auto pair_in_row = [&](std::uint32_t row, std::uint32_t other) {
     const auto first = partner.begin() + row_start[row],
                last = partner.begin() + row_start[row + 1];
@@ -239,7 +234,7 @@ void NeighbourList::put_back(const std::vector<CarriedContact>& carried) {
   const auto count = static_cast<std::int64_t>(carried.size());
 #pragma omp parallel for schedule(static) if (worth_threading(row_count()))
   for (std::int64_t n = 0; n < count; ++n) {
-    const CarriedContact& c = carried[static_cast<std::size_t>(n)];
+    const LiveContact& c = carried[static_cast<std::size_t>(n)];
     if (const auto k = pair_in_row(c.owner, c.other)) {
       touching[*k] = 1;
       history[*k] = c.history;
@@ -259,10 +254,10 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
                                                 const std::vector<LiveContact>* live) {
   for (auto& p : particles.position) p = domain.wrapped(p);
   std::vector<std::uint32_t> order;
-  std::vector<CarriedContact> carried;
+  std::vector<LiveContact> carried;
   if (keep) {
     order = *keep;
-    carried = touching_contacts(order, particles.size(), live);
+    carried = renumbered(live ? *live : touching_contacts(), order, particles.size());
     particles.permute(order);
   }
   const std::size_t n = particles.size();
@@ -277,7 +272,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   const bool resort =
       !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
   if (resort) order = members;
-  if (!keep) carried = touching_contacts(order, n, live);
+  if (!keep) carried = renumbered(live ? *live : touching_contacts(), order, n);
   if (resort) {
     particles.permute(order);
     apply_permutation(cell, order);

@@ -97,13 +97,14 @@ class NeighbourList {
   void load(BinaryReader& in);
 
  private:
-  using CarriedContact = LiveContact;
-  // Live contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
-  // particles the order leaves out are dropped. Of this list's touching pairs, or of `live`.
-  std::vector<CarriedContact> touching_contacts(std::span<const std::uint32_t> order,
-                                                std::size_t old_count,
-                                                const std::vector<LiveContact>* live) const;
-  void put_back(const std::vector<CarriedContact>& carried);
+  // This list's touching pairs, in pair order.
+  std::vector<LiveContact> touching_contacts() const;
+  // Contacts renumbered by `order` (new k <- old order[k]; empty: unchanged); contacts of
+  // particles the order leaves out are dropped.
+  static std::vector<LiveContact> renumbered(std::vector<LiveContact> contacts,
+                                             std::span<const std::uint32_t> order,
+                                             std::size_t old_count);
+  void put_back(const std::vector<LiveContact>& carried);
   void setup_grid(const Domain& domain, double cell_size, const std::vector<Vec3>& positions);
   void order_axes_by_span(const Domain& domain, const std::vector<Vec3>& positions);
   int cell_coordinate(int axis, double x, const Domain& domain) const;
