@@ -70,13 +70,14 @@ void CpuForceLoop::rebuild() {
       apply_permutation(world_.wall_touching[static_cast<std::size_t>(b)], order);
     }
   }
-  balance_ranges();  // weighs the body contacts of the rows as they now are
   close_pairs_.stale = true;
   frame_ = {world_.settings.drift_frame
                 ? common_drift_per_step(world_.particles.velocity, world_.settings.domain.periodic,
                                         world_.time_step)
                 : Vec3{},
             0};
+  std::visit([&](auto law) { find_body_candidates_at_build<decltype(law)>(); }, law_);
+  balance_ranges();  // weighs the body candidates and contacts of the rows as they now are
   rebuild_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -346,22 +347,67 @@ const BodyCandidates& CpuForceLoop::plane_candidates(int range, std::size_t w,
   const PlaneWall& wall = world_.walls[w];
   const motion::BodyState now{wall_point, wall.velocity};
   return candidates_near<Law>(range, w, now, 0.0, begin, end,
-                              [&](const Vec3& built, double margin) {
-                                return dot(built - wall_point, wall.normal) <= margin;
+                              [&](long, const Vec3& at, double margin) {
+                                return dot(at - wall_point, wall.normal) <= margin;
                               });
 }
 
-// The range's candidates for body m.
+// Whether a particle whose build position the drift frame has carried to `at` may come within
+// `margin` of body m's surface `shape`, the body standing at `now`.
+template <typename Shape>
+bool CpuForceLoop::near_body(std::size_t m, const Shape& shape, const motion::BodyState& now,
+                             const Vec3& at, double margin) const {
+  const motion::Rotor to_body = motion::Rotor(world_.meshes[m].motion.axis, now.angle).inverse();
+  return margin > reach_limit(shape) ||
+         surface_contact(shape, to_body(at - now.position), margin).has_value();
+}
+
+// The range's candidates for body m: right after a build, those the build found (the same test,
+// for the same positions and body pose).
 template <typename Law, typename Shape>
 const BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const Shape& shape,
                                                const motion::BodyState& now, long begin, long end) {
-  const motion::Rotor to_body = motion::Rotor(world_.meshes[m].motion.axis, now.angle).inverse();
-  return candidates_near<Law>(
-      range, world_.walls.size() + m, now, body_levers_[m], begin, end,
-      [&](const Vec3& built, double margin) {
-        return margin > reach_limit(shape) ||
-               surface_contact(shape, to_body(built - now.position), margin).has_value();
-      });
+  const BodyCandidatesAtBuild& at_build = body_candidates_at_build_;
+  const std::uint8_t* const near_at_build =
+      at_build.build == neighbours_.builds() && frame_.steps == 0 &&
+              at_build.pose[m].position == now.position && at_build.pose[m].angle == now.angle
+          ? at_build.near[m].data()
+          : nullptr;
+  return candidates_near<Law>(range, world_.walls.size() + m, now, body_levers_[m], begin, end,
+                              [&](long i, const Vec3& at, double margin) {
+                                return near_at_build ? near_at_build[i] != 0
+                                                     : near_body(m, shape, now, at, margin);
+                              });
+}
+
+// Every body's candidates among all particles at the build (for the rows' costs, and so the
+// ranges' first lists need not test them again).
+template <typename Law>
+void CpuForceLoop::find_body_candidates_at_build() {
+  BodyCandidatesAtBuild& found = body_candidates_at_build_;
+  const std::vector<Vec3>& built = neighbours_.positions_at_build();
+  const auto n = static_cast<std::int64_t>(built.size());
+  const Vec3 shift = frame_.shift();
+  found.near.resize(world_.meshes.size());
+  found.pose.resize(world_.meshes.size());
+  for (std::size_t m = 0; m < world_.meshes.size(); ++m) {
+    const std::size_t boundary = world_.walls.size() + m;
+    const motion::BodyState now = world_.meshes[m].motion.at(world_.time);
+    found.pose[m] = now;
+    std::vector<std::uint8_t>& near = found.near[m];
+    near.resize(built.size());
+    std::visit(
+        [&](const auto& surface) {
+          const auto& shape = shape_of(surface);
+#pragma omp parallel for schedule(static) if (worth_threading(built.size()))
+          for (std::int64_t i = 0; i < n; ++i)
+            near[i] =
+                !world_.settings.candidate_lists ||
+                near_body(m, shape, now, built[i] + shift, candidate_margin<Law>(i, boundary));
+        },
+        world_.meshes[m].surface);
+  }
+  found.build = neighbours_.builds();
 }
 
 // The range's candidates for a boundary (dem/body_candidates.hpp), found again when the neighbour
@@ -372,17 +418,16 @@ template <typename Law, typename Near>
 const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t boundary,
                                                     const motion::BodyState& now, double lever,
                                                     long begin, long end, Near near) {
-  const auto& p = world_.particles;
   BodyCandidates& c = boundary_candidates_[range][boundary];
-  const double skin = world_.settings.neighbours.skin;
   const Vec3 shift = frame_.shift();
-  if (c.still_valid(neighbours_.builds(), begin, end, now, shift, lever, skin)) return c;
-  const ContactParameters& params = world_.wall_parameters[boundary];
+  if (c.still_valid(neighbours_.builds(), begin, end, now, shift, lever,
+                    world_.settings.neighbours.skin))
+    return c;
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   c.particles.clear();
   for (long i = begin; i < end; ++i) {
-    const double margin = p.radius[i] + Law::reach(p.radius[i], params) + skin;
-    if (!world_.settings.candidate_lists || near(built[i] + shift, margin))
+    if (!world_.settings.candidate_lists ||
+        near(i, built[i] + shift, candidate_margin<Law>(i, boundary)))
       c.particles.push_back(static_cast<std::uint32_t>(i));
     else
       world_.wall_touching[boundary][i] = 0;
@@ -393,6 +438,15 @@ const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t bound
   c.begin = begin;
   c.end = end;
   return c;
+}
+
+// How near a boundary a particle's build position must lie for it to be a candidate: its radius,
+// the law's reach and the skin.
+template <typename Law>
+double CpuForceLoop::candidate_margin(std::size_t i, std::size_t boundary) const {
+  const double radius = world_.particles.radius[i];
+  return radius + Law::reach(radius, world_.wall_parameters[boundary]) +
+         world_.settings.neighbours.skin;
 }
 
 // A body's contacts run on the lanes as the plane walls' do: the partner is the closest surface
@@ -482,6 +536,9 @@ std::vector<double> CpuForceLoop::estimated_row_costs(
     // were at the last step, which the next steps resemble.
     for (std::size_t b = world_.walls.size(); b < world_.wall_touching.size(); ++b)
       if (world_.wall_touching[b][i]) c += costs.body_contact;
+    // Every body candidate costs its closest point, touching or not.
+    for (const std::vector<std::uint8_t>& near : body_candidates_at_build_.near)
+      if (i < near.size() && near[i]) c += costs.body_candidate;
     cost[i] = c;
   }
   return cost;
@@ -660,6 +717,7 @@ void CpuForceLoop::restore(BinaryReader& in, std::uint64_t format) {
   const std::size_t n = world_.particles.size();
   neighbours_.load(in);
   close_pairs_.clear_sets();  // of the list before, with its history
+  body_candidates_at_build_ = {};
   if (!neighbours_.indexes_valid_for(n)) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_owners();
   row_costs_.clear();

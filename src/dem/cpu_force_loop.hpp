@@ -148,6 +148,13 @@ class CpuForceLoop {
   template <typename Law, typename Shape>
   const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape,
                                    const motion::BodyState& now, long begin, long end);
+  template <typename Shape>
+  bool near_body(std::size_t m, const Shape& shape, const motion::BodyState& now, const Vec3& at,
+                 double margin) const;
+  template <typename Law>
+  double candidate_margin(std::size_t i, std::size_t boundary) const;
+  template <typename Law>
+  void find_body_candidates_at_build();
   template <typename Law, typename Near>
   const BodyCandidates& candidates_near(int range, std::size_t boundary,
                                         const motion::BodyState& now, double lever, long begin,
@@ -207,6 +214,14 @@ class CpuForceLoop {
   std::vector<double> body_levers_;  // rotation_lever of each body
   // Per range, per plane wall then body.
   std::vector<OwnCacheLines<std::vector<BodyCandidates>>> boundary_candidates_;
+  // Each body's candidates among all particles (1: near) at the last build, and the body's pose
+  // they were found for.
+  struct BodyCandidatesAtBuild {
+    std::vector<std::vector<std::uint8_t>> near;
+    std::vector<motion::BodyState> pose;
+    std::int64_t build = -1;
+  };
+  BodyCandidatesAtBuild body_candidates_at_build_;
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;

@@ -18,10 +18,11 @@ struct WorkCosts {
   double near_pair = 6.0;    // a pair within reach: the contact law on a batch lane
   double wall_contact =
       8.0;  // a plane-wall contact: its candidate check and a lane of its own batch
-  // A body contact (a particle that touched a tool, piston or bed at the last step): the closest
-  // point on the mesh, then a lane of the body's batch. Of the values tried (bench/README.md,
-  // "Body contacts on the lanes"), this split the spreading jobs best.
-  double body_contact = 40.0;
+  // A body candidate (a particle near a tool, piston or bed at the build): the closest point on
+  // the surface, touching or not.
+  double body_candidate = 10.0;
+  // A body contact (a particle that touched a body at the last step): a lane of the body's batch.
+  double body_contact = 10.0;
 };
 
 // Boundaries b[0] = 0 <= b[1] <= ... <= b[parts] = cost.size() splitting the rows into `parts`
