@@ -3,7 +3,7 @@
 // (particles, in cell order): their pair forces, wall and body contacts. A listed pair beyond
 // reach costs a few comparisons while one within it runs the whole law, and a floor's contacts
 // all fall to the rows of one range, so each row is weighted by an estimate of its work: its
-// pairs, its pairs within reach, its plane-wall contacts and its body contacts.
+// pairs, its pairs within reach, its plane-wall contacts, its body candidates and contacts.
 #include <cstdint>
 #include <span>
 #include <vector>
