@@ -76,8 +76,12 @@ void CpuForceLoop::rebuild() {
                                         world_.time_step)
                 : Vec3{},
             0};
-  std::visit([&](auto law) { find_body_candidates_at_build<decltype(law)>(); }, law_);
-  balance_ranges();  // weighs the body candidates and contacts of the rows as they now are
+  // The rows are weighed by the bodies' candidates as they now are, then split; each range's
+  // candidates are then the found ones of its rows.
+  const CandidateFlags near =
+      std::visit([&](auto law) { return body_candidates_at_build<decltype(law)>(); }, law_);
+  balance_ranges(near);
+  take_body_candidates(near);
   rebuild_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -346,10 +350,9 @@ const BodyCandidates& CpuForceLoop::plane_candidates(int range, std::size_t w,
                                                      const Vec3& wall_point, long begin, long end) {
   const PlaneWall& wall = world_.walls[w];
   const motion::BodyState now{wall_point, wall.velocity};
-  return candidates_near<Law>(range, w, now, 0.0, begin, end,
-                              [&](long, const Vec3& at, double margin) {
-                                return dot(at - wall_point, wall.normal) <= margin;
-                              });
+  return candidates_near<Law>(range, w, now, 0.0, begin, end, [&](const Vec3& at, double margin) {
+    return dot(at - wall_point, wall.normal) <= margin;
+  });
 }
 
 // Whether a particle whose build position the drift frame has carried to `at` may come within
@@ -362,52 +365,59 @@ bool CpuForceLoop::near_body(std::size_t m, const Shape& shape, const motion::Bo
          surface_contact(shape, to_body(at - now.position), margin).has_value();
 }
 
-// The range's candidates for body m: right after a build, those the build found (the same test,
-// for the same positions and body pose).
+// The range's candidates for body m.
 template <typename Law, typename Shape>
 const BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const Shape& shape,
                                                const motion::BodyState& now, long begin, long end) {
-  const BodyCandidatesAtBuild& at_build = body_candidates_at_build_;
-  const std::uint8_t* const near_at_build =
-      at_build.build == neighbours_.builds() && frame_.steps == 0 &&
-              at_build.pose[m].position == now.position && at_build.pose[m].angle == now.angle
-          ? at_build.near[m].data()
-          : nullptr;
-  return candidates_near<Law>(range, world_.walls.size() + m, now, body_levers_[m], begin, end,
-                              [&](long i, const Vec3& at, double margin) {
-                                return near_at_build ? near_at_build[i] != 0
-                                                     : near_body(m, shape, now, at, margin);
-                              });
+  return candidates_near<Law>(
+      range, world_.walls.size() + m, now, body_levers_[m], begin, end,
+      [&](const Vec3& at, double margin) { return near_body(m, shape, now, at, margin); });
 }
 
-// Every body's candidates among all particles at the build (for the rows' costs, and so the
-// ranges' first lists need not test them again).
+// Per body, whether each particle is its candidate at the build (every particle without
+// candidate lists): the rows' costs count them, and the ranges take them as their first lists.
 template <typename Law>
-void CpuForceLoop::find_body_candidates_at_build() {
-  BodyCandidatesAtBuild& found = body_candidates_at_build_;
+CpuForceLoop::CandidateFlags CpuForceLoop::body_candidates_at_build() const {
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
   const auto n = static_cast<std::int64_t>(built.size());
   const Vec3 shift = frame_.shift();
-  found.near.resize(world_.meshes.size());
-  found.pose.resize(world_.meshes.size());
+  CandidateFlags near(world_.meshes.size(), std::vector<std::uint8_t>(built.size()));
   for (std::size_t m = 0; m < world_.meshes.size(); ++m) {
     const std::size_t boundary = world_.walls.size() + m;
     const motion::BodyState now = world_.meshes[m].motion.at(world_.time);
-    found.pose[m] = now;
-    std::vector<std::uint8_t>& near = found.near[m];
-    near.resize(built.size());
+    std::vector<std::uint8_t>& flags = near[m];
     std::visit(
         [&](const auto& surface) {
           const auto& shape = shape_of(surface);
 #pragma omp parallel for schedule(static) if (worth_threading(built.size()))
           for (std::int64_t i = 0; i < n; ++i)
-            near[i] =
+            flags[i] =
                 !world_.settings.candidate_lists ||
                 near_body(m, shape, now, built[i] + shift, candidate_margin<Law>(i, boundary));
         },
         world_.meshes[m].surface);
   }
-  found.build = neighbours_.builds();
+  return near;
+}
+
+// Each range's lists of body candidates, from those found at the build: valid, as a search of
+// its own would be, until the body moves half the skin relative to the drift frame.
+void CpuForceLoop::take_body_candidates(const CandidateFlags& near) {
+  size_boundary_candidates();
+  for (std::size_t range = 0; range + 1 < range_bounds_.size(); ++range)
+    for (std::size_t m = 0; m < near.size(); ++m) {
+      const std::size_t boundary = world_.walls.size() + m;
+      fill_candidates(boundary_candidates_[range][boundary], boundary,
+                      world_.meshes[m].motion.at(world_.time), range_bounds_[range],
+                      range_bounds_[range + 1], [&](long i) { return near[m][i] != 0; });
+    }
+}
+
+void CpuForceLoop::size_boundary_candidates() {
+  const std::size_t ranges = range_bounds_.size() - 1;
+  if (boundary_candidates_.size() != ranges)
+    boundary_candidates_.resize(
+        ranges, std::vector<BodyCandidates>(world_.walls.size() + world_.meshes.size()));
 }
 
 // The range's candidates for a boundary (dem/body_candidates.hpp), found again when the neighbour
@@ -424,20 +434,30 @@ const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t bound
                     world_.settings.neighbours.skin))
     return c;
   const std::vector<Vec3>& built = neighbours_.positions_at_build();
+  fill_candidates(c, boundary, now, begin, end, [&](long i) {
+    return !world_.settings.candidate_lists ||
+           near(built[i] + shift, candidate_margin<Law>(i, boundary));
+  });
+  return c;
+}
+
+// The particles of [begin, end) that `keep` keeps become the boundary's candidates `c`, found for
+// the body at `now`; the others cannot be touching it.
+template <typename Keep>
+void CpuForceLoop::fill_candidates(BodyCandidates& c, std::size_t boundary,
+                                   const motion::BodyState& now, long begin, long end, Keep keep) {
   c.particles.clear();
   for (long i = begin; i < end; ++i) {
-    if (!world_.settings.candidate_lists ||
-        near(i, built[i] + shift, candidate_margin<Law>(i, boundary)))
+    if (keep(i))
       c.particles.push_back(static_cast<std::uint32_t>(i));
     else
       world_.wall_touching[boundary][i] = 0;
   }
   c.state = now;
-  c.frame_shift = shift;
+  c.frame_shift = frame_.shift();
   c.neighbour_build = neighbours_.builds();
   c.begin = begin;
   c.end = end;
-  return c;
 }
 
 // How near a boundary a particle's build position must lie for it to be a candidate: its radius,
@@ -513,8 +533,8 @@ void CpuForceLoop::apply_deferred_loads(long begin, long end) {
 }
 
 // An estimate of each row's force work for the list just built (see work_split.hpp).
-std::vector<double> CpuForceLoop::estimated_row_costs(
-    const std::vector<std::uint8_t>& within) const {
+std::vector<double> CpuForceLoop::estimated_row_costs(const std::vector<std::uint8_t>& within,
+                                                      const CandidateFlags& near_bodies) const {
   constexpr WorkCosts costs;
   const auto& p = world_.particles;
   const auto& nl = neighbours_;
@@ -537,8 +557,8 @@ std::vector<double> CpuForceLoop::estimated_row_costs(
     for (std::size_t b = world_.walls.size(); b < world_.wall_touching.size(); ++b)
       if (world_.wall_touching[b][i]) c += costs.body_contact;
     // Every body candidate costs its closest point, touching or not.
-    for (const std::vector<std::uint8_t>& near : body_candidates_at_build_.near)
-      if (i < near.size() && near[i]) c += costs.body_candidate;
+    for (const std::vector<std::uint8_t>& near : near_bodies)
+      if (near[i]) c += costs.body_candidate;
     cost[i] = c;
   }
   return cost;
@@ -571,9 +591,9 @@ std::vector<std::uint8_t> CpuForceLoop::pairs_within_reach() const {
   return within;
 }
 
-void CpuForceLoop::balance_ranges() {
+void CpuForceLoop::balance_ranges(const CandidateFlags& near_bodies) {
   const std::vector<std::uint8_t> within = pairs_within_reach();
-  row_costs_ = estimated_row_costs(within);
+  row_costs_ = estimated_row_costs(within, near_bodies);
   split_ranges();
   plan_closing_pass(within);
 }
@@ -656,9 +676,7 @@ void CpuForceLoop::compute_forces(bool close_step) {
   const auto range_count = static_cast<std::size_t>(ranges);
   if (range_mesh_loads_.size() != range_count)
     range_mesh_loads_.assign(range_count, std::vector<BodyLoad>(world_.meshes.size()));
-  if (boundary_candidates_.size() != range_count)
-    boundary_candidates_.resize(
-        range_count, std::vector<BodyCandidates>(world_.walls.size() + world_.meshes.size()));
+  size_boundary_candidates();
   std::visit(
       [&](auto law) {
         using Law = decltype(law);
@@ -717,7 +735,6 @@ void CpuForceLoop::restore(BinaryReader& in, std::uint64_t format) {
   const std::size_t n = world_.particles.size();
   neighbours_.load(in);
   close_pairs_.clear_sets();  // of the list before, with its history
-  body_candidates_at_build_ = {};
   if (!neighbours_.indexes_valid_for(n)) throw Error(in.source() + ": inconsistent neighbour list");
   neighbours_.refresh_owners();
   row_costs_.clear();
@@ -744,7 +761,7 @@ void CpuForceLoop::restore(BinaryReader& in, std::uint64_t format) {
 // costs are estimated from the state now for the checkpoints to come.
 void CpuForceLoop::resume() {
   const std::vector<std::uint8_t> within = pairs_within_reach();
-  if (row_costs_.empty()) row_costs_ = estimated_row_costs(within);
+  if (row_costs_.empty()) row_costs_ = estimated_row_costs(within, {});
   if (saved_range_bounds_.size() == static_cast<std::size_t>(omp_get_max_threads()) + 1)
     range_bounds_ = saved_range_bounds_;
   else

@@ -71,10 +71,13 @@ class CpuForceLoop {
   bool within_reach(std::size_t k, double extra) const;
   bool within_reach(std::size_t k, const Vec3& at_i, const Vec3& at_j, double extra) const;
   std::vector<std::uint8_t> pairs_within_reach() const;  // within_reach(k, 0) of every pair
-  std::vector<double> estimated_row_costs(const std::vector<std::uint8_t>& within) const;
+  // Per body, per particle: 1 where the particle is the body's candidate.
+  using CandidateFlags = std::vector<std::vector<std::uint8_t>>;
+  std::vector<double> estimated_row_costs(const std::vector<std::uint8_t>& within,
+                                          const CandidateFlags& near_bodies) const;
   // Estimates each row's work for the list just built and splits the rows over this run's
   // threads by it (see work_split.hpp); a restore splits by the saved estimate.
-  void balance_ranges();
+  void balance_ranges(const CandidateFlags& near_bodies);
   void split_ranges();  // by row_costs_
   void plan_closing_pass(const std::vector<std::uint8_t>& within);
   ClosePair close_pair(std::uint32_t k) const;  // listed pair k's entry of a set
@@ -154,7 +157,12 @@ class CpuForceLoop {
   template <typename Law>
   double candidate_margin(std::size_t i, std::size_t boundary) const;
   template <typename Law>
-  void find_body_candidates_at_build();
+  CandidateFlags body_candidates_at_build() const;
+  void take_body_candidates(const CandidateFlags& near);
+  void size_boundary_candidates();  // a list per range, plane wall and body
+  template <typename Keep>
+  void fill_candidates(BodyCandidates& c, std::size_t boundary, const motion::BodyState& now,
+                       long begin, long end, Keep keep);
   template <typename Law, typename Near>
   const BodyCandidates& candidates_near(int range, std::size_t boundary,
                                         const motion::BodyState& now, double lever, long begin,
@@ -214,14 +222,6 @@ class CpuForceLoop {
   std::vector<double> body_levers_;  // rotation_lever of each body
   // Per range, per plane wall then body.
   std::vector<OwnCacheLines<std::vector<BodyCandidates>>> boundary_candidates_;
-  // Each body's candidates among all particles (1: near) at the last build, and the body's pose
-  // they were found for.
-  struct BodyCandidatesAtBuild {
-    std::vector<std::vector<std::uint8_t>> near;
-    std::vector<motion::BodyState> pose;
-    std::int64_t build = -1;
-  };
-  BodyCandidatesAtBuild body_candidates_at_build_;
   // Pair loads on particles outside the row range that computed them, per range.
   struct DeferredLoad {
     std::uint32_t particle;
