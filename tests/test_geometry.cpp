@@ -261,6 +261,54 @@ TEST(MeshIndex, PassesOverATriangleOfZeroArea) {
   EXPECT_GT(expect_matches_brute_force(sheet, 0.1e-3, 2000, around_the_sheet), 1000);
 }
 
+// Walks of small steps, as a particle takes between steps, each from a point `start` draws:
+// closest() with a face region kept along the walk gives the same bits as without one, wherever
+// the walk crosses a diagonal, an edge or a corner. Returns the share of queries the region
+// answered (its anchor left where it was).
+template <typename Start>
+double expect_face_regions_exact(const TriangleMesh& mesh, double query_radius, double step,
+                                 Start start) {
+  const MeshIndex index(mesh, query_radius);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> jitter(0.0, step);
+  int queries = 0, from_region = 0;
+  for (int walk = 0; walk < 60; ++walk) {
+    Vec3 p = start(rng);
+    FaceRegion region;
+    for (int n = 0; n < 400; ++n, ++queries) {
+      p += Vec3{jitter(rng), jitter(rng), jitter(rng)};
+      const auto kept = index.closest(p, query_radius, region);
+      const auto looked_up = index.closest(p, query_radius);
+      EXPECT_EQ(kept.has_value(), looked_up.has_value()) << p.x << " " << p.y << " " << p.z;
+      from_region += region.radius_squared > 0.0 && !(region.anchor == p);
+      if (!kept || !looked_up) continue;
+      EXPECT_EQ(kept->point, looked_up->point) << p.x << " " << p.y << " " << p.z;
+      EXPECT_EQ(kept->distance, looked_up->distance);
+      EXPECT_EQ(kept->triangle, looked_up->triangle);
+      EXPECT_EQ(kept->feature, looked_up->feature);
+      EXPECT_EQ(kept->outward, looked_up->outward);
+    }
+  }
+  return static_cast<double>(from_region) / queries;
+}
+
+TEST(MeshIndex, FaceRegionsGiveTheSameAnswerAlongWalks) {
+  const double h = 50e-6, query_radius = 0.1e-3;
+  std::uniform_real_distribution<double> x(-0.1e-3, 0.1e-3), y(0.1e-3, 0.9e-3), z(-10e-6, 80e-6);
+  const auto over_the_step = [&](std::mt19937_64& rng) { return Vec3{x(rng), y(rng), z(rng)}; };
+  EXPECT_GT(expect_face_regions_exact(make_step(h), query_radius, 2e-6, over_the_step), 0.5);
+  const double r = 5e-3, roller_radius = 52e-6;
+  std::uniform_real_distribution<double> angle(0.0, 2 * std::numbers::pi), along(0.1e-3, 0.9e-3),
+      out(-0.2 * roller_radius, roller_radius);
+  const auto near_the_roller = [&](std::mt19937_64& rng) {
+    const double phi = angle(rng), from_axis = r + out(rng);
+    return Vec3{from_axis * std::cos(phi), along(rng), from_axis * std::sin(phi)};
+  };
+  EXPECT_GT(expect_face_regions_exact(make_roller(2 * r, 125, 0.0, 1e-3), roller_radius, 1e-6,
+                                      near_the_roller),
+            0.5);
+}
+
 // Whether p is behind the surface by the sign of the pseudo-normal at its closest point, for
 // random points within the query radius; `inside` is the solid's own test.
 template <typename Inside>

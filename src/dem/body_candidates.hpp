@@ -33,6 +33,8 @@ inline double surface_displacement(const motion::BodyState& from, const motion::
 // One range's candidates for one body: ascending indices within the range's rows.
 struct BodyCandidates {
   std::vector<std::uint32_t> particles;
+  // Per candidate of a mesh body, the face region its last closest point came from.
+  std::vector<geometry::FaceRegion> faces;
   motion::BodyState state;            // where the body was when they were found
   Vec3 frame_shift;                   // and the drift frame's shift since the build then
   std::int64_t neighbour_build = -1;  // the list build whose positions they were found from

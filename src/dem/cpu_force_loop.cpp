@@ -336,8 +336,8 @@ void CpuForceLoop::mesh_forces(int range, long begin, long end) {
           // Summed on this thread's stack, written once: the ranges' small load arrays may share
           // a cache line, which a store per contact from two threads would then bounce.
           BodyLoad load;
-          body_forces<Law>(m, shape, state,
-                           candidates<Law>(range, m, shape, state, begin, end).particles, load);
+          body_forces<Law>(m, shape, state, candidates<Law>(range, m, shape, state, begin, end),
+                           load);
           range_mesh_loads_[range][m] = load;
         },
         world_.meshes[m].surface);
@@ -367,8 +367,8 @@ bool CpuForceLoop::near_body(std::size_t m, const Shape& shape, const motion::Bo
 
 // The range's candidates for body m.
 template <typename Law, typename Shape>
-const BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const Shape& shape,
-                                               const motion::BodyState& now, long begin, long end) {
+BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const Shape& shape,
+                                         const motion::BodyState& now, long begin, long end) {
   return candidates_near<Law>(
       range, world_.walls.size() + m, now, body_levers_[m], begin, end,
       [&](const Vec3& at, double margin) { return near_body(m, shape, now, at, margin); });
@@ -425,9 +425,9 @@ void CpuForceLoop::size_boundary_candidates() {
 // drift frame since they were found. `near(at, margin)` says whether a particle whose build
 // position the frame has carried to `at` may come within `margin` of it.
 template <typename Law, typename Near>
-const BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t boundary,
-                                                    const motion::BodyState& now, double lever,
-                                                    long begin, long end, Near near) {
+BodyCandidates& CpuForceLoop::candidates_near(int range, std::size_t boundary,
+                                              const motion::BodyState& now, double lever,
+                                              long begin, long end, Near near) {
   BodyCandidates& c = boundary_candidates_[range][boundary];
   const Vec3 shift = frame_.shift();
   if (c.still_valid(neighbours_.builds(), begin, end, now, shift, lever,
@@ -453,6 +453,7 @@ void CpuForceLoop::fill_candidates(BodyCandidates& c, std::size_t boundary,
     else
       world_.wall_touching[boundary][i] = 0;
   }
+  c.faces.assign(c.particles.size(), geometry::FaceRegion{});
   c.state = now;
   c.frame_shift = frame_.shift();
   c.neighbour_build = neighbours_.builds();
@@ -475,7 +476,7 @@ double CpuForceLoop::candidate_margin(std::size_t i, std::size_t boundary) const
 // which points the wrong way there.
 template <typename Law, typename Shape>
 void CpuForceLoop::body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
-                               const std::vector<std::uint32_t>& particles, BodyLoad& load) {
+                               BodyCandidates& candidates, BodyLoad& load) {
   auto& p = world_.particles;
   const MeshWall& body = world_.meshes[m];
   const std::size_t boundary = world_.walls.size() + m;
@@ -487,10 +488,12 @@ void CpuForceLoop::body_forces(std::size_t m, const Shape& shape, const motion::
   PairBatch batch;
   BodyBatchLoad on_the_body;
   on_the_body.load = &load;
-  for (const std::uint32_t i : particles) {
+  for (std::size_t c = 0; c < candidates.particles.size(); ++c) {
+    const std::uint32_t i = candidates.particles[c];
     // Into the body frame: the surface stays put, the particle moves.
     const Vec3 local = to_body(p.position[i] - state.position);
-    const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params));
+    const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params),
+                                     &candidates.faces[c]);
     if (!hit) {
       world_.wall_touching[boundary][i] = 0;
       continue;

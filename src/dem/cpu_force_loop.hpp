@@ -144,13 +144,13 @@ class CpuForceLoop {
   void mesh_forces(int range, long begin, long end);
   template <typename Law, typename Shape>
   void body_forces(std::size_t m, const Shape& shape, const motion::BodyState& state,
-                   const std::vector<std::uint32_t>& particles, BodyLoad& load);
+                   BodyCandidates& candidates, BodyLoad& load);
   template <typename Law>
   const BodyCandidates& plane_candidates(int range, std::size_t w, const Vec3& wall_point,
                                          long begin, long end);
   template <typename Law, typename Shape>
-  const BodyCandidates& candidates(int range, std::size_t m, const Shape& shape,
-                                   const motion::BodyState& now, long begin, long end);
+  BodyCandidates& candidates(int range, std::size_t m, const Shape& shape,
+                             const motion::BodyState& now, long begin, long end);
   template <typename Shape>
   bool near_body(std::size_t m, const Shape& shape, const motion::BodyState& now, const Vec3& at,
                  double margin) const;
@@ -164,9 +164,8 @@ class CpuForceLoop {
   void fill_candidates(BodyCandidates& c, std::size_t boundary, const motion::BodyState& now,
                        long begin, long end, Keep keep);
   template <typename Law, typename Near>
-  const BodyCandidates& candidates_near(int range, std::size_t boundary,
-                                        const motion::BodyState& now, double lever, long begin,
-                                        long end, Near near);
+  BodyCandidates& candidates_near(int range, std::size_t boundary, const motion::BodyState& now,
+                                  double lever, long begin, long end, Near near);
   template <typename Law>
   void wall_contact(std::size_t i, const ContactGeometry& geometry, const ContactMotion& motion,
                     std::size_t boundary, const ContactParameters& params, ContactResult& result);

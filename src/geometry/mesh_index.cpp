@@ -127,13 +127,50 @@ long MeshIndex::cell_index(const Vec3& p) const {
 std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) const {
   const long cell = cell_index(p);
   if (cell < 0) return std::nullopt;
+  return closest_in_cell(p, max_distance, cell);
+}
+
+std::optional<MeshPoint> MeshIndex::closest_and_region(const Vec3& p, double max_distance,
+                                                       FaceRegion& region) const {
+  region = FaceRegion{};
+  const long cell = cell_index(p);
+  if (cell < 0) return std::nullopt;
+  auto hit = closest_in_cell(p, max_distance, cell);
+  if (hit && hit->feature == Feature::face) region = face_region(p, cell, hit->triangle);
+  return hit;
+}
+
+// How far p may move while face t, on which its closest point lies, stays the answer: its
+// projection stays inside the face while it moves less than the distance to the face's nearest
+// edge line; another triangle u, at least sqrt(bound_u) away, stays farther than t while it moves
+// less than half of sqrt(bound_u) - |from_plane|; those not listed in p's cell lie farther than the
+// query radius; and p must stay in the grid. Half of the least of these, so that the comparisons
+// closest() makes are decided by a margin far above rounding.
+FaceRegion MeshIndex::face_region(const Vec3& p, long cell, std::uint32_t face) const {
+  const PlaneView own = view_of(face, p);
+  const double in_front = std::abs(own.from_plane);
+  double nearest_other = query_radius_ * query_radius_;
+  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+    if (const std::uint32_t u = cell_triangles_[k]; u != face)
+      nearest_other = std::min(nearest_other, view_of(u, p).squared_lower_bound());
+  double room = std::min(-own.outside, 0.5 * (std::sqrt(nearest_other) - in_front));
+  for (int a = 0; a < 3; ++a)
+    room = std::min({room, p[a] - box_.min[a],
+                     box_.min[a] + static_cast<double>(cells_[a]) * cell_size_ - p[a]});
+  const double radius = 0.5 * room;
+  if (!(radius > 1e-6 * query_radius_)) return FaceRegion{};
+  return FaceRegion{p, radius * radius, face};
+}
+
+std::optional<MeshPoint> MeshIndex::closest_in_cell(const Vec3& p, double max_distance,
+                                                    long cell) const {
   const std::uint32_t first = cell_start_[cell], last = cell_start_[cell + 1];
   // Faces first: most queries (a flat bed, a roller's segments) project inside a triangle. The
   // nearest such projection then rules out every triangle whose lower bound is no nearer, and
   // only the rest go through Ericson's edge and corner regions (most queries: none).
   double best_squared = max_distance * max_distance;
   std::uint32_t best_triangle = 0;
-  Vec3 best_point;
+  double best_from_plane = 0.0;
   bool on_a_face = false;
   double nearest_rim_bound = std::numeric_limits<double>::infinity();
   for (std::uint32_t k = first; k < last; ++k) {
@@ -145,7 +182,7 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     } else if (squared <= best_squared) {
       best_squared = squared;
       best_triangle = t;
-      best_point = p - view.from_plane * normal(t);
+      best_from_plane = view.from_plane;
       on_a_face = true;
     }
   }
@@ -169,9 +206,7 @@ std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance) 
     on_a_face = false;
   }
   if (!found) return std::nullopt;
-  if (on_a_face)
-    return MeshPoint{best_point, std::sqrt(best_squared), best_triangle, Feature::face,
-                     normal(best_triangle)};
+  if (on_a_face) return on_face(p, best_triangle, best_from_plane);
   const Vec3 outward = on_rim.feature == Feature::face ? normal(best_triangle)
                        : on_rim.feature == Feature::edge
                            ? edge_normal(best_triangle, on_rim.index)

@@ -3,6 +3,7 @@
 // in the mesh's body frame (built once: the mesh is rigid, particles are moved into its frame).
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -22,6 +23,15 @@ struct MeshPoint {
   Vec3 outward;
 };
 
+// Where a point's closest point on a mesh is the projection onto one face: while the point stays
+// closer than `radius` to `anchor`, it projects inside that face and every other triangle lies
+// farther, so the answer is the face's without a look at the others.
+struct FaceRegion {
+  Vec3 anchor;
+  double radius_squared = -1.0;  // below zero: no region
+  std::uint32_t triangle = 0;
+};
+
 class MeshIndex {
  public:
   // `query_radius`: the largest distance queries will ask about; cells are that size at least.
@@ -30,6 +40,10 @@ class MeshIndex {
   // The single closest point of the whole mesh within `max_distance` (<= query_radius), so a
   // sphere touching two faces at their shared edge gets one contact, not two.
   std::optional<MeshPoint> closest(const Vec3& p, double max_distance) const;
+  // The same answer, from the face of `region` while p lies in it; otherwise looked up, and
+  // `region` becomes the face region around p (none where p's closest point is not on a face).
+  // For a point that moves little between queries, as a particle does between steps.
+  std::optional<MeshPoint> closest(const Vec3& p, double max_distance, FaceRegion& region) const;
   const TriangleMesh& mesh() const { return mesh_; }
   const Vec3& normal(std::uint32_t triangle) const { return tests_[triangle].normal; }
   // The outward pseudo-normal of a triangle's edge k (corners k, k+1) or corner k.
@@ -59,6 +73,19 @@ class MeshIndex {
     }
   };
   PlaneView view_of(std::uint32_t t, const Vec3& p) const;  // (inline, below)
+  double from_plane(std::uint32_t t, const Vec3& p) const {
+    return dot(p - tests_[t].corner, tests_[t].normal);
+  }
+  std::optional<MeshPoint> closest_in_cell(const Vec3& p, double max_distance, long cell) const;
+  std::optional<MeshPoint> closest_and_region(const Vec3& p, double max_distance,
+                                              FaceRegion& region) const;
+  // The closest point as the projection onto face t, `from_plane` in front of it: the same
+  // arithmetic wherever it is found, so that both closest() give the same bits.
+  MeshPoint on_face(const Vec3& p, std::uint32_t t, double from_plane) const {
+    return MeshPoint{p - from_plane * normal(t), std::sqrt(from_plane * from_plane), t,
+                     Feature::face, normal(t)};
+  }
+  FaceRegion face_region(const Vec3& p, long cell, std::uint32_t face) const;
   TriangleMesh mesh_;
   // Per triangle: its plane (unit normal, zero for no area, through its first corner) and, for each
   // edge k (corners k, k+1), the unit vector in its plane pointing into the triangle across that
@@ -80,12 +107,22 @@ class MeshIndex {
   double radius_ = 0.0;
 };
 
+inline std::optional<MeshPoint> MeshIndex::closest(const Vec3& p, double max_distance,
+                                                   FaceRegion& region) const {
+  if (norm_squared(p - region.anchor) < region.radius_squared) {
+    const double distance = from_plane(region.triangle, p);
+    if (distance * distance > max_distance * max_distance) return std::nullopt;
+    return on_face(p, region.triangle, distance);
+  }
+  return closest_and_region(p, max_distance, region);
+}
+
 inline MeshIndex::PlaneView MeshIndex::view_of(std::uint32_t t, const Vec3& p) const {
   const TriangleTests& test = tests_[t];
   const double outside =
       std::max({test.at_edge[0] - dot(test.inward[0], p), test.at_edge[1] - dot(test.inward[1], p),
                 test.at_edge[2] - dot(test.inward[2], p)});
-  return {dot(p - test.corner, test.normal), outside};
+  return {from_plane(t, p), outside};
 }
 
 }  // namespace spreadsim::geometry
