@@ -161,50 +161,32 @@ void CpuForceLoop::pair_forces(int range, std::uint32_t row_begin, std::uint32_t
   std::fill(a.force + row_begin, a.force + row_end, Vec3{});
   std::fill(a.torque + row_begin, a.torque + row_end, Vec3{});
   const ReachBound reach_bound(world_.settings.neighbours);
-  // The range's close pairs are taken in chunks, each in two passes: a branch-free pass that keeps
-  // the pairs within the bound (on the pile three in four, in no predictable order), then those
-  // pairs go into the batch, which runs the law on many rows' pairs at once.
-  constexpr std::uint32_t chunk = 64;
-  std::uint32_t near[chunk];  // positions in the set
-  Vec3 offset[chunk];
+  // One branch-free pass: every close pair is written into the batch's next slot, which only a
+  // pair within the bound keeps (on the pile three in four, in no predictable order); the batch
+  // then runs the law on many rows' pairs at once.
   PairBatch batch;
   const ClosePair* close = a.close;
   const auto close_count = static_cast<std::uint32_t>(close_pairs_.per_range[range].size());
-  for (std::uint32_t first = 0; first < close_count; first += chunk) {
-    const std::uint32_t last = std::min(first + chunk, close_count);
-    std::uint32_t count = 0;
-    for (std::uint32_t s = first; s < last; ++s) {
-      const ClosePair& pair = close[s];
-      // The pass that fills the batch reads the partner's motion, and the batch then adds to its
-      // force and torque, which this pass does not touch: asking for them now lets the misses on
-      // partners in other cell layers overlap.
-      __builtin_prefetch(&a.velocity[pair.j]);
-      __builtin_prefetch(&a.angular_velocity[pair.j]);
-      __builtin_prefetch(&a.force[pair.j], 1);
-      __builtin_prefetch(&a.torque[pair.j], 1);
-      const Vec3 d = a.position[pair.j] + a.image_shift[pair.image] - a.position[pair.i];
-      const double bound = reach_bound(a.radius[pair.i], a.radius[pair.j]);
-      const bool within = norm_squared(d) < bound * bound;
-      near[count] = s;
-      offset[count] = d;
-      count += within;
-      a.touching[pair.index] &= static_cast<std::uint8_t>(within);
-    }
-    for (std::uint32_t c = 0; c < count; ++c) {
-      const ClosePair& pair = close[near[c]];
-      const std::uint32_t i = pair.i, j = pair.j;
-      batch.add<Law::scattered_adhesion>(
-          {near[c], i, j},
-          {offset[c],
-           a.radius[i],
-           a.radius[j],
-           pair.effective_radius,
-           pair.root_effective_mass,
-           {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
-           a.touching[pair.index] ? a.history[near[c]] : ContactHistory{},
-           surface_energy_factor<Law>(a.surface_energy_root, i, j)});
-      if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
-    }
+  for (std::uint32_t s = 0; s < close_count; ++s) {
+    const ClosePair& pair = close[s];
+    const std::uint32_t i = pair.i, j = pair.j;
+    const Vec3 d = a.position[j] + a.image_shift[pair.image] - a.position[i];
+    const double bound = reach_bound(a.radius[i], a.radius[j]);
+    const bool within = norm_squared(d) < bound * bound;
+    const bool touched = a.touching[pair.index] && within;
+    a.touching[pair.index] = touched;
+    batch.offer<Law::scattered_adhesion>(
+        {s, i, j},
+        {d,
+         a.radius[i],
+         a.radius[j],
+         pair.effective_radius,
+         pair.root_effective_mass,
+         {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
+         touched ? a.history[s] : ContactHistory{},
+         surface_energy_factor<Law>(a.surface_energy_root, i, j)},
+        within);
+    if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
   }
   if (batch.size() > 0) apply_batch<Law>(batch, a, range, row_begin, row_end);
 }

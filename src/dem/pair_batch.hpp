@@ -35,7 +35,13 @@ class PairBatch {
   bool full() const { return count_ == capacity; }
   void clear() { count_ = 0; }
   template <bool with_surface_energy = false>
-  void add(const Pair& pair, const Input& in);
+  void add(const Pair& pair, const Input& in) {
+    offer<with_surface_energy>(pair, in, true);
+  }
+  // Writes the pair into the next slot, which it keeps only if `keep`: a pass that selects pairs
+  // fills the batch without a branch.
+  template <bool with_surface_energy = false>
+  void offer(const Pair& pair, const Input& in, bool keep);
 
   // Runs the law on every slot; afterwards each slot holds its result and its new history. With
   // `onto_a_surface`, each partner j is a body's surface point (radius zero): the contact point's
@@ -74,8 +80,9 @@ class PairBatch {
 };
 
 template <bool with_surface_energy>
-void PairBatch::add(const Pair& pair, const Input& in) {
-  const std::uint32_t c = count_++;
+void PairBatch::offer(const Pair& pair, const Input& in, bool keep) {
+  const std::uint32_t c = count_;
+  count_ += keep;
   pairs_[c] = pair;
   offset_.set(c, in.offset);
   radius_i_[c] = in.radius_i;
