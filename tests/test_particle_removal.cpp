@@ -43,6 +43,21 @@ TEST(ParticleRemoval, LeavingTheKeepRegionsRemovesAParticleAndNothingElseChanges
   EXPECT_GT(without.touching_pairs(), 0u);  // the pair stayed in contact, its history in use
 }
 
+// A run's particle-steps (its metrics' rate) count the particles present at each step, not those
+// at its start.
+TEST(ParticleRemoval, ARunCountsTheParticlesPresentAtEachStep) {
+  Simulation in_one_call = pair_on_floor(true), step_by_step = pair_on_floor(true);
+  const std::int64_t steps = 3000;
+  std::int64_t counted = 0;
+  for (std::int64_t s = 0; s < steps; ++s) {
+    step_by_step.step();
+    counted += static_cast<std::int64_t>(step_by_step.particles().size());
+  }
+  ASSERT_EQ(step_by_step.counters().particles_removed, 1);
+  EXPECT_LT(counted, 3 * steps);
+  EXPECT_EQ(in_one_call.run(steps), counted);
+}
+
 TEST(ParticleRemoval, NoKeepRegionsKeepsEveryParticle) {
   Material m;
   ParticleStore p;

@@ -34,7 +34,8 @@ class BasicSimulation {
         backend_(*world_) {}
 
   void step() { run(1); }
-  void run(std::int64_t steps) { VelocityVerlet::advance(*world_, backend_, steps); }
+  // Takes `steps` steps; returns their particle-steps (the particles present after each step).
+  std::int64_t run(std::int64_t steps) { return VelocityVerlet::advance(*world_, backend_, steps); }
 
   const World& world() const { return *world_; }
   const Backend& backend() const { return backend_; }

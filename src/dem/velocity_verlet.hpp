@@ -38,8 +38,10 @@ struct VelocityVerlet {
   // pass that drifts: a pass through memory fewer per step (a large system does not fit in cache).
   // The two kicks are applied one after the other, as in separate steps, so the results are the
   // same bit for bit; the run's last step closes at once (bench/README.md, "Design choices").
+  // Returns the particle-steps taken: the particles present after each step, summed.
   template <ForceBackend Backend>
-  static void advance(World& world, Backend& backend, std::int64_t steps) {
+  static std::int64_t advance(World& world, Backend& backend, std::int64_t steps) {
+    std::int64_t particle_steps = 0;
     for (std::int64_t s = 0; s < steps; ++s) {
       const Moved moved = backend.kick_and_drift(s == 0 ? 1 : 2);
       const double step_start = world.time;
@@ -50,7 +52,9 @@ struct VelocityVerlet {
       backend.compute_forces(s + 1 == steps);
       move_driven_axes(world, step_start, close_axis_step);
       ++world.steps;
+      particle_steps += static_cast<std::int64_t>(world.particles.size());
     }
+    return particle_steps;
   }
 };
 

@@ -78,6 +78,11 @@ std::vector<geometry::TriangleMesh> wall_surfaces(const dem::Simulation& sim) {
   return surfaces;
 }
 
+// The first multiple of `every` after `step`.
+std::int64_t next_multiple(std::int64_t step, std::int64_t every) {
+  return (step / every + 1) * every;
+}
+
 }  // namespace
 
 ExplicitRunPlan plan_explicit_run(const ExplicitScenario& scenario) {
@@ -107,8 +112,13 @@ nlohmann::json run_explicit_scenario(const ExplicitScenario& scenario, const Run
 
   Progress progress(scenario.name, steps, options.progress);
   const auto start = std::chrono::steady_clock::now();
-  for (std::int64_t s = 1; s <= steps; ++s) {
-    sim.step();
+  for (std::int64_t s = 0; s < steps;) {
+    // Up to the next step with a duty after it, in one call (dem/velocity_verlet.hpp).
+    const std::int64_t next =
+        std::min({steps, next_multiple(s, thermo_every), next_multiple(s, guard_every_steps),
+                  frames ? next_multiple(s, frame_every) : steps});
+    sim.run(next - s);
+    s = next;
     if (frames && s % frame_every == 0) write_frame();
     if (s % thermo_every == 0 || s == steps) thermo.write(sim, "run");
     if (s % guard_every_steps == 0 || s == steps) require_finite_state(sim);

@@ -143,11 +143,12 @@ class SpreadingRun {
     const double checkpoint_every = 60.0 * setup_.resolved.output.checkpoint_every_min;
     std::string stage = stage_at(setup_.stages, sim_.time());
     record_finished_layers();
-    for (std::int64_t s = first + 1; s <= total_steps_; ++s) {
-      if (stop_before_s_ && sim_.time() + sim_.time_step() >= *stop_before_s_) break;
-      sim_.step();
+    for (std::int64_t s = first; s < total_steps_;) {
+      const std::int64_t steps = steps_in_one_call(s + 1, stage);
+      if (steps == 0) break;  // the stop time
+      particle_steps_ += sim_.run(steps);
+      s += steps;  // the step just taken, whose duties follow
       if (actuator_) actuator_->record(sim_);
-      particle_steps_ += static_cast<std::int64_t>(sim_.particles().size());
       if (frames_ && s % frame_every_ == 0) write_frame();
       if (const std::string now = stage_at(setup_.stages, sim_.time()); now != stage) {
         log(now + " begins at t = " + format_number(sim_.time()) + " s");
@@ -177,6 +178,28 @@ class SpreadingRun {
     progress.finish();
     wall_session_ = std::chrono::duration<double>(Clock::now() - session_start).count();
     return true;
+  }
+
+  // How many steps from step `s` (the next to take) on can go in one call: up to the first step
+  // with a duty after it (the actuator's record, a frame, a stage's start, thermo, a guard, the
+  // pause, the run's end), short of the stop time. Within one call the second half kick of a step
+  // rides in the next step's drift pass (dem/velocity_verlet.hpp): the same bits, a pass fewer.
+  // The times are those the steps will reach, summed as the world sums them.
+  std::int64_t steps_in_one_call(std::int64_t s, const std::string& stage) const {
+    const double dt = sim_.time_step();
+    double t = sim_.time();
+    std::int64_t steps = 0;
+    for (std::int64_t step = s; step <= total_steps_; ++step) {
+      if (stop_before_s_ && t + dt >= *stop_before_s_) break;
+      t += dt;
+      ++steps;
+      const bool duty =
+          actuator_ || (frames_ && step % frame_every_ == 0) || step % thermo_every_ == 0 ||
+          step % guard_every_steps == 0 || step == total_steps_ ||
+          (options_.pause_at_s && t >= *options_.pause_at_s) || stage_at(setup_.stages, t) != stage;
+      if (duty) break;
+    }
+    return steps;
   }
 
   // Keeps the state after the last step of the preparation: the folder becomes a preparation.
