@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -29,6 +30,19 @@ double surface_energy_factor(const double* roots, std::uint32_t i) {
 template <typename Law>
 double surface_energy_factor(const double* roots, std::uint32_t i, std::uint32_t j) {
   return surface_energy_factor<Law>(roots, i) * surface_energy_factor<Law>(roots, j);
+}
+
+// A close pair's history if it touched at the last step, else zero, by a mask: a branch here
+// mispredicts whenever pairs within the bound touch and part in no predictable order.
+ContactHistory history_if(bool touched, const ContactHistory& h) {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(touched);
+  const auto masked = [mask](const Vec3& v) {
+    const auto bits = [mask](double x) {
+      return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask);
+    };
+    return Vec3{bits(v.x), bits(v.y), bits(v.z)};
+  };
+  return {masked(h.tangential_spring), masked(h.rolling_spring)};
 }
 
 }  // namespace
@@ -183,7 +197,7 @@ void CpuForceLoop::pair_forces(int range, std::uint32_t row_begin, std::uint32_t
          pair.effective_radius,
          pair.root_effective_mass,
          {a.velocity[i], a.velocity[j], a.angular_velocity[i], a.angular_velocity[j]},
-         touched ? a.history[s] : ContactHistory{},
+         history_if(touched, a.history[s]),
          surface_energy_factor<Law>(a.surface_energy_root, i, j)},
         within);
     if (batch.full()) apply_batch<Law>(batch, a, range, row_begin, row_end);
