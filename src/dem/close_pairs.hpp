@@ -104,8 +104,10 @@ struct ClosePairs {
 // moved this share of it are looked at again: those that would pass the limit in the next steps
 // take new references with it, so that the sets are not made again at every step.
 inline constexpr double kMovedShareOfLimit = 0.5;
-// Beyond this share of the particles moved, a set is made from the whole list.
-inline constexpr double kMostParticlesMoved = 0.25;
+// Beyond this share of the particles moved, a set is made from the whole list: one pass over the
+// listed pairs in order, which beats finding and sorting the moved particles' pairs well before
+// most have moved (bench/README.md, "Close pairs made again near the particles that moved").
+inline constexpr double kMostParticlesMoved = 0.1;
 
 // The particles that have moved further than `share` of the set's limit from their references
 // (positions less the drift frame's `shift`, dem/drift_frame.hpp), ascending; none when more than
