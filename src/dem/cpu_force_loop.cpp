@@ -32,17 +32,20 @@ double surface_energy_factor(const double* roots, std::uint32_t i, std::uint32_t
   return surface_energy_factor<Law>(roots, i) * surface_energy_factor<Law>(roots, j);
 }
 
-// A close pair's history if it touched at the last step, else zero, by a mask: a branch here
-// mispredicts whenever pairs within the bound touch and part in no predictable order.
-ContactHistory history_if(bool touched, const ContactHistory& h) {
-  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(touched);
-  const auto masked = [mask](const Vec3& v) {
-    const auto bits = [mask](double x) {
-      return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask);
-    };
-    return Vec3{bits(v.x), bits(v.y), bits(v.z)};
+// v where `keep`, else zero, by a mask rather than a branch.
+Vec3 kept_if(bool keep, const Vec3& v) {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(keep);
+  const auto bits = [mask](double x) {
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & mask);
   };
-  return {masked(h.tangential_spring), masked(h.rolling_spring)};
+  return {bits(v.x), bits(v.y), bits(v.z)};
+}
+
+// A close pair's history if it touched at the last step, else zero (a fresh contact). Not a
+// branch: pairs within the bound touch and part in no predictable order. The wall and body loops
+// keep their select, which spares the history's load for a candidate apart (bench/README.md).
+ContactHistory history_if(bool touched, const ContactHistory& h) {
+  return {kept_if(touched, h.tangential_spring), kept_if(touched, h.rolling_spring)};
 }
 
 }  // namespace
