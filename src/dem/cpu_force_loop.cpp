@@ -6,6 +6,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
@@ -65,7 +66,7 @@ void CpuForceLoop::rebuild() {
   // The list carries the history over, from the sets where they stand (the touching pairs are
   // among theirs, a fraction of the list); the sets are then of another list.
   const bool sets_stand = !close_pairs_.stale && !close_pairs_.per_range.empty();
-  std::vector<NeighbourList::LiveContact> live;
+  std::optional<std::vector<NeighbourList::LiveContact>> live;
   if (sets_stand)
     live = live_contacts_of_sets();
   else
@@ -77,7 +78,7 @@ void CpuForceLoop::rebuild() {
   if (removing) world_.removed += static_cast<std::int64_t>(world_.particles.size() - keep.size());
   const auto order =
       neighbours_.build(world_.particles, world_.settings.domain, world_.settings.neighbours,
-                        removing ? &keep : nullptr, sets_stand ? &live : nullptr);
+                        removing ? &keep : nullptr, std::move(live));
   if (!order.empty() || removing) {  // removing every particle leaves the order empty
     // One boundary's arrays per thread at a time: each is a copy through the whole store.
     const auto boundaries = static_cast<std::int64_t>(world_.wall_history.size());

@@ -251,13 +251,13 @@ void NeighbourList::put_back(const std::vector<LiveContact>& carried) {
 std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const Domain& domain,
                                                 const NeighbourSettings& settings,
                                                 const std::vector<std::uint32_t>* keep,
-                                                const std::vector<LiveContact>* live) {
+                                                std::optional<std::vector<LiveContact>> live) {
   for (auto& p : particles.position) p = domain.wrapped(p);
   std::vector<std::uint32_t> order;
   std::vector<LiveContact> carried;
   if (keep) {
     order = *keep;
-    carried = renumbered(live ? *live : touching_contacts(), order, particles.size());
+    carried = renumbered(live ? std::move(*live) : touching_contacts(), order, particles.size());
     particles.permute(order);
   }
   const std::size_t n = particles.size();
@@ -272,7 +272,7 @@ std::vector<std::uint32_t> NeighbourList::build(ParticleStore& particles, const 
   const bool resort =
       !keep && settings.resort_every_builds > 0 && builds_ % settings.resort_every_builds == 0;
   if (resort) order = members;
-  if (!keep) carried = renumbered(live ? *live : touching_contacts(), order, n);
+  if (!keep) carried = renumbered(live ? std::move(*live) : touching_contacts(), order, n);
   if (resort) {
     particles.permute(order);
     apply_permutation(cell, order);

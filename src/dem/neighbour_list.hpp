@@ -78,11 +78,11 @@ class NeighbourList {
   // history of touching pairs over to the new list. With `keep`, only those particles stay (in
   // that order, which is returned) and the contacts of the others are dropped; such a build does
   // not also re-sort. The touching pairs are this list's, unless `live` gives them (in the order
-  // of this list's pairs, as a scan of it would find them).
+  // of this list's pairs, as a scan of it would find them), taken over rather than copied.
   std::vector<std::uint32_t> build(ParticleStore& particles, const Domain& domain,
                                    const NeighbourSettings& settings,
                                    const std::vector<std::uint32_t>* keep = nullptr,
-                                   const std::vector<LiveContact>* live = nullptr);
+                                   std::optional<std::vector<LiveContact>> live = std::nullopt);
   // Recomputes `owner` from `row_start` (done by build; needed after load).
   void refresh_owners();
   // Whether the list was built for n particles, and the positions it was built for: a particle
