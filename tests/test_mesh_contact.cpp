@@ -206,6 +206,31 @@ TEST(MeshContact, CentreSqueezedThroughTheRollerDeeperThanItsReachIsPushedBackOu
   EXPECT_LT(sim.particles().velocity[0].z, 0.0);
 }
 
+// A centre behind a body's surface, a little deeper than the mesh index answers, rising towards
+// it: with candidate lists and without, it is pushed back at the same step. The candidates look
+// as deep as the index answers when they are found; the force loop looks a skin less deep, the
+// most the centre and the surface can close on each other before they are found again.
+ParticleStore rising_from_behind(bool candidate_lists) {
+  Material m = test::plain_material(0.3);
+  const Vec3 where{0.5e-3, 0.5e-3, 0.0};
+  SimulationSettings s = settings_around(m, where);
+  s.gravity = {};
+  s.neighbours.skin = 8e-6;
+  s.candidate_lists = candidate_lists;
+  const double depth = 4 * radius + 0.3 * s.neighbours.skin;  // the index answers to 4 radii
+  ParticleStore p;
+  p.add(1, where - Vec3{0, 0, depth}, radius, 4430.0, {0.0, 0.0, 0.1});
+  Simulation sim(s, std::move(p), {}, {floor_mesh(m)});
+  sim.run(2000);
+  return sim.particles();
+}
+
+TEST(MeshContact, ACentreRisingFromBehindASurfaceIsSeenWithAndWithoutCandidateLists) {
+  const ParticleStore with = rising_from_behind(true), without = rising_from_behind(false);
+  EXPECT_GT(with.velocity[0].z, 1.0);  // pushed out to the front of the surface
+  test::expect_same_particles(with, without);
+}
+
 TEST(MeshContact, CentrePressedOntoAConcaveEdgeIsPushedOutOfTheCorner) {
   // A floor meeting a riser (a raised plate edge): a centre just behind the corner line sees
   // its closest point on the edge and must be pushed out into the open corner.

@@ -5,10 +5,12 @@
 // particle moves at most skin/2 from its build position in that frame before the neighbour list is
 // rebuilt, and the body list is redone whenever the body could have moved skin/2 relative to the
 // frame (its translation less the frame's plus its turn times the surface's distance from the
-// axis), so no other particle can come within reach. Bed, reservoir and piston are each near a
-// small part of the powder; the body loop visits these particles only. Plane walls keep the same
-// lists (a plane moves like a body without a turn), so a floor no longer looks at every particle of
-// a deep bed at every step.
+// axis), so no other particle can come within reach. Behind a mesh's surface the candidates are
+// looked for as deep as its index answers, and the force loop looks a skin less deep
+// (CpuForceLoop::depth_behind), so a centre pushed through cannot come into view unlisted either.
+// Bed, reservoir and piston are each near a small part of the powder; the body loop visits these
+// particles only. Plane walls keep the same lists (a plane moves like a body without a turn), so a
+// floor no longer looks at every particle of a deep bed at every step.
 #include <cstdint>
 #include <limits>
 #include <vector>

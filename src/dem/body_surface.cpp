@@ -7,7 +7,7 @@ namespace spreadsim::dem {
 
 std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder,
                                               const Vec3& centre, double reach,
-                                              geometry::FaceRegion*) {
+                                              geometry::FaceRegion*, double) {
   const Vec3 radial{centre.x, 0.0, centre.z};
   const double from_axis = norm(radial);
   const double distance = from_axis - cylinder.radius;

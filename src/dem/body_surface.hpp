@@ -22,17 +22,17 @@ struct SurfaceContact {
   double centre_distance;  // signed: negative when the centre has gone through the surface
 };
 
-// The contact of a centre within `reach` in front of the surface, or behind it at any depth the
-// shape answers (reach_limit), if any. A mesh gives the closest point of all its triangles, so a
-// sphere on a shared edge gets one contact, not two. With a `face` region (a particle's, kept from
-// step to step) a mesh answers from it while the centre stays inside (geometry::FaceRegion): the
-// same contact; a cylinder needs none.
-inline std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& mesh,
-                                                     const Vec3& centre, double reach,
-                                                     geometry::FaceRegion* face = nullptr) {
-  // Behind the surface, look as deep as the index answers: a centre squeezed through a tool
-  // deeper than its contact reach must still be pushed back, or it crosses the tool unseen.
-  const double depth = mesh.query_radius();
+// The contact of a centre within `reach` in front of the surface, or behind it up to `depth` (at
+// most as deep as the shape answers, reach_limit), if any. A mesh gives the closest point of all
+// its triangles, so a sphere on a shared edge gets one contact, not two. With a `face` region (a
+// particle's, kept from step to step) a mesh answers from it while the centre stays inside
+// (geometry::FaceRegion): the same contact; a cylinder needs none, and answers at any depth.
+inline std::optional<SurfaceContact> surface_contact(
+    const geometry::MeshIndex& mesh, const Vec3& centre, double reach,
+    geometry::FaceRegion* face = nullptr, double depth = std::numeric_limits<double>::infinity()) {
+  // Behind the surface, look deep: a centre squeezed through a tool deeper than its contact reach
+  // must still be pushed back, or it crosses the tool unseen.
+  depth = std::min(depth, mesh.query_radius());
   if (norm_squared(centre - mesh.centre()) > std::pow(mesh.radius() + std::max(reach, depth), 2))
     return std::nullopt;
   const auto hit = face ? mesh.closest(centre, depth, *face) : mesh.closest(centre, depth);
@@ -46,9 +46,9 @@ inline std::optional<SurfaceContact> surface_contact(const geometry::MeshIndex& 
   return SurfaceContact{hit->point, normal, behind ? -hit->distance : hit->distance};
 }
 
-std::optional<SurfaceContact> surface_contact(const geometry::Cylinder& cylinder,
-                                              const Vec3& centre, double reach,
-                                              geometry::FaceRegion* face = nullptr);
+std::optional<SurfaceContact> surface_contact(
+    const geometry::Cylinder& cylinder, const Vec3& centre, double reach,
+    geometry::FaceRegion* face = nullptr, double depth = std::numeric_limits<double>::infinity());
 
 // The farthest `reach` that surface_contact answers for the shape.
 inline double reach_limit(const geometry::MeshIndex& mesh) {

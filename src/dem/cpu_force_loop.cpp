@@ -365,6 +365,17 @@ bool CpuForceLoop::near_body(std::size_t m, const Shape& shape, const motion::Bo
          surface_contact(shape, to_body(at - now.position), margin).has_value();
 }
 
+// How deep behind a body's surface the force loop looks for a centre: as deep as the shape
+// answers less the skin, so that the body's candidates, found by looking as deep as it answers,
+// hold every centre that can come within that depth before they are found again (a particle and
+// the surface each move at most half the skin meanwhile). A shape that answers no deeper than the
+// skin has every particle for a candidate (near_body) and is looked into as deep as it answers.
+template <typename Shape>
+double CpuForceLoop::depth_behind(const Shape& shape) const {
+  const double limit = reach_limit(shape), skin = world_.settings.neighbours.skin;
+  return limit > skin ? limit - skin : limit;
+}
+
 // The range's candidates for body m.
 template <typename Law, typename Shape>
 BodyCandidates& CpuForceLoop::candidates(int range, std::size_t m, const Shape& shape,
@@ -493,7 +504,7 @@ void CpuForceLoop::body_forces(std::size_t m, const Shape& shape, const motion::
     // Into the body frame: the surface stays put, the particle moves.
     const Vec3 local = to_body(p.position[i] - state.position);
     const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params),
-                                     &candidates.faces[c]);
+                                     &candidates.faces[c], depth_behind(shape));
     if (!hit) {
       world_.wall_touching[boundary][i] = 0;
       continue;

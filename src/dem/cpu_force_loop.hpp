@@ -152,6 +152,8 @@ class CpuForceLoop {
   BodyCandidates& candidates(int range, std::size_t m, const Shape& shape,
                              const motion::BodyState& now, long begin, long end);
   template <typename Shape>
+  double depth_behind(const Shape& shape) const;
+  template <typename Shape>
   bool near_body(std::size_t m, const Shape& shape, const motion::BodyState& now, const Vec3& at,
                  double margin) const;
   template <typename Law>
