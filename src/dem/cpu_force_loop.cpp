@@ -496,6 +496,7 @@ void CpuForceLoop::body_forces(std::size_t m, const Shape& shape, const motion::
   const Vec3 spin = state.angular_velocity * axis;
   const motion::Rotor to_world(axis, state.angle);
   const motion::Rotor to_body = to_world.inverse();
+  const double depth = depth_behind(shape);
   PairBatch batch;
   BodyBatchLoad on_the_body;
   on_the_body.load = &load;
@@ -504,7 +505,7 @@ void CpuForceLoop::body_forces(std::size_t m, const Shape& shape, const motion::
     // Into the body frame: the surface stays put, the particle moves.
     const Vec3 local = to_body(p.position[i] - state.position);
     const auto hit = surface_contact(shape, local, p.radius[i] + Law::reach(p.radius[i], params),
-                                     &candidates.faces[c], depth_behind(shape));
+                                     &candidates.faces[c], depth);
     if (!hit) {
       world_.wall_touching[boundary][i] = 0;
       continue;
